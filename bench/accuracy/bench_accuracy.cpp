@@ -64,6 +64,7 @@ struct Options {
   std::string json_path = "bench-accuracy.json";
   unsigned threads = 0;                ///< 0: hardware concurrency
   bool calibration = true;
+  std::uint64_t seed_offset = 0;       ///< added to every base seed: a disjoint set for tuning
 };
 
 /// The results of one recording: one RecordingScore per row (method x calibrated).
@@ -204,7 +205,10 @@ int run(const Options& o_in) {
   for (const BenchScenario& s : bench_scenarios()) {
     bool want = o.scenarios.empty();
     for (const std::string& n : o.scenarios) want |= (n == s.name || n == s.sim_name);
-    if (want) chosen.push_back(s);
+    if (want) {
+      chosen.push_back(s);
+      chosen.back().base_seed += o.seed_offset;
+    }
   }
   for (const std::string& n : o.scenarios) {
     bool known = false;
@@ -251,6 +255,9 @@ int main(int argc, char** argv) {
   app.add_flag("--quick", o.quick, "Quick mode: at most 20 kicks per scenario");
   app.add_option("--threads", o.threads, "Worker threads (default: all cores)");
   app.add_flag("!--no-calibration", o.calibration, "Skip the rows with calibration");
+  app.add_option("--seed-offset", o.seed_offset,
+                 "Add this to every scenario's base seed (tune on one set of seeds, report on the default one)")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
     return kt::bench::run(o);
