@@ -15,11 +15,11 @@ double closure(const ImuRecording& rec) { return real::closure_error_m(reconstru
 
 // Regression bounds at the measured closure plus ~20 %. The issue-4 targets
 // (short_walk <= 0.04 m, long_walk <= 0.2 m) are NOT met yet: measured
-// 0.283 m and 0.717 m, almost all of it a vertical rise of 1-3 cm per stride
-// that is sensitive to the relative accelerometer/gyro timing of the NGIMU
+// 0.115 m and 0.594 m with the level-ground update (0.283 / 0.717 m without:
+// a vertical rise of 1-3 cm per stride); what is left is horizontal
 // (docs/method-smoothed.md, "Known limits").
-TEST(SmoothedReal, XioShortWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "short_walk")), 0.35); }
-TEST(SmoothedReal, XioLongWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "long_walk")), 0.85); }
+TEST(SmoothedReal, XioShortWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "short_walk")), 0.15); }
+TEST(SmoothedReal, XioLongWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "long_walk")), 0.7); }
 TEST(SmoothedReal, OpenShoeFigureEightCloses) { EXPECT_LT(closure(real::read_openshoe(kRoot)), 0.3); }
 
 TEST(SmoothedReal, GaitmapStrideLengthMatchesMocap) {

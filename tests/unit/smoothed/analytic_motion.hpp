@@ -25,6 +25,11 @@ struct AnalyticMotion {
   double g_mps2 = 9.80665;
   /// Extra accelerometer bias (sensor frame) present only during the motion.
   Vec3 motion_accel_bias_mps2 = Vec3::Zero();
+  /// Extra acceleration error in the WORLD frame, +this in the first half of the
+  /// motion and -this in the second: the velocity error it causes is back to
+  /// zero at the end (a zero-velocity update cannot see it), the position error
+  /// is |e| T^2 / 4 (a shape error inside the motion).
+  Vec3 motion_accel_doublet_world_mps2 = Vec3::Zero();
   /// true: a sample averages [t_k - dt/2, t_k + dt/2] (as the simulator);
   /// false: (t_{k-1}, t_k].
   bool centred = true;
@@ -78,6 +83,12 @@ struct AnalyticMotion {
       }
       const double u = tau(ta + dt);
       if (u > 0 && u < 1 + dt / motion_s) f += motion_accel_bias_mps2;
+      // Doublet: exact interval means of the +e / -e step function.
+      const double ua = tau(ta), ub = tau(ta + dt);
+      const double plus = std::max(0.0, std::min(ub, 0.5) - std::max(ua, 0.0));
+      const double minus = std::max(0.0, std::min(ub, 1.0) - std::max(ua, 0.5));
+      if (plus > 0.0 || minus > 0.0)
+        f += q(t).inverse() * (motion_accel_doublet_world_mps2 * ((plus - minus) * motion_s / dt));
       rec.accel_mps2.push_back(f);
       rec.gyro_radps.push_back(axis_sensor * rotation_rad * (s(tau(ta + dt)) - s(tau(ta))) / dt);
     }

@@ -87,6 +87,26 @@ TEST(SmoothedMethod, SmootherRemovesATransientAccelBias) {
   EXPECT_LT(e.p_end, 0.1 * drift);
 }
 
+// Known answer: a vertical acceleration error of +e in the first half of the
+// motion and -e in the second leaves the velocity right at the end (no ZUPT can
+// see it) but the foot e T^2 / 4 = 4.5 cm too high when it lands. On level
+// ground the height of the landing is known: the level-ground update (1 cm)
+// must take most of it out, and without it the error must stay.
+TEST(SmoothedMethod, LevelGroundRemovesAHeightErrorTheZuptCannotSee) {
+  AnalyticMotion m;
+  m.rotation_rad = 0.0;
+  m.motion_accel_doublet_world_mps2 = Vec3(0.0, 0.0, 0.5);
+  const double rise = 0.25 * 0.5 * m.motion_s * m.motion_s;  // 0.045 m
+  SmoothedSettings off;
+  off.noise.level_ground_sigma_m = 0.0;
+  const Reconstruction r_off = reconstruct_smoothed(m.record(), off);
+  const Reconstruction r_on = reconstruct_smoothed(m.record(), SmoothedSettings{});
+  const double z_off = r_off.trajectory.p_world_m.back().z(), z_on = r_on.trajectory.p_world_m.back().z();
+  EXPECT_NEAR(z_off, rise, 0.2 * rise);
+  EXPECT_LT(std::abs(z_on), 0.3 * rise);
+  EXPECT_LT(compare(m, r_on).p_max, compare(m, r_off).p_max);
+}
+
 TEST(SmoothedMethod, SigmasAreSmallAtRestAndGrowInMotion) {
   AnalyticMotion m;
   const Reconstruction r = reconstruct_smoothed(m.record(), SmoothedSettings{});

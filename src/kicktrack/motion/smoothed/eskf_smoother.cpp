@@ -65,6 +65,16 @@ Vec15 update_block(Mat15& P, int idx, const Vec3& y, double sigma) {
   return dx;
 }
 
+/// Kalman update with a scalar measurement of state `idx`.
+Vec15 update_scalar(Mat15& P, int idx, double y, double sigma) {
+  const double S = P(idx, idx) + sigma * sigma;
+  const Vec15 PHt = P.col(idx);
+  const Vec15 K = PHt / S;
+  P.noalias() -= K * PHt.transpose();
+  P = 0.5 * (P + P.transpose()).eval();
+  return K * y;
+}
+
 // Fixed-size 15 x 15 kernels for the smoother. Eigen's default product at
 // this size goes through its general GEMM (packing, blocking) and its
 // triangular solver likewise; these plain loops, vectorised over contiguous
@@ -203,6 +213,7 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
   double window_start_t = rec.t_s[0];
   double still_since_t = stationary[0] ? rec.t_s[0] : -1.0;
   Vec3 alpha_prev = Vec3::Zero();
+  bool seen_motion = false;  ///< the level-ground update needs a motion before the still phase
   const double ka = nz.accel_relative_noise_per_sqrthz, kg = nz.gyro_relative_noise_per_sqrthz;
   const double sa2 = nz.accel_noise_density_mps2_per_sqrthz * nz.accel_noise_density_mps2_per_sqrthz;
   const double sg2 = nz.gyro_noise_density_radps_per_sqrthz * nz.gyro_noise_density_radps_per_sqrthz;
@@ -270,10 +281,21 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
         node.dx += dx2;
         ++out.zaru_updates;
       }
+      // Level ground: once per still phase, at its first block, the height
+      // is measured to be the first rest's (z = 0 in the nominal frame).
+      // (Blocks never cross a still/motion boundary: the block is a still
+      // phase's first when the sample before it moved.)
+      const bool first_block_of_still = !stationary[block_start];
+      if (nz.level_ground_sigma_m > 0.0 && first_block_of_still && seen_motion) {
+        const Vec15 dx3 = update_scalar(P, kP + 2, -x.p.z(), nz.level_ground_sigma_m);
+        inject(x, dx3);
+        node.dx += dx3;
+      }
       tr.p_world_m[k] = x.p;
       tr.v_world_mps[k] = x.v;
       tr.q_world_sensor[k] = x.q;
     }
+    if (!still) seen_motion = true;
     node.p_post = P;
     block = eskf::BlockTransition();
     block_start = k;

@@ -36,6 +36,7 @@ void SmoothedNoise::validate() const {
   positive(zaru_sigma_radps, "zaru_sigma_radps");
   non_negative(zaru_min_still_s, "zaru_min_still_s");
   non_negative(saturation_excess_fraction, "saturation_excess_fraction");
+  non_negative(level_ground_sigma_m, "level_ground_sigma_m");
 }
 
 void SmoothedSettings::validate() const {

@@ -48,6 +48,12 @@ struct SmoothedNoise {
   /// so 1-sigma = 2 full scales; on the `hard` simulator scenario 0.6 / 2 / 4
   /// gave median peak-speed errors of 10.5 / 5.5 / 6.0 % (docs/method-smoothed.md).
   double saturation_excess_fraction = 2.0;
+  /// Level ground: at the first block of every still phase the sensor's height
+  /// is measured to be the height of the first rest, with this 1-sigma (0 turns
+  /// it off). A football pitch (and a level floor) is flat: a foot that is flat
+  /// on it again puts the sensor back at the same height to within the turf and
+  /// the foot placement, ~1 cm. See docs/method-smoothed.md §5.
+  double level_ground_sigma_m = 0.01;
 
   void validate() const;
 };
