@@ -13,13 +13,37 @@
 
 using namespace kt;
 
+namespace {
+int run(const std::string& root, const std::string& json_path);
+}
+
 int main(int argc, char** argv) {
   std::string root = KICKTRACK_SHARED_DATA, json_path = "bench_real.json";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--json" && i + 1 < argc) json_path = argv[++i];
-    else root = a;
+    if (a == "--json" && i + 1 < argc) {
+      json_path = argv[++i];
+    } else if (a == "-h" || a == "--help" || (!a.empty() && a[0] == '-')) {
+      std::printf("usage: bench_real [DATA_DIR] [--json FILE]\n"
+                  "  every method on the shared real recordings (DATA_DIR, default %s): closed-loop closure\n"
+                  "  errors and gaitmap stride length / clearance against motion capture; writes FILE\n"
+                  "  (default bench_real.json)\n",
+                  KICKTRACK_SHARED_DATA);
+      return a == "-h" || a == "--help" ? 0 : 2;
+    } else {
+      root = a;
+    }
   }
+  try {
+    return run(root, json_path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_real: error: %s\n", e.what());
+    return 1;
+  }
+}
+
+namespace {
+int run(const std::string& root, const std::string& json_path) {
   nlohmann::json out;
   std::printf("%-10s %-22s %10s %10s %12s %9s\n", "method", "recording", "samples", "path_m", "closure_m", "time_s");
   struct Loop { std::string name; ImuRecording rec; };
@@ -64,3 +88,4 @@ int main(int argc, char** argv) {
   std::printf("wrote %s\n", json_path.c_str());
   return 0;
 }
+}  // namespace
