@@ -1,5 +1,6 @@
 // `kicktrack analyze INPUT... --out DIR`: reconstruct every kick of a recording
-// and write the contract files (kicks.json, trajectory.csv, ...) atomically.
+// and write the contract files (kicks.json, trajectory.csv, attitude.csv; signals.csv
+// with --signals or --report) atomically.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -34,6 +35,7 @@ struct AnalyzeOptions {
   std::string frame = "world";
   std::string calibration_file;
   bool report = false;
+  bool signals = false;  // signals.csv (opt-in: it repeats the input; --report implies it)
   bool quiet = false;
   unsigned jobs = 0;
   io::ReadSettings read;
@@ -72,6 +74,7 @@ std::string run_one(const std::string& input, const fs::path& out, const Analyze
   r.reconstruction = &a.reconstruction;
   r.kicks = a.kicks;
   r.warnings = a.warnings;
+  r.write_signals = o.signals || o.report;  // the report's acceleration and angular-rate figures read signals.csv
   io::write_analysis(r, out);
   // the report is rendered from the folder just written (as `kicktrack report` would) and staged: all or nothing
   if (o.report) report::write_report(io::read_analysis_dir(out), nullptr, out / "report");
@@ -179,7 +182,9 @@ void add_analyze_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--calibration", o->calibration_file, "calibration JSON from `kicktrack calibrate`")
       ->check(CLI::ExistingFile);
-  cmd->add_flag("--report", o->report, "also write the HTML report and SVG figures into DIR/report/");
+  cmd->add_flag("--signals", o->signals,
+                "also write signals.csv: the input in SI units with the stationary and saturated flags per sample");
+  cmd->add_flag("--report", o->report, "also write the HTML report and SVG figures into DIR/report/ (implies --signals)");
   cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
   cmd->add_option("-j,--jobs", o->jobs, "parallel jobs for several inputs (default: all cores)");
   add_reader_options(cmd, o->read);

@@ -2,6 +2,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <numbers>
+
 #include <nlohmann/json.hpp>
 
 #include "cli/run_cli.hpp"
@@ -135,6 +139,43 @@ TEST(CliAnalyze, ARecordingWithoutAKickGivesZeroKicksAndAWarning) {
   bool warned = false;
   for (const auto& w : j["warnings"]) warned |= w["code"] == "no_kick";
   EXPECT_TRUE(warned) << j.dump(2);
+}
+
+TEST(CliAnalyze, SignalsCsvOnlyWithTheSignalsOption) {
+  const std::string xio_example = std::string(KICKTRACK_SOURCE_DIR) + "/examples/gentle-kick/recording.xio.csv";
+  const fs::path dir = fresh_dir("signals");
+  // By default: the contract files, no signals.csv.
+  const auto plain = run_cli("analyze " + xio_example + " --method paper -q --out " + (dir / "plain").string());
+  ASSERT_EQ(plain.status, 0) << plain.out;
+  EXPECT_TRUE(fs::exists(dir / "plain" / "kicks.json"));
+  EXPECT_TRUE(fs::exists(dir / "plain" / "trajectory.csv"));
+  EXPECT_TRUE(fs::exists(dir / "plain" / "attitude.csv"));
+  EXPECT_FALSE(fs::exists(dir / "plain" / "signals.csv"));
+  // --signals: the input in SI units, one row per sample, and the same other files.
+  const auto with = run_cli("analyze " + xio_example + " --method paper -q --signals --out " + (dir / "with").string());
+  ASSERT_EQ(with.status, 0) << with.out;
+  EXPECT_EQ(slurp(dir / "with" / "trajectory.csv"), slurp(dir / "plain" / "trajectory.csv"));
+  const std::string sig = slurp(dir / "with" / "signals.csv");
+  EXPECT_EQ(sig.substr(0, sig.find('\n')),
+            "t_s,ax_mps2,ay_mps2,az_mps2,gx_radps,gy_radps,gz_radps,stationary,saturated");
+  const auto j = nlohmann::json::parse(slurp(dir / "with" / "kicks.json"));
+  EXPECT_EQ(static_cast<std::size_t>(std::count(sig.begin(), sig.end(), '\n')) - 1, j["samples"].get<std::size_t>());
+  // Row 1 is the file's first sample (0, 0.853658537 deg/s, ..., -0.436523438 g, ...) in SI units.
+  const std::string row1 = sig.substr(sig.find('\n') + 1, sig.find('\n', sig.find('\n') + 1) - sig.find('\n') - 1);
+  double v[9];
+  ASSERT_EQ(std::sscanf(row1.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
+                        &v[6], &v[7], &v[8]),
+            9)
+      << row1;
+  EXPECT_EQ(v[0], 0.0);
+  EXPECT_NEAR(v[1], -0.436523438 * 9.80665, 1e-5);
+  EXPECT_NEAR(v[4], 0.853658537 * std::numbers::pi / 180.0, 1e-6);
+  EXPECT_TRUE(v[7] == 0.0 || v[7] == 1.0);
+  // --report implies it: the report's acceleration and angular-rate figures are drawn from it.
+  const auto rep = run_cli("analyze " + xio_example + " --method paper -q --report --out " + (dir / "rep").string());
+  ASSERT_EQ(rep.status, 0) << rep.out;
+  EXPECT_EQ(slurp(dir / "rep" / "signals.csv"), sig);
+  EXPECT_TRUE(fs::exists(dir / "rep" / "report" / "kick1_acceleration.svg"));
 }
 
 TEST(CliAnalyze, UnknownMethodIsAUsageError) {

@@ -18,13 +18,16 @@ struct AnalysisResult {
   const Reconstruction* reconstruction = nullptr;
   std::vector<KickMetrics> kicks;
   std::vector<Warning> warnings;  ///< all warnings (reader, method, kick detection)
+  /// Also write signals.csv (the input in SI units with the stationary and saturated
+  /// flags; `analyze --signals`, implied by --report). Needs `recording`.
+  bool write_signals = false;
 };
 
 /// kicks.json as a JSON text (the contract: method, sample_rate_hz, samples, warnings, kicks).
 std::string kicks_json(const AnalysisResult& result);
 
-/// Writes kicks.json, trajectory.csv, attitude.csv and signals.csv into `dir`
-/// atomically: everything goes to a temporary sibling folder first and is
+/// Writes kicks.json, trajectory.csv, attitude.csv (when the method gives an
+/// attitude) and, when result.write_signals, signals.csv into `dir` atomically: everything goes to a temporary sibling folder first and is
 /// moved into place only when all files are complete.
 void write_analysis(const AnalysisResult& result, const std::filesystem::path& dir);
 
