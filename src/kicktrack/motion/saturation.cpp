@@ -17,29 +17,38 @@ void mark_full_scale(const std::vector<Vec3>& x, int axis, double limit, std::ui
 /// Without a known full scale: runs of >= min_run samples sitting at the
 /// axis's recording-wide maximum (or minimum) value. A clipped ADC produces
 /// exactly such plateaus; a smooth signal touches its extreme once.
-void mark_plateaus(const std::vector<Vec3>& x, int axis, const SaturationSettings& s, std::uint8_t bit,
+/// Two passes over x for its three axes: the extremes, then the runs (a run is
+/// marked back to its start when it reaches min_run samples, and sample by
+/// sample after that), which marks exactly the runs of length >= min_run.
+void mark_plateaus(const std::vector<Vec3>& x, const SaturationSettings& s, std::uint8_t first_bit,
                    std::vector<std::uint8_t>& mask) {
   if (x.empty()) return;
-  double hi = x[0][axis], lo = x[0][axis];
+  Vec3 hi = x[0], lo = x[0];
   for (const Vec3& v : x) {
-    hi = std::max(hi, v[axis]);
-    lo = std::min(lo, v[axis]);
+    hi = hi.cwiseMax(v);
+    lo = lo.cwiseMin(v);
   }
-  for (double extreme : {hi, lo}) {
-    if (extreme == 0.0) continue;
-    const double tol = std::abs(extreme) * s.plateau_rel_tol;
-    std::size_t run_start = 0;
-    int run = 0;
-    for (std::size_t k = 0; k <= x.size(); ++k) {
-      const bool at = k < x.size() && std::abs(x[k][axis] - extreme) <= tol;
-      if (at) {
-        if (run == 0) run_start = k;
-        ++run;
-      } else {
-        if (run >= s.min_run)
-          for (std::size_t j = run_start; j < k; ++j) mask[j] |= bit;
-        run = 0;
+  // channel c: axis c / 2, the maximum (even c) or the minimum (odd c)
+  double extreme[6], tol[6];
+  bool used[6];
+  std::size_t run[6] = {};
+  for (int c = 0; c < 6; ++c) {
+    extreme[c] = c % 2 == 0 ? hi[c / 2] : lo[c / 2];
+    tol[c] = std::abs(extreme[c]) * s.plateau_rel_tol;
+    used[c] = extreme[c] != 0.0;
+  }
+  const std::size_t min_run = static_cast<std::size_t>(std::max(1, s.min_run));
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    for (int c = 0; c < 6; ++c) {
+      if (!used[c] || !(std::abs(x[k][c / 2] - extreme[c]) <= tol[c])) {
+        run[c] = 0;
+        continue;
       }
+      const auto bit = static_cast<std::uint8_t>(first_bit << (c / 2));
+      if (++run[c] == min_run)
+        for (std::size_t j = k + 1 - min_run; j <= k; ++j) mask[j] |= bit;
+      else if (run[c] > min_run)
+        mask[k] |= bit;
     }
   }
 }
@@ -48,17 +57,19 @@ void mark_plateaus(const std::vector<Vec3>& x, int axis, const SaturationSetting
 
 std::vector<std::uint8_t> detect_saturation(const ImuRecording& rec, const SaturationSettings& s) {
   std::vector<std::uint8_t> mask(rec.size(), 0);
-  for (int axis = 0; axis < 3; ++axis) {
-    const auto abit = static_cast<std::uint8_t>(1u << axis);
-    const auto gbit = static_cast<std::uint8_t>(1u << (axis + 3));
-    if (rec.accel_full_scale_mps2)
-      mark_full_scale(rec.accel_mps2, axis, s.full_scale_fraction * *rec.accel_full_scale_mps2, abit, mask);
-    else
-      mark_plateaus(rec.accel_mps2, axis, s, abit, mask);
-    if (rec.gyro_full_scale_radps)
-      mark_full_scale(rec.gyro_radps, axis, s.full_scale_fraction * *rec.gyro_full_scale_radps, gbit, mask);
-    else
-      mark_plateaus(rec.gyro_radps, axis, s, gbit, mask);
+  if (rec.accel_full_scale_mps2) {
+    for (int axis = 0; axis < 3; ++axis)
+      mark_full_scale(rec.accel_mps2, axis, s.full_scale_fraction * *rec.accel_full_scale_mps2,
+                      static_cast<std::uint8_t>(1u << axis), mask);
+  } else {
+    mark_plateaus(rec.accel_mps2, s, 1u, mask);  // bits 0-2
+  }
+  if (rec.gyro_full_scale_radps) {
+    for (int axis = 0; axis < 3; ++axis)
+      mark_full_scale(rec.gyro_radps, axis, s.full_scale_fraction * *rec.gyro_full_scale_radps,
+                      static_cast<std::uint8_t>(1u << (axis + 3)), mask);
+  } else {
+    mark_plateaus(rec.gyro_radps, s, 1u << 3, mask);  // bits 3-5
   }
   return mask;
 }

@@ -1,0 +1,121 @@
+// detect_saturation (motion/saturation.hpp) without a known full scale: runs of
+// >= min_run samples at an axis's recording-wide extreme are saturated.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "kicktrack/motion/saturation.hpp"
+
+namespace {
+
+using kt::ImuRecording;
+using kt::Vec3;
+
+ImuRecording recording_of(std::size_t n) {
+  ImuRecording rec;
+  for (std::size_t k = 0; k < n; ++k) rec.t_s.push_back(0.001 * static_cast<double>(k));
+  rec.accel_mps2.assign(n, Vec3(0.1, 0.2, 9.8));
+  rec.gyro_radps.assign(n, Vec3(0.01, -0.02, 0.03));
+  return rec;
+}
+
+/// The definition, axis by axis and run by run (the straightforward form).
+std::vector<std::uint8_t> reference(const ImuRecording& rec, const kt::SaturationSettings& s) {
+  std::vector<std::uint8_t> mask(rec.size(), 0);
+  for (int sensor = 0; sensor < 2; ++sensor) {
+    const std::vector<Vec3>& x = sensor == 0 ? rec.accel_mps2 : rec.gyro_radps;
+    for (int axis = 0; axis < 3; ++axis) {
+      const auto bit = static_cast<std::uint8_t>(1u << (axis + 3 * sensor));
+      double hi = x[0][axis], lo = x[0][axis];
+      for (const Vec3& v : x) hi = std::max(hi, v[axis]), lo = std::min(lo, v[axis]);
+      for (const double e : {hi, lo}) {
+        if (e == 0.0) continue;
+        for (std::size_t k = 0; k < x.size();) {
+          std::size_t end = k;
+          while (end < x.size() && std::abs(x[end][axis] - e) <= std::abs(e) * s.plateau_rel_tol) ++end;
+          if (end - k >= static_cast<std::size_t>(s.min_run))
+            for (std::size_t j = k; j < end; ++j) mask[j] |= bit;
+          k = end > k ? end : k + 1;
+        }
+      }
+    }
+  }
+  return mask;
+}
+
+TEST(Saturation, PlateausAtTheExtremesOfLengthMinRunOrMoreAreMarked) {
+  ImuRecording rec = recording_of(40);
+  // accel x: a plateau of 5 samples at its maximum 150 (10..14), a touch of 2 samples at its minimum -150 (20, 21)
+  for (std::size_t k = 10; k < 15; ++k) rec.accel_mps2[k].x() = 150.0;
+  rec.accel_mps2[20].x() = rec.accel_mps2[21].x() = -150.0;
+  // gyro z: a ramp (its maximum, at the last sample, is touched once), and exactly
+  // 3 samples (min_run) at its minimum, one of them within the relative tolerance
+  for (std::size_t k = 0; k < rec.size(); ++k) rec.gyro_radps[k].z() = 0.001 * static_cast<double>(k);
+  rec.gyro_radps[30].z() = rec.gyro_radps[31].z() = -30.0;
+  rec.gyro_radps[32].z() = -30.0 * (1.0 + 0.5e-6);
+  const auto mask = kt::detect_saturation(rec, {});
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    std::uint8_t expected = 0;
+    if (k >= 10 && k < 15) expected |= 1u;          // accel x
+    if (k >= 30 && k < 33) expected |= 1u << 5;     // gyro z
+    // accel y, z and gyro x, y are constant: every sample sits at the extreme (a run of 40)
+    expected |= (1u << 1) | (1u << 2) | (1u << 3) | (1u << 4);
+    EXPECT_EQ(int(mask[k]), int(expected)) << "sample " << k;
+  }
+}
+
+TEST(Saturation, OneSampleLessThanMinRunIsNotAPlateau) {
+  ImuRecording rec = recording_of(20);
+  for (std::size_t k = 0; k < rec.size(); ++k) rec.gyro_radps[k] = Vec3(std::sin(0.3 * k), std::cos(0.2 * k), 0.1 * k);
+  rec.gyro_radps[5].x() = rec.gyro_radps[6].x() = 2.0;  // the maximum, twice
+  kt::SaturationSettings s;
+  s.min_run = 3;
+  EXPECT_EQ(kt::detect_saturation(rec, s)[5] & (1u << 3), 0);
+  s.min_run = 2;
+  EXPECT_NE(kt::detect_saturation(rec, s)[5] & (1u << 3), 0);
+  EXPECT_NE(kt::detect_saturation(rec, s)[6] & (1u << 3), 0);
+  EXPECT_EQ(kt::detect_saturation(rec, s)[7] & (1u << 3), 0);
+}
+
+TEST(Saturation, EqualsTheRunByRunDefinitionOnClippedNoise) {
+  // Coarsely quantised noise clipped at +-limit: many plateaus of every length at both extremes.
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  ImuRecording rec = recording_of(20000);
+  for (std::size_t k = 0; k < rec.size(); ++k)
+    for (int a = 0; a < 3; ++a) {
+      const double limit = 0.5 + 0.25 * a;  // (in standard deviations: 30 % to 14 % of the samples at each limit)
+      rec.accel_mps2[k][a] = std::clamp(std::round(4.0 * noise(rng)) / 4.0, -limit, limit) * 9.8;
+      rec.gyro_radps[k][a] = std::clamp(std::round(8.0 * noise(rng)) / 8.0, -limit, limit + 0.25);
+    }
+  for (const int min_run : {1, 2, 3, 5}) {
+    kt::SaturationSettings s;
+    s.min_run = min_run;
+    const auto got = kt::detect_saturation(rec, s);
+    const auto want = reference(rec, s);
+    std::size_t marked = 0;
+    for (std::size_t k = 0; k < rec.size(); ++k) {
+      ASSERT_EQ(int(got[k]), int(want[k])) << "sample " << k << ", min_run " << min_run;
+      marked += got[k] != 0;
+    }
+    EXPECT_GT(marked, 100u) << "the test data should hold plateaus; min_run " << min_run;
+  }
+}
+
+TEST(Saturation, AKnownFullScaleMarksEverySampleBeyondItsFraction) {
+  ImuRecording rec = recording_of(10);
+  rec.accel_full_scale_mps2 = 100.0;
+  rec.accel_mps2[3].y() = -99.95;  // >= 0.999 * 100
+  rec.accel_mps2[4].y() = 99.8;    // below
+  const auto mask = kt::detect_saturation(rec, {});
+  EXPECT_EQ(mask[3] & 0x7, 1u << 1);
+  EXPECT_EQ(mask[4] & 0x7, 0);
+  EXPECT_EQ(mask[0] & 0x7, 0);  // with a full scale, a constant axis is not a plateau
+  EXPECT_NE(mask[0] & (1u << 3), 0);  // the gyro (no full scale) still by plateaus: constant x
+}
+
+}  // namespace
