@@ -2,7 +2,10 @@
 // A fast buffered text writer for large CSV files: numbers are formatted into
 // a memory buffer (format_fixed below, fmt for the rest) that is written in
 // large blocks. Throws kt::InputError when the disk refuses.
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <string>
 
@@ -19,6 +22,94 @@ namespace kt::io {
 /// (|s| * 2^-52) of a half-way point; those rare values, and |s| >= 2e15,
 /// go to fmt. `out` needs room for 32 characters when |v| < 9e15 (330 otherwise).
 char* format_fixed(char* out, double v, int decimals);
+
+namespace detail {
+
+inline constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
+inline constexpr std::uint32_t kPow10Int[] = {1u,      10u,      100u,      1000u,      10000u,
+                                              100000u, 1000000u, 10000000u, 100000000u, 1000000000u};
+inline constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+/// fmt's "{:.<decimals>f}" (the rare values the fast path cannot decide, and non-finite ones).
+char* format_fixed_fmt(char* out, double v, int decimals);
+
+/// Writes the W lowest decimal digits of u (zero-padded) ending at `end` (32-bit arithmetic: W <= 9).
+template <int W>
+inline void digits_backwards(char* end, std::uint32_t u) {
+  char* p = end;
+  for (int i = 0; i < W / 2; ++i) {
+    const std::uint32_t pair = u % 100;
+    u /= 100;
+    p -= 2;
+    std::memcpy(p, kDigitPairs + 2 * pair, 2);
+  }
+  if constexpr (W % 2 == 1) *--p = static_cast<char>('0' + u % 10);
+}
+
+/// Writes u in decimal at out; returns the end. Small values (the common case) take the first branches.
+inline char* unsigned_digits(char* out, std::uint64_t u) {
+  if (u < 10) {
+    *out = static_cast<char>('0' + u);
+    return out + 1;
+  }
+  if (u < 100) {
+    std::memcpy(out, kDigitPairs + 2 * u, 2);
+    return out + 2;
+  }
+  int n = 3;
+  for (std::uint64_t rest = u / 1000; rest; rest /= 10) ++n;
+  char* const end = out + n;
+  char* p = end;
+  while (u >= 100) {
+    const auto pair = static_cast<unsigned>(u % 100);
+    u /= 100;
+    p -= 2;
+    std::memcpy(p, kDigitPairs + 2 * pair, 2);
+  }
+  if (u >= 10) {
+    p -= 2;
+    std::memcpy(p, kDigitPairs + 2 * u, 2);
+  } else {
+    *--p = static_cast<char>('0' + u);
+  }
+  return end;
+}
+
+/// format_fixed with the number of decimals D (0..9) known at compile time.
+/// Adding and subtracting 1.5 * 2^52 rounds a double of magnitude below 2^51
+/// to the nearest integer, ties to even (the default rounding mode), without
+/// a call to nearbyint.
+template <int D>
+inline char* format_fixed_to(char* out, double v) {
+  static_assert(D >= 0 && D <= 9);
+  constexpr double kRoundingShift = 6755399441055744.0;
+  constexpr double kFastLimit = 2e15;  // < 2^51
+  const double s = v * kPow10[D];
+  const double abs_s = std::fabs(s);
+  if (!(abs_s < kFastLimit)) return format_fixed_fmt(out, v, D);  // huge, nan or inf
+  const double r = (abs_s + kRoundingShift) - kRoundingShift;
+  // |s - v 10^D| <= |s| 2^-53: the rounding of s is that of the exact product
+  // unless s lies that close to a half-way point (or on one: fmt's tie rule).
+  if (0.5 - std::fabs(abs_s - r) <= abs_s * 2.3e-16) [[unlikely]]
+    return format_fixed_fmt(out, v, D);
+  if (std::signbit(v)) *out++ = '-';
+  const auto u = static_cast<std::uint64_t>(r);
+  if constexpr (D == 0) {
+    return unsigned_digits(out, u);
+  } else {
+    constexpr std::uint64_t kScale = kPow10Int[D];
+    out = unsigned_digits(out, u / kScale);
+    *out++ = '.';
+    out += D;
+    digits_backwards<D>(out, static_cast<std::uint32_t>(u % kScale));
+    return out;
+  }
+}
+
+}  // namespace detail
 
 class TextFile {
  public:
@@ -37,20 +128,22 @@ class TextFile {
     if (buf_.size() > kBlock) flush();
   }
 
-  /// One CSV row of numbers in fixed notation, values[i] with decimals[i]
-  /// digits (format_fixed), separated by commas and ended by '\n'.
-  template <std::size_t N>
-  void fixed_row(const double (&values)[N], const int (&decimals)[N]) {
+  /// One CSV row of numbers in fixed notation, values[i] with the i-th of the
+  /// decimals D... (format_fixed), separated by commas and ended by '\n':
+  /// fixed_row<6, 5>({t, x}) writes "t with 6 decimals,x with 5\n".
+  template <int... D>
+  void fixed_row(const double (&values)[sizeof...(D)]) {
+    constexpr std::size_t N = sizeof...(D);
+    constexpr int decimals[N] = {D...};
     for (std::size_t i = 0; i < N; ++i)
       if (!(values[i] > -9e15 && values[i] < 9e15)) return slow_row(values, decimals, N);  // huge or not finite
     const std::size_t old = buf_.size();
     buf_.resize(old + N * 32);  // room for the row, formatted in place
     char* const start = buf_.data() + old;
     char* p = start;
-    for (std::size_t i = 0; i < N; ++i) {
-      p = format_fixed(p, values[i], decimals[i]);
-      *p++ = i + 1 < N ? ',' : '\n';
-    }
+    std::size_t i = 0;
+    // one format_fixed_to<D> per value (unrolled at compile time), each followed by ',' (the last by '\n')
+    ((p = detail::format_fixed_to<D>(p, values[i]), *p++ = ++i < N ? ',' : '\n'), ...);
     buf_.resize(old + static_cast<std::size_t>(p - start));
     if (buf_.size() > kBlock) flush();
   }

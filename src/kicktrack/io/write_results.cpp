@@ -68,7 +68,7 @@ void write_trajectory_csv(const Trajectory& tr, const std::filesystem::path& fil
   for (std::size_t k = 0; k < tr.size(); ++k) {
     const Vec3& p = tr.p_world_m[k];
     const Vec3& v = tr.v_world_mps[k];
-    f.fixed_row({tr.t_s[k], p.x(), p.y(), p.z(), v.x(), v.y(), v.z()}, {6, 6, 6, 6, 5, 5, 5});
+    f.fixed_row<6, 6, 6, 6, 5, 5, 5>({tr.t_s[k], p.x(), p.y(), p.z(), v.x(), v.y(), v.z()});
   }
   f.close();
 }
@@ -80,7 +80,7 @@ void write_attitude_csv(const Trajectory& tr, const std::filesystem::path& file)
   f.write("t_s,qw,qx,qy,qz\n");
   for (std::size_t k = 0; k < tr.q_world_sensor.size(); ++k) {
     const Quat& q = tr.q_world_sensor[k];
-    f.fixed_row({tr.t_s[k], q.w(), q.x(), q.y(), q.z()}, {6, 7, 7, 7, 7});
+    f.fixed_row<6, 7, 7, 7, 7>({tr.t_s[k], q.w(), q.x(), q.y(), q.z()});
   }
   f.close();
 }
@@ -94,8 +94,7 @@ void write_signals_csv(const ImuRecording& rec, const Reconstruction& recon, con
     const int still = k < recon.stationary.size() ? recon.stationary[k] : 0;
     const int sat = k < recon.saturated.size() ? recon.saturated[k] : 0;
     // the flags are small integers: 0 decimals gives the same text as "{}"
-    f.fixed_row({rec.t_s[k], a.x(), a.y(), a.z(), g.x(), g.y(), g.z(), double(still), double(sat)},
-                {6, 5, 5, 5, 6, 6, 6, 0, 0});
+    f.fixed_row<6, 5, 5, 5, 6, 6, 6, 0, 0>({rec.t_s[k], a.x(), a.y(), a.z(), g.x(), g.y(), g.z(), double(still), double(sat)});
   }
   f.close();
 }
