@@ -8,4 +8,5 @@ kicktrack_test(test_io
     unit/io/test_csv_dialects.cpp
     unit/io/test_round_trip.cpp
     unit/io/test_format_fixed.cpp
-    unit/io/test_parse_number.cpp)
+    unit/io/test_parse_number.cpp
+    unit/io/test_estimate_rows.cpp)

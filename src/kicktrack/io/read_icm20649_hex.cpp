@@ -84,7 +84,7 @@ ImuRecording parse_icm20649_hex(std::string_view text, const std::string& source
   const std::size_t n_expected = (layout == HexLayout::Words ? 6 : 1) + (has_time ? 1 : 0);
   const double time_scale = seconds_per(settings.time_unit);
 
-  const std::size_t rows_estimate = count_lines(text) + 1;
+  const std::size_t rows_estimate = estimate_rows(text);
   if (has_time) rec.t_s.reserve(rows_estimate);
   rec.accel_mps2.reserve(rows_estimate);
   rec.gyro_radps.reserve(rows_estimate);

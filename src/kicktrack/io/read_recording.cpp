@@ -31,7 +31,10 @@ class MappedFile {
     }
     size_ = static_cast<std::size_t>(st.st_size);
     if (size_ > 0) {
-      void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+      // MAP_POPULATE: the page tables are filled in this one call (read-ahead included), not by
+      // one page fault per 4 KB page (or 16) as the parser walks the file: about 5 % of a whole
+      // run of `analyze --method paper` on a 250 MB file (docs/speed.md).
+      void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
       if (p == MAP_FAILED) {
         const int err = errno;
         ::close(fd);

@@ -20,7 +20,7 @@ void require_content(std::string_view text, const std::string& source) {
 }
 
 void parse_table_rows(Cursor c, const TableLayout& layout, ImuRecording& rec) {
-  const std::size_t rows_estimate = count_lines({c.p, static_cast<std::size_t>(c.end - c.p)}) + 1;
+  const std::size_t rows_estimate = estimate_rows({c.p, static_cast<std::size_t>(c.end - c.p)});
   if (layout.has_time) rec.t_s.reserve(rows_estimate);
   rec.accel_mps2.reserve(rows_estimate);
   rec.gyro_radps.reserve(rows_estimate);

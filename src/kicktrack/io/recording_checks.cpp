@@ -170,7 +170,11 @@ void scale_to_si(ImuRecording& rec, AccelUnit accel, GyroUnit gyro) {
 void check_magnitudes(const ImuRecording& rec, Cursor first_row) {
   const double max_a = kMaxPlausibleAccel_g * kStandardGravity_mps2;
   const double max_w = kMaxPlausibleGyro_dps * kDegToRad;
+  // Squared norms against slightly lowered squared limits first (no square root per sample);
+  // only a sample near or beyond a limit gets the exact test of its norm.
+  const double screen_a2 = max_a * max_a * (1.0 - 1e-9), screen_w2 = max_w * max_w * (1.0 - 1e-9);
   for (std::size_t i = 0; i < rec.accel_mps2.size(); ++i) {
+    if (!(rec.accel_mps2[i].squaredNorm() > screen_a2) && !(rec.gyro_radps[i].squaredNorm() > screen_w2)) continue;
     const double a = rec.accel_mps2[i].norm(), w = rec.gyro_radps[i].norm();
     if (a > max_a)
       fail_at(rec.source, line_of_row(first_row, i),

@@ -56,6 +56,20 @@ std::size_t count_lines(std::string_view text) {
   return n;
 }
 
+std::size_t estimate_rows(std::string_view text) {
+  constexpr std::size_t kExactBelow = 1u << 20, kSampleLines = 1024;
+  if (text.size() < kExactBelow) return count_lines(text) + 1;
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  std::size_t lines = 0;
+  while (lines < kSampleLines && p < end) {
+    p = next_line(p, end);
+    ++lines;
+  }
+  const double mean_length = static_cast<double>(p - text.data()) / static_cast<double>(lines);
+  return static_cast<std::size_t>(1.2 * static_cast<double>(text.size()) / mean_length) + 16;
+}
+
 std::string quote(std::string_view field) {
   if (field.size() > 40) return "'" + std::string(field.substr(0, 37)) + "...'";
   return "'" + std::string(field) + "'";

@@ -46,8 +46,16 @@ bool skip_to_content(Cursor& c);
 /// found after parsing.
 std::size_t line_of_row(Cursor first, std::size_t row);
 
-/// Total number of '\n' in the text (to reserve vectors).
+/// Total number of '\n' in the text.
 std::size_t count_lines(std::string_view text);
+
+/// A row count to reserve vectors for, without a pass over the whole text:
+/// exact (count_lines + 1) below 1 MB; above, the text's size over the mean
+/// length of its first 1024 lines, plus 20 % (rows later in a recording are
+/// rarely shorter than the first: the time stamps gain digits). Reserving more
+/// costs address space only (untouched pages are never faulted in); a short
+/// estimate only means one reallocation.
+std::size_t estimate_rows(std::string_view text);
 
 /// A field for a message: quoted, shortened to 40 characters.
 std::string quote(std::string_view field);
