@@ -28,19 +28,23 @@ void mark_plateaus(const std::vector<Vec3>& x, const SaturationSettings& s, std:
     hi = hi.cwiseMax(v);
     lo = lo.cwiseMin(v);
   }
-  // channel c: axis c / 2, the maximum (even c) or the minimum (odd c)
+  // channel c: axis c / 2, the maximum (even c) or the minimum (odd c); an extreme of 0
+  // is never a plateau (tolerance -1: nothing is within it)
   double extreme[6], tol[6];
-  bool used[6];
   std::size_t run[6] = {};
   for (int c = 0; c < 6; ++c) {
     extreme[c] = c % 2 == 0 ? hi[c / 2] : lo[c / 2];
-    tol[c] = std::abs(extreme[c]) * s.plateau_rel_tol;
-    used[c] = extreme[c] != 0.0;
+    tol[c] = extreme[c] != 0.0 ? std::abs(extreme[c]) * s.plateau_rel_tol : -1.0;
   }
   const std::size_t min_run = static_cast<std::size_t>(std::max(1, s.min_run));
+  unsigned in_run = 0;  // bit c: channel c's run is going on
   for (std::size_t k = 0; k < x.size(); ++k) {
+    const Vec3& v = x[k];
+    unsigned at = 0;  // bit c: sample k sits at channel c's extreme (branch-free)
+    for (int c = 0; c < 6; ++c) at |= static_cast<unsigned>(std::abs(v[c / 2] - extreme[c]) <= tol[c]) << c;
+    if ((at | in_run) == 0) continue;  // the common case: at no extreme, no run to end
     for (int c = 0; c < 6; ++c) {
-      if (!used[c] || !(std::abs(x[k][c / 2] - extreme[c]) <= tol[c])) {
+      if (!((at >> c) & 1u)) {
         run[c] = 0;
         continue;
       }
@@ -50,6 +54,7 @@ void mark_plateaus(const std::vector<Vec3>& x, const SaturationSettings& s, std:
       else if (run[c] > min_run)
         mask[k] |= bit;
     }
+    in_run = at;
   }
 }
 

@@ -71,26 +71,21 @@ Mat3 levelling_rotation(const Vec3& o, LevellingFormula formula) {
   return Rz * Ry * Rx;
 }
 
-std::vector<Vec3> remove_gravity_and_level(const std::vector<Vec3>& accel_init_mps2, const Vec3& offset_init_mps2,
-                                           const Mat3& T_world_init) {
-  std::vector<Vec3> out(accel_init_mps2.size());
-  for (std::size_t k = 0; k < out.size(); ++k) out[k] = T_world_init * (accel_init_mps2[k] - offset_init_mps2);
-  return out;
+std::vector<Vec3> remove_gravity_and_level(std::vector<Vec3> a, const Vec3& offset_init_mps2, const Mat3& T_world_init) {
+  for (Vec3& v : a) v = T_world_init * (v - offset_init_mps2);  // in place: v is read before it is written
+  return a;
 }
 
-std::vector<Vec3> apply_deadband(const std::vector<Vec3>& a, double threshold_mps2, ThresholdMode mode) {
-  std::vector<Vec3> out(a.size());
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    Vec3 v = a[k];
+std::vector<Vec3> apply_deadband(std::vector<Vec3> a, double threshold_mps2, ThresholdMode mode) {
+  for (Vec3& v : a) {
     if (mode == ThresholdMode::PerAxis) {
       for (int i = 0; i < 3; ++i)
         if (std::abs(v[i]) < threshold_mps2) v[i] = 0.0;
     } else if (v.norm() < threshold_mps2) {
       v.setZero();
     }
-    out[k] = v;
   }
-  return out;
+  return a;
 }
 
 namespace {
@@ -107,23 +102,30 @@ Vec3 threshold_velocity(const Vec3& v, double threshold_mps, ThresholdMode mode)
 }
 }  // namespace
 
-IntegrationResult integrate_with_resets(const std::vector<double>& t_s, const std::vector<Vec3>& a,
-                                        int reset_samples, const PaperSettings& s) {
+IntegrationResult integrate_with_resets(const std::vector<double>& t_s, std::vector<Vec3> a, int reset_samples,
+                                        const PaperSettings& s) {
   const std::size_t n = t_s.size();
+  assert(a.size() == n);
   IntegrationResult r;
-  r.v_world_mps.assign(n, Vec3::Zero());
-  r.p_world_m.assign(n, Vec3::Zero());
+  r.p_world_m.resize(n);
   r.stationary.assign(n, 0);
   if (n == 0) return r;
-  int zero_run = a[0].isZero(0.0) ? 1 : 0;
+  r.p_world_m[0] = Vec3::Zero();
+  // The velocity is written over the acceleration (a[k] is read, with the a[k-1] kept in a_prev, before v[k] is written).
+  std::vector<Vec3>& v_out = a;
+  Vec3 a_prev = a[0];
+  v_out[0] = Vec3::Zero();
+  int zero_run = a_prev.isZero(0.0) ? 1 : 0;
   Vec3 v_prev = Vec3::Zero();
   Vec3 v_pos_prev = Vec3::Zero();  // velocity as fed to the position integral
   std::size_t next_unmarked = 0;   // stationary[j] is final for j < next_unmarked
   for (std::size_t k = 1; k < n; ++k) {
     const double dt = t_s[k] - t_s[k - 1];
+    const Vec3 a_k = a[k];
     // Eq. (11): v_i = v_{i-1} + (a_i + a_{i-1})/2 Δt
-    Vec3 v = v_prev + 0.5 * (a[k] + a[k - 1]) * dt;
-    zero_run = a[k].isZero(0.0) ? zero_run + 1 : 0;
+    Vec3 v = v_prev + 0.5 * (a_k + a_prev) * dt;
+    a_prev = a_k;
+    zero_run = a_k.isZero(0.0) ? zero_run + 1 : 0;
     if (zero_run >= reset_samples) {  // "fifteen consecutive sampling points" of zero acceleration
       v.setZero();
       // The still phase began where the zero run began: mark all of it (for kick segmentation).
@@ -140,10 +142,11 @@ IntegrationResult integrate_with_resets(const std::vector<double>& t_s, const st
                            : v;
     // The same trapezoid for the displacement ("a similar integration technique").
     r.p_world_m[k] = r.p_world_m[k - 1] + 0.5 * (v_pos + v_pos_prev) * dt;
-    r.v_world_mps[k] = v;
+    v_out[k] = v;
     v_prev = v;
     v_pos_prev = v_pos;
   }
+  r.v_world_mps = std::move(v_out);
   return r;
 }
 

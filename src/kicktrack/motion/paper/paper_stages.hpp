@@ -34,12 +34,17 @@ GravityOffset gravity_offset(const std::vector<double>& t_s, const std::vector<V
 /// along +z for any mounting (see docs/method-paper.md).
 Mat3 levelling_rotation(const Vec3& offset_init_mps2, LevellingFormula formula);
 
+// The stages below take their array by value and return it transformed: a caller
+// that moves its array in (as reconstruct_paper does) lends its memory to the
+// result instead of allocating (and page-faulting) a new array; one that passes
+// an lvalue keeps it unchanged and gets a copy transformed.
+
 /// Section 2.3 + eq. (10): a_world = T_rotate * (a_init - offset).
-std::vector<Vec3> remove_gravity_and_level(const std::vector<Vec3>& accel_init_mps2, const Vec3& offset_init_mps2,
+std::vector<Vec3> remove_gravity_and_level(std::vector<Vec3> accel_init_mps2, const Vec3& offset_init_mps2,
                                            const Mat3& T_world_init);
 
 /// Section 2.4: the acceleration dead-band (|a| < threshold -> 0), per axis or on the norm.
-std::vector<Vec3> apply_deadband(const std::vector<Vec3>& accel_world_mps2, double threshold_mps2, ThresholdMode mode);
+std::vector<Vec3> apply_deadband(std::vector<Vec3> accel_world_mps2, double threshold_mps2, ThresholdMode mode);
 
 /// Eq. (11) with the stationary rule of section 2.4: trapezoidal integration of
 /// acceleration to velocity and of velocity to position; after `reset_samples`
@@ -50,7 +55,8 @@ struct IntegrationResult {
   std::vector<Vec3> p_world_m;
   std::vector<std::uint8_t> stationary;  ///< 1 where the reset rule holds
 };
-IntegrationResult integrate_with_resets(const std::vector<double>& t_s, const std::vector<Vec3>& accel_world_mps2,
+/// (accel_world_mps2 by value: its memory becomes v_world_mps.)
+IntegrationResult integrate_with_resets(const std::vector<double>& t_s, std::vector<Vec3> accel_world_mps2,
                                         int reset_samples, const PaperSettings& settings);
 
 /// The reset count at a given rate: the paper's 15 samples at 100 Hz (0.15 s),

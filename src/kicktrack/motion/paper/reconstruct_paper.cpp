@@ -34,7 +34,7 @@ Reconstruction reconstruct_paper(const ImuRecording& rec, const PaperSettings& s
   std::vector<Vec3> accel_db;
   {  // (a scope, so that the intermediate arrays are freed before integration: peak memory)
     // Acceleration in the initial frame (eq. 7).
-    const std::vector<Vec3> accel_init = paper::rotate_to_initial(q_init_sensor, rec.accel_mps2);
+    std::vector<Vec3> accel_init = paper::rotate_to_initial(q_init_sensor, rec.accel_mps2);
 
     // 2.3: gravity offset from the still start, then levelling by roll and pitch (eqs. 8-10).
     g = paper::gravity_offset(rec.t_s, accel_init, s.gravity_window_s);
@@ -54,15 +54,16 @@ Reconstruction reconstruct_paper(const ImuRecording& rec, const PaperSettings& s
                                   std::to_string(spread) + " m/s^2); expect tilt and drift",
                               rec.t_s.front()});
     T_world_init = paper::levelling_rotation(g.offset_init_mps2, s.levelling);
-    const std::vector<Vec3> accel_world = paper::remove_gravity_and_level(accel_init, g.offset_init_mps2, T_world_init);
+    // (each array is moved into the next stage, which transforms it in place: peak memory and page faults)
+    std::vector<Vec3> accel_world =
+        paper::remove_gravity_and_level(std::move(accel_init), g.offset_init_mps2, T_world_init);
 
     // 2.4: dead-band ...
-    accel_db = paper::apply_deadband(accel_world, s.accel_deadband_mps2, s.deadband_mode);
+    accel_db = paper::apply_deadband(std::move(accel_world), s.accel_deadband_mps2, s.deadband_mode);
   }
   // ... and trapezoidal double integration with the stationary rule (eq. 11).
   const int reset_n = paper::reset_sample_count(s, rec.nominal_rate_hz);
-  paper::IntegrationResult integ = paper::integrate_with_resets(rec.t_s, accel_db, reset_n, s);
-  accel_db = {};
+  paper::IntegrationResult integ = paper::integrate_with_resets(rec.t_s, std::move(accel_db), reset_n, s);
 
   out.trajectory.t_s = rec.t_s;
   out.trajectory.p_world_m = std::move(integ.p_world_m);
