@@ -29,14 +29,26 @@ void parse_table_rows(Cursor c, const TableLayout& layout, ImuRecording& rec) {
   const double time_scale = layout.seconds_per_time_unit;
   double prev_t = -HUGE_VAL;
   double v[kSlotCount] = {};
-  while (skip_to_content(c)) {
-    const std::size_t fields = parse_row(c.p, c.end, layout.dialect, slots, n_slots, v, rec.source, c.line);
-    if (fields != layout.n_columns) {
-      const bool last = c.p >= c.end;
-      fail_at(rec.source, c.line,
-              fmt::format("{} field{} but {} expected (as in {}){}", fields, fields == 1 ? "" : "s",
-                          layout.n_columns, layout.columns_origin,
-                          last && fields < layout.n_columns ? "; the last line looks truncated" : ""));
+  // Rows of plain numbers separated by a single character take parse_plain_row; a row that
+  // starts otherwise (blank, comment, padding) or that it declines goes through
+  // skip_to_content and parse_row, which accept every dialect and explain errors.
+  const bool plain_rows = !layout.dialect.whitespace() && !layout.dialect.decimal_comma && n_slots == layout.n_columns;
+  for (;;) {
+    const char* next = nullptr;
+    if (plain_rows && c.p < c.end && (static_cast<unsigned>(*c.p - '0') < 10u || *c.p == '-'))
+      next = parse_plain_row(c.p, c.end, layout.dialect.sep, slots, layout.n_columns, v);
+    if (next != nullptr) {
+      c.p = next;
+    } else {
+      if (!skip_to_content(c)) break;
+      const std::size_t fields = parse_row(c.p, c.end, layout.dialect, slots, n_slots, v, rec.source, c.line);
+      if (fields != layout.n_columns) {
+        const bool last = c.p >= c.end;
+        fail_at(rec.source, c.line,
+                fmt::format("{} field{} but {} expected (as in {}){}", fields, fields == 1 ? "" : "s",
+                            layout.n_columns, layout.columns_origin,
+                            last && fields < layout.n_columns ? "; the last line looks truncated" : ""));
+      }
     }
     if (layout.has_time) {
       const double t = v[kT] * time_scale;

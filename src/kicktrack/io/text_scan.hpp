@@ -88,14 +88,35 @@ inline std::uint32_t eight_digits_value(std::uint64_t w) {
   return static_cast<std::uint32_t>(w);
 }
 
-/// Appends the digits at p to m, 8 at a time while 8 are available, then one by one.
+/// Appends the digits at p to m. While 8 bytes are readable: a word of 8 bytes at
+/// a time, its leading digits found by one bit test per byte and converted by
+/// eight_digits_value after padding them on the left with '0' characters (so a
+/// run of 1-8 digits costs one step, not one multiply-add per digit); the last
+/// few bytes of the text one by one.
 inline const char* accumulate_digits(const char* p, const char* end, unsigned long long& m) {
+  static constexpr unsigned long long kPow10u[] = {1ULL,      10ULL,      100ULL,      1000ULL,     10000ULL,
+                                                   100000ULL, 1000000ULL, 10000000ULL, 100000000ULL};
   while (end - p >= 8) {
     std::uint64_t w;
     std::memcpy(&w, p, 8);
-    if (!eight_digits(w)) break;
-    m = m * 100000000ULL + eight_digits_value(w);
-    p += 8;
+    // Per byte of x = w ^ '0': a digit is 0..9, so it has a clear high nibble and x + 6 < 16.
+    // A carry out of a non-digit byte can only corrupt the bytes after it: the first
+    // non-digit (the lowest flagged byte) is always found correctly.
+    const std::uint64_t x = w ^ 0x3030303030303030ULL;
+    const std::uint64_t non_digit =
+        (x & 0xF0F0F0F0F0F0F0F0ULL) | ((x + 0x0606060606060606ULL) & 0x1010101010101010ULL);
+    if (non_digit == 0) {
+      m = m * 100000000ULL + eight_digits_value(w);
+      p += 8;
+      continue;
+    }
+    const int n = __builtin_ctzll(non_digit) / 8;  // leading digits in this word, 0..7
+    if (n > 0) {
+      const int pad = 8 * (8 - n);  // bits of '0' characters in front of the n digits
+      const std::uint64_t padded = (w << pad) | (0x3030303030303030ULL >> (64 - pad));
+      m = m * kPow10u[n] + eight_digits_value(padded);
+    }
+    return p + n;
   }
   while (p < end && static_cast<unsigned>(*p - '0') < 10u) m = m * 10 + static_cast<unsigned>(*p++ - '0');
   return p;
@@ -165,6 +186,32 @@ inline const char* parse_number(const char* q, const char* end, bool decimal_com
   if (ec == std::errc::result_out_of_range) v = HUGE_VAL;
   else if (ec != std::errc()) return nullptr;
   return q + (ptr - buf);
+}
+
+/// The fast path of parse_row for a row of plain decimals (parse_plain_decimal)
+/// separated by exactly `sep` (not blanks), no padding, ended by '\n' or the
+/// end of the text, with exactly n_columns fields: field i goes to
+/// out[slot_of_field[i]] (skipped when < 0). Returns the start of the next
+/// line, or nullptr for any other row (the caller then parses it with
+/// parse_row, which also explains what is wrong with it); `out` may then be
+/// partly written.
+inline const char* parse_plain_row(const char* p, const char* end, char sep, const int* slot_of_field,
+                                   std::size_t n_columns, double* out) {
+  for (std::size_t f = 0; f < n_columns; ++f) {
+    const int slot = slot_of_field[f];
+    if (slot >= 0) {
+      double v;
+      p = parse_plain_decimal(p, end, v);
+      if (p == nullptr) return nullptr;
+      out[slot] = v;
+    } else {
+      while (p < end && *p != sep && *p != '\n' && *p != '\r') ++p;
+    }
+    if (p >= end) return f + 1 == n_columns ? p : nullptr;
+    if (*p != (f + 1 == n_columns ? '\n' : sep)) return nullptr;
+    ++p;
+  }
+  return p;
 }
 
 /// Throws the error for a bad field `field` (1-based) of the row at line `line`
