@@ -26,7 +26,6 @@
 #include <unistd.h>
 #include <vector>
 
-#include "kicktrack/io/write_recording.hpp"
 #include "synthetic.hpp"
 
 namespace fs = std::filesystem;
@@ -75,13 +74,14 @@ RunResult run_child(const std::vector<std::string>& args) {
 
 /// The recording file for (rate, length), generated on first use.
 fs::path recording(const Options& o, double rate_hz, double length_s, std::size_t& samples) {
-  const fs::path p = o.work / fmt::format("session-{:g}hz-{:g}s.csv", rate_hz, length_s);
+  // "xio7": the x-io format of synthetic.hpp (7 significant digits; the earlier 9-digit files were "session-*")
+  const fs::path p = o.work / fmt::format("xio7-session-{:g}hz-{:g}s.csv", rate_hz, length_s);
   samples = static_cast<std::size_t>(length_s * rate_hz + 0.5);
   if (!fs::exists(p)) {
     const kt::ImuRecording rec = kt::bench::tiled_session(rate_hz, length_s);
     samples = rec.size();
     const fs::path tmp = p.string() + ".tmp";
-    kt::io::write_xio_csv(rec, tmp.string());
+    kt::bench::write_xio_csv_file(rec, tmp.string());
     fs::rename(tmp, p);
   }
   return p;

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/core/units.hpp"
 #include "kicktrack/io/write_recording.hpp"
 #include "kicktrack/sim/simulate.hpp"
 
@@ -34,7 +35,53 @@ void append(std::string& out, double v) {
   out.append(tmp, r.ptr);
 }
 
+void append_g7(std::string& out, double v) {
+  char tmp[40];
+  const auto r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::general, 7);
+  out.append(tmp, r.ptr);
+}
+
+void append_fixed6(std::string& out, double v) {
+  char tmp[48];
+  const auto r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::fixed, 6);
+  out.append(tmp, r.ptr);
+}
+
+/// One row of xio_csv_text.
+void append_xio_row(std::string& out, const ImuRecording& rec, std::size_t i) {
+  append_fixed6(out, rec.t_s[i]);
+  for (int k = 0; k < 3; ++k) out += ',', append_g7(out, rec.gyro_radps[i][k] * kRadToDeg);
+  for (int k = 0; k < 3; ++k) out += ',', append_g7(out, rec.accel_mps2[i][k] / kStandardGravity_mps2);
+  out += '\n';
+}
+
+constexpr const char* kXioHeader =
+    "Time (s),Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),"
+    "Accelerometer X (g),Accelerometer Y (g),Accelerometer Z (g)\n";
+
 }  // namespace
+
+std::string xio_csv_text(const ImuRecording& rec) {
+  std::string out = kXioHeader;
+  out.reserve(rec.size() * 72 + out.size());
+  for (std::size_t i = 0; i < rec.size(); ++i) append_xio_row(out, rec, i);
+  return out;
+}
+
+void write_xio_csv_file(const ImuRecording& rec, const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw InputError({path, {}, {}}, "cannot open for writing");
+  std::string block = kXioHeader;
+  bool ok = true;
+  for (std::size_t i = 0; i <= rec.size() && ok; ++i) {
+    if (i < rec.size()) append_xio_row(block, rec, i);
+    if (block.size() >= (1u << 20) || i == rec.size()) {
+      ok = std::fwrite(block.data(), 1, block.size(), f) == block.size();
+      block.clear();
+    }
+  }
+  if (std::fclose(f) != 0 || !ok) throw InputError({path, {}, {}}, "write failed (disk full?)");
+}
 
 ImuRecording tiled_session(double rate_hz, double duration_s, std::uint64_t seed) {
   sim::SimulationSettings s = sim::scenario_settings("session");
@@ -63,11 +110,7 @@ ImuRecording tiled_session(double rate_hz, double duration_s, std::uint64_t seed
   return rec;
 }
 
-std::string as_xio_csv(const ImuRecording& rec) {
-  const auto p = temp_path(".csv");
-  io::write_xio_csv(rec, p.string());
-  return slurp_and_remove(p);
-}
+std::string as_xio_csv(const ImuRecording& rec) { return xio_csv_text(rec); }
 
 std::string as_icm20649_hex(const ImuRecording& rec) {
   const auto p = temp_path(".txt");

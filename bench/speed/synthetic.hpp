@@ -19,7 +19,15 @@ namespace kt::bench {
 /// A session recording at `rate_hz`, tiled to at least `duration_s` (then cut to it).
 ImuRecording tiled_session(double rate_hz, double duration_s, std::uint64_t seed = 1);
 
-/// The recording as the text of each input format (in memory).
+/// x-io CSV as x-io's own software writes it (the real files in /work/shared/data/xio-*):
+/// the sensor values with 7 significant digits (as "%.7g": what a float32 sample
+/// carries), the time in s with 6 decimals (x-io's time stamps count microseconds).
+/// About 70 bytes per sample (the real long_walk.csv: 72), 250 MB for 1 h at 1 kHz.
+/// (io::write_xio_csv writes 9 significant digits for exact round trips: 83 bytes.)
+std::string xio_csv_text(const ImuRecording& rec);
+void write_xio_csv_file(const ImuRecording& rec, const std::string& path);
+
+/// The recording as the text of each input format (in memory); x-io CSV as xio_csv_text.
 std::string as_xio_csv(const ImuRecording& rec);
 std::string as_icm20649_hex(const ImuRecording& rec);
 /// Generic CSV: "t,ax,ay,az,gx,gy,gz" in s, m/s^2, rad/s, with a header line, 9 significant digits.
