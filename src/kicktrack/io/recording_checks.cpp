@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fmt/format.h>
 #include <vector>
 
@@ -34,6 +36,31 @@ bool looks_like_mps2(double median) { return median >= 4.9 && median <= 19.6; }
 
 }  // namespace
 
+double kth_smallest_positive_step(const std::vector<double>& t, std::size_t k) {
+  constexpr std::size_t kBuckets = 1u << 16, kOther = kBuckets;  // kOther counts the steps not taking part
+  std::vector<std::uint32_t> histogram(kBuckets + 1);
+  std::uint64_t prefix = 0;  // the bits of the answer found so far (the top 16 * level bits)
+  for (int level = 0; level < 4; ++level) {
+    const int shift = 48 - 16 * level;
+    std::fill(histogram.begin(), histogram.end(), 0u);
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      const double dt = t[i] - t[i - 1];
+      std::uint64_t bits;
+      std::memcpy(&bits, &dt, sizeof bits);
+      // a positive step whose higher bits equal the answer's (at level 0: every positive step);
+      // branch-free, as about a third of the steps may share a bucket with the median
+      const bool takes_part = dt > 0.0 && (level == 0 || (bits >> (shift + 16)) == prefix);
+      ++histogram[takes_part ? (bits >> shift) & 0xFFFFu : kOther];
+    }
+    std::size_t bucket = 0;
+    for (; bucket + 1 < kBuckets && k >= histogram[bucket]; ++bucket) k -= histogram[bucket];
+    prefix = (prefix << 16) | bucket;
+  }
+  double value;
+  std::memcpy(&value, &prefix, sizeof value);
+  return value;
+}
+
 void synthesize_times(ImuRecording& rec, double rate_hz) {
   const std::size_t n = rec.accel_mps2.size();
   rec.t_s.resize(n);
@@ -42,14 +69,12 @@ void synthesize_times(ImuRecording& rec, double rate_hz) {
 
 void finish_times(ImuRecording& rec, std::optional<double> rate_hz, double gap_warning_periods) {
   const std::vector<double>& t = rec.t_s;
-  std::vector<double> dts;
-  dts.reserve(t.size());
-  std::size_t repeated = 0;
+  std::size_t positive = 0, repeated = 0;
   std::optional<double> first_repeat_s;
   for (std::size_t i = 1; i < t.size(); ++i) {
     const double dt = t[i] - t[i - 1];
     if (dt > 0.0) {
-      dts.push_back(dt);
+      ++positive;
     } else {
       ++repeated;
       if (!first_repeat_s) first_repeat_s = t[i];
@@ -58,12 +83,14 @@ void finish_times(ImuRecording& rec, std::optional<double> rate_hz, double gap_w
   if (rate_hz) {
     rec.nominal_rate_hz = *rate_hz;
   } else {
-    if (dts.empty())
+    if (positive == 0)
       throw InputError({rec.source, {}, {}},
                        fmt::format("{} sample(s) with fewer than two distinct time stamps: the sample rate cannot "
                                    "be measured; at least two samples (or --rate-hz) expected",
                                    t.size()));
-    rec.nominal_rate_hz = 1.0 / quantile(std::move(dts), 0.5);
+    // the median step, the one quantile(steps, 0.5) would pick (the element of rank round((n - 1) / 2))
+    const auto k = static_cast<std::size_t>(0.5 * static_cast<double>(positive - 1) + 0.5);
+    rec.nominal_rate_hz = 1.0 / kth_smallest_positive_step(t, k);
   }
   if (repeated > 0) {
     rec.warnings.push_back(

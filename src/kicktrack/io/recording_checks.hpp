@@ -4,6 +4,7 @@
 // inference and plausibility of the values in their stated units.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "kicktrack/core/types.hpp"
 #include "kicktrack/io/read.hpp"
@@ -26,6 +27,13 @@ void synthesize_times(ImuRecording& rec, double rate_hz);
 /// Throws kt::InputError when the rate cannot be measured (fewer than two
 /// distinct times and no rate_hz).
 void finish_times(ImuRecording& rec, std::optional<double> rate_hz, double gap_warning_periods);
+
+/// The k-th smallest (0-based) of the positive steps t[i] - t[i-1], found
+/// without an array of the steps: four passes over t, each a histogram of 16
+/// bits of the steps' IEEE bit patterns (which order positive doubles like
+/// their values), most significant first (radix selection). The same value as
+/// std::nth_element on the array of positive steps. Requires k < their count.
+double kth_smallest_positive_step(const std::vector<double>& t, std::size_t k);
 
 /// Median |accel| over the recording (over at most ~200 000 evenly spaced
 /// samples), in the units the values are in.
