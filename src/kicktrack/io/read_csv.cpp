@@ -130,8 +130,7 @@ ImuRecording parse_csv(std::string_view text, const std::string& source, const R
                             std::nullopt});
   const AccelUnit accel = resolve_accel_unit(rec, settings.accel_unit, "--accel-unit " + to_string(settings.accel_unit));
   const GyroUnit gyro = resolve_gyro_unit(rec, settings.gyro_unit, accel);
-  scale_to_si(rec, accel, gyro);
-  check_magnitudes(rec, first_row);
+  scale_to_si_and_check(rec, accel, gyro, first_row);
   return rec;
 }
 

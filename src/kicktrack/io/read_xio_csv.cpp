@@ -92,8 +92,7 @@ ImuRecording parse_xio_csv(std::string_view text, const std::string& source, con
   parse_table_rows(first_row, layout, rec);
   finish_times(rec, settings.rate_hz, settings.gap_warning_periods);
   resolve_accel_unit(rec, AccelUnit::G, "x-io header 'Accelerometer X (g)'");
-  scale_to_si(rec, AccelUnit::G, GyroUnit::Dps);
-  check_magnitudes(rec, first_row);
+  scale_to_si_and_check(rec, AccelUnit::G, GyroUnit::Dps, first_row);
   return rec;
 }
 

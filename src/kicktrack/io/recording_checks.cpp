@@ -194,12 +194,31 @@ void scale_to_si(ImuRecording& rec, AccelUnit accel, GyroUnit gyro) {
     for (Vec3& w : rec.gyro_radps) w *= kDegToRad;
 }
 
+namespace {
+constexpr double kMaxAccel_mps2 = kMaxPlausibleAccel_g * kStandardGravity_mps2;
+constexpr double kMaxGyro_radps = kMaxPlausibleGyro_dps * kDegToRad;
+// Squared norms against slightly lowered squared limits first (no square root per sample);
+// only a sample near or beyond a limit gets the exact test of its norm.
+constexpr double kScreenAccel2 = kMaxAccel_mps2 * kMaxAccel_mps2 * (1.0 - 1e-9);
+constexpr double kScreenGyro2 = kMaxGyro_radps * kMaxGyro_radps * (1.0 - 1e-9);
+}  // namespace
+
+void scale_to_si_and_check(ImuRecording& rec, AccelUnit accel, GyroUnit gyro, Cursor first_row) {
+  const bool g = accel == AccelUnit::G, dps = gyro == GyroUnit::Dps;
+  bool near_limit = false;
+  for (std::size_t i = 0; i < rec.accel_mps2.size(); ++i) {
+    Vec3& a = rec.accel_mps2[i];
+    Vec3& w = rec.gyro_radps[i];
+    if (g) a *= kStandardGravity_mps2;  // as scale_to_si
+    if (dps) w *= kDegToRad;
+    near_limit |= a.squaredNorm() > kScreenAccel2 || w.squaredNorm() > kScreenGyro2;
+  }
+  if (near_limit) check_magnitudes(rec, first_row);  // throws, naming the line, if one is beyond
+}
+
 void check_magnitudes(const ImuRecording& rec, Cursor first_row) {
-  const double max_a = kMaxPlausibleAccel_g * kStandardGravity_mps2;
-  const double max_w = kMaxPlausibleGyro_dps * kDegToRad;
-  // Squared norms against slightly lowered squared limits first (no square root per sample);
-  // only a sample near or beyond a limit gets the exact test of its norm.
-  const double screen_a2 = max_a * max_a * (1.0 - 1e-9), screen_w2 = max_w * max_w * (1.0 - 1e-9);
+  const double max_a = kMaxAccel_mps2, max_w = kMaxGyro_radps;
+  const double screen_a2 = kScreenAccel2, screen_w2 = kScreenGyro2;
   for (std::size_t i = 0; i < rec.accel_mps2.size(); ++i) {
     if (!(rec.accel_mps2[i].squaredNorm() > screen_a2) && !(rec.gyro_radps[i].squaredNorm() > screen_w2)) continue;
     const double a = rec.accel_mps2[i].norm(), w = rec.gyro_radps[i].norm();

@@ -58,4 +58,9 @@ void scale_to_si(ImuRecording& rec, AccelUnit accel, GyroUnit gyro);
 /// cursor at the first data row, to name the line.
 void check_magnitudes(const ImuRecording& rec, Cursor first_row);
 
+/// scale_to_si then check_magnitudes in one pass over the samples (each
+/// sample's squared norms are screened as it is scaled; only when one comes
+/// near a limit does check_magnitudes run, to find and name it).
+void scale_to_si_and_check(ImuRecording& rec, AccelUnit accel, GyroUnit gyro, Cursor first_row);
+
 }  // namespace kt::io::detail
