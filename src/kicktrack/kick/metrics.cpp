@@ -64,9 +64,20 @@ KickMetrics kick_metrics(const Reconstruction& rec, std::size_t i0, std::size_t 
   m.start_s = tr.t_s[i0];
   m.end_s = tr.t_s[i1];
   // Peak speed: the largest |v| in the motion.
+  // (A sample can beat the best only if its squared norm is larger; only then is the
+  // square root taken, and compared as before: the same index as comparing norms.)
   std::size_t ipk = i0;
-  for (std::size_t k = i0; k <= i1; ++k)
-    if (tr.v_world_mps[k].norm() > tr.v_world_mps[ipk].norm()) ipk = k;
+  double best_sq = tr.v_world_mps[i0].squaredNorm(), best = std::sqrt(best_sq);
+  for (std::size_t k = i0; k <= i1; ++k) {
+    const double sq = tr.v_world_mps[k].squaredNorm();
+    if (!(sq > best_sq)) continue;
+    const double speed = std::sqrt(sq);
+    if (speed > best) {
+      ipk = k;
+      best_sq = sq;
+      best = speed;
+    }
+  }
   m.peak_index = ipk;
   m.peak_speed_mps = tr.v_world_mps[ipk].norm();
   m.peak_speed_time_s = tr.t_s[ipk];
