@@ -36,17 +36,43 @@ inline constexpr char kDigitPairs[] =
 /// fmt's "{:.<decimals>f}" (the rare values the fast path cannot decide, and non-finite ones).
 char* format_fixed_fmt(char* out, double v, int decimals);
 
-/// Writes the W lowest decimal digits of u (zero-padded) ending at `end` (32-bit arithmetic: W <= 9).
+/// Writes f < 10^W as exactly W decimal digits (zero-padded) at `out`, W <= 9.
+/// Even W = 4 or 6 by fixed-point multiplications (the method of James Anhalt's
+/// "jeaiii" integer-to-text): y = f * ceil(2^32 / 10^(W-2)) holds f / 10^(W-2)
+/// in its upper 32 bits and the rest as a 32-bit binary fraction; each further
+/// pair of digits is the upper half of (fraction * 100). The excess from the
+/// rounded-up constant, below f * 0.2704 / 2^32 < 6.3e-5 for W = 6 (9.4e-8 for
+/// W = 4), grows 100-fold per pair: 6.3e-5, 6.3e-3, 0.63 against the
+/// distances 1e-4, 1e-2, 1 from the exact value to the next integer, so no
+/// pair is ever rounded up: the digits are exact.
 template <int W>
-inline void digits_backwards(char* end, std::uint32_t u) {
-  char* p = end;
-  for (int i = 0; i < W / 2; ++i) {
-    const std::uint32_t pair = u % 100;
-    u /= 100;
-    p -= 2;
-    std::memcpy(p, kDigitPairs + 2 * pair, 2);
+inline void fraction_digits(char* out, std::uint32_t f) {
+  static_assert(W >= 0 && W <= 9);
+  constexpr std::uint64_t kLow32 = 0xFFFFFFFFULL;
+  if constexpr (W == 0) {
+    (void)out, (void)f;
+  } else if constexpr (W % 2 == 1) {
+    constexpr std::uint32_t kRest = kPow10Int[W - 1];
+    *out = static_cast<char>('0' + f / kRest);
+    fraction_digits<W - 1>(out + 1, f % kRest);
+  } else if constexpr (W == 2) {
+    std::memcpy(out, kDigitPairs + 2 * f, 2);
+  } else if constexpr (W == 4) {
+    std::uint64_t y = static_cast<std::uint64_t>(f) * 42949673ULL;  // ceil(2^32 / 100)
+    std::memcpy(out, kDigitPairs + 2 * (y >> 32), 2);
+    y = (y & kLow32) * 100;
+    std::memcpy(out + 2, kDigitPairs + 2 * (y >> 32), 2);
+  } else if constexpr (W == 6) {
+    std::uint64_t y = static_cast<std::uint64_t>(f) * 429497ULL;  // ceil(2^32 / 10^4)
+    std::memcpy(out, kDigitPairs + 2 * (y >> 32), 2);
+    y = (y & kLow32) * 100;
+    std::memcpy(out + 2, kDigitPairs + 2 * (y >> 32), 2);
+    y = (y & kLow32) * 100;
+    std::memcpy(out + 4, kDigitPairs + 2 * (y >> 32), 2);
+  } else {  // 8
+    fraction_digits<4>(out, f / 10000);
+    fraction_digits<4>(out + 4, f % 10000);
   }
-  if constexpr (W % 2 == 1) *--p = static_cast<char>('0' + u % 10);
 }
 
 /// Writes u in decimal at out; returns the end. Small values (the common case) take the first branches.
@@ -103,9 +129,8 @@ inline char* format_fixed_to(char* out, double v) {
     constexpr std::uint64_t kScale = kPow10Int[D];
     out = unsigned_digits(out, u / kScale);
     *out++ = '.';
-    out += D;
-    digits_backwards<D>(out, static_cast<std::uint32_t>(u % kScale));
-    return out;
+    fraction_digits<D>(out, static_cast<std::uint32_t>(u % kScale));
+    return out + D;
   }
 }
 
