@@ -2,6 +2,7 @@ kicktrack_module(motion
   SOURCES
     method.cpp
     saturation.cpp
+    saturation_bridge.cpp
     paper/paper_stages.cpp
     paper/reconstruct_paper.cpp
     smoothed/reconstruct_smoothed.cpp

@@ -179,7 +179,8 @@ class Smoother {
 }  // namespace
 
 SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary, const std::vector<std::uint8_t>& saturated,
-                          const FullScale& full_scale, const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings) {
+                          const FullScale& full_scale, const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings,
+                          const std::vector<BridgedNoise>& bridged) {
   const std::size_t n = rec.size();
   const SmoothedNoise& nz = settings.noise;
   SmoothedTrack out;
@@ -213,6 +214,7 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
   double window_start_t = rec.t_s[0];
   double still_since_t = stationary[0] ? rec.t_s[0] : -1.0;
   Vec3 alpha_prev = Vec3::Zero();
+  std::size_t next_bridged = 0;  ///< first entry of `bridged` at or after the current sample
   bool seen_motion = false;  ///< the level-ground update needs a motion before the still phase
   const double ka = nz.accel_relative_noise_per_sqrthz, kg = nz.gyro_relative_noise_per_sqrthz;
   const double sa2 = nz.accel_noise_density_mps2_per_sqrthz * nz.accel_noise_density_mps2_per_sqrthz;
@@ -235,15 +237,21 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
       sn.accel_vel_var_m2ps2 = (sa2 + ka * ka * f.squaredNorm()) * dt * Mat3::Identity();
       sn.gyro_att_var_rad2 = (sg2 + kg * kg * w.squaredNorm()) * dt * Mat3::Identity();
       const std::uint8_t sat = saturated.empty() ? 0 : saturated[k];
+      while (next_bridged < bridged.size() && bridged[next_bridged].sample < k) ++next_bridged;
+      auto sigma_of = [&](int axis, double full_scale_axis) {  // the bridged sigma, else the plain excess
+        for (std::size_t i = next_bridged; i < bridged.size() && bridged[i].sample == k; ++i)
+          if (bridged[i].axis == axis) return bridged[i].sigma;
+        return nz.saturation_excess_fraction * full_scale_axis;
+      };
       for (int axis = 0; axis < 3; ++axis) {
         if (sat & (1u << axis)) {
           const Vec3 u = R_mid.col(axis);
-          const double s = nz.saturation_excess_fraction * full_scale.accel_mps2[axis] * dt;
+          const double s = sigma_of(axis, full_scale.accel_mps2[axis]) * dt;
           sn.accel_vel_var_m2ps2 += s * s * u * u.transpose();
         }
         if (sat & (1u << (axis + 3))) {
           const Vec3 u = R_mid.col(axis);
-          const double s = nz.saturation_excess_fraction * full_scale.gyro_radps[axis] * dt;
+          const double s = sigma_of(axis + 3, full_scale.gyro_radps[axis]) * dt;
           sn.gyro_att_var_rad2 += s * s * u * u.transpose();
         }
       }

@@ -54,7 +54,18 @@ struct FullScale {
   Vec3 gyro_radps = Vec3::Constant(1e9);
 };
 
+/// A saturated sample's axis that the saturation bridge reconstructed
+/// (saturation_bridge.hpp): the 1-sigma of what the reconstruction may still
+/// miss (m/s^2 or rad/s), used there instead of saturation_excess_fraction x full scale.
+struct BridgedNoise {
+  std::size_t sample = 0;
+  int axis = 0;  ///< 0-2 accel x,y,z; 3-5 gyro x,y,z
+  double sigma = 0.0;
+};
+
+/// `bridged`: sorted by sample (may be empty).
 SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary, const std::vector<std::uint8_t>& saturated,
-                          const FullScale& full_scale, const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings);
+                          const FullScale& full_scale, const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings,
+                          const std::vector<BridgedNoise>& bridged = {});
 
 }  // namespace kt

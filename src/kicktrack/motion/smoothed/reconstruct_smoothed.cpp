@@ -8,6 +8,7 @@
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/method.hpp"
 #include "kicktrack/motion/saturation.hpp"
+#include "kicktrack/motion/saturation_bridge.hpp"
 #include "kicktrack/motion/smoothed/eskf_smoother.hpp"
 #include "kicktrack/motion/smoothed/initial_alignment.hpp"
 #include "kicktrack/motion/smoothed/output_frame.hpp"
@@ -36,6 +37,8 @@ void SmoothedNoise::validate() const {
   positive(zaru_sigma_radps, "zaru_sigma_radps");
   non_negative(zaru_min_still_s, "zaru_min_still_s");
   non_negative(saturation_excess_fraction, "saturation_excess_fraction");
+  non_negative(saturation_bridged_excess_fraction, "saturation_bridged_excess_fraction");
+  non_negative(saturation_bridged_relative, "saturation_bridged_relative");
   non_negative(level_ground_sigma_m, "level_ground_sigma_m");
 }
 
@@ -43,6 +46,7 @@ void SmoothedSettings::validate() const {
   stationary.validate();
   gravity_check.validate();
   noise.validate();
+  saturation_bridge.validate();
   auto positive = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v)) throw InputError({}, std::string("smoothed method: ") + name + " must be > 0");
   };
@@ -78,7 +82,24 @@ FullScale full_scale_of(const ImuRecording& rec) {
   return fs;
 }
 
-Warning saturation_warning(const ImuRecording& rec, const std::vector<std::uint8_t>& saturated) {
+/// The filter's noise on each bridged sample (smoothed_settings.hpp, saturation_bridged_*):
+/// sigma = hypot(fraction x full scale, relative x |bridged - recorded|), sorted by sample.
+std::vector<BridgedNoise> bridged_noise(const ImuRecording& rec, const SaturationBridgeResult& bridge, const FullScale& fs,
+                                        const SmoothedNoise& nz) {
+  std::vector<BridgedNoise> out;
+  out.reserve(bridge.values.size());
+  for (const BridgedValue& b : bridge.values) {
+    const bool accel = b.axis < 3;
+    const double recorded = accel ? rec.accel_mps2[b.sample][b.axis] : rec.gyro_radps[b.sample][b.axis - 3];
+    const double scale = accel ? fs.accel_mps2[b.axis] : fs.gyro_radps[b.axis - 3];
+    out.push_back({b.sample, b.axis,
+                   std::hypot(nz.saturation_bridged_excess_fraction * scale, nz.saturation_bridged_relative * std::abs(b.value - recorded))});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const BridgedNoise& a, const BridgedNoise& b) { return a.sample < b.sample; });
+  return out;
+}
+
+Warning saturation_warning(const ImuRecording& rec, const std::vector<std::uint8_t>& saturated, const SaturationBridgeResult& bridge) {
   std::size_t count = 0, first = 0;
   int axes = 0;
   for (std::size_t i = 0; i < saturated.size(); ++i) {
@@ -93,7 +114,11 @@ Warning saturation_warning(const ImuRecording& rec, const std::vector<std::uint8
     if (axes & (1 << a)) names += std::string(names.empty() ? "" : ", ") + axis_names[a];
   return {"saturation",
           std::to_string(count) + " samples saturated (" + names + "), first at t = " + std::to_string(rec.t_s[first]) +
-              " s; the reconstruction bridges them with inflated process noise",
+              " s; " + std::to_string(bridge.runs_bridged) + " clipped runs reconstructed from their neighbours" +
+              (bridge.runs_left ? ", " + std::to_string(bridge.runs_left) + " runs (" + std::to_string(bridge.samples_left) +
+                                      " axis samples) too long or at an end, left as recorded"
+                                : std::string()) +
+              "; the filter bridges them with inflated process noise",
           rec.t_s[first]};
 }
 
@@ -107,13 +132,19 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   Reconstruction out;
   out.method = "smoothed";
   out.saturated = detect_saturation(rec);
-  const ShoeResult shoe = detect_stationary(rec, rate_hz, out.saturated, settings.stationary);
+  // Clipped runs reconstructed from their neighbours (saturation_bridge.hpp); `imu` is what the filter sees.
+  const FullScale full_scale = full_scale_of(rec);
+  const SaturationBridgeResult bridge = bridge_saturation(rec, out.saturated, full_scale.accel_mps2, full_scale.gyro_radps, settings.saturation_bridge);
+  const ImuRecording bridged_rec = bridge.values.empty() ? ImuRecording{} : apply_bridge(rec, bridge);
+  const ImuRecording& imu = bridge.values.empty() ? rec : bridged_rec;
+  const ShoeResult shoe = detect_stationary(imu, rate_hz, out.saturated, settings.stationary);
   const auto min_still = static_cast<std::size_t>(std::lround(settings.min_initial_still_s * rate_hz));
   const auto fallback = static_cast<std::size_t>(std::lround(settings.fallback_initial_s * rate_hz));
-  const InitialAlignment alignment = initial_alignment(rec, shoe.stationary, min_still, fallback);
-  const GravityCheckResult still = gravity_check(rec, shoe.stationary, alignment.q_world_sensor, alignment.gyro_bias_radps, alignment.gravity_mps2,
+  const InitialAlignment alignment = initial_alignment(imu, shoe.stationary, min_still, fallback);
+  const GravityCheckResult still = gravity_check(imu, shoe.stationary, alignment.q_world_sensor, alignment.gyro_bias_radps, alignment.gravity_mps2,
                                                  shoe.accel_sigma_mps2, settings.stationary.false_alarm_z, settings.gravity_check);
-  SmoothedTrack track = eskf_smooth(rec, still.stationary, out.saturated, full_scale_of(rec), alignment, rate_hz, settings);
+  SmoothedTrack track = eskf_smooth(imu, still.stationary, out.saturated, full_scale, alignment, rate_hz, settings,
+                                    bridged_noise(rec, bridge, full_scale, settings.noise));
   if (settings.sample_interval == SampleInterval::Centred) to_sample_instants(track.trajectory);
   anchor_output_frame(track.trajectory);
 
@@ -129,7 +160,7 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   if (std::none_of(out.stationary.begin(), out.stationary.end(), [](std::uint8_t s) { return s != 0; }))
     out.warnings.push_back({"no_still_phase", "no still phase found: no zero-velocity update possible, the trajectory drifts", {}});
   if (std::any_of(out.saturated.begin(), out.saturated.end(), [](std::uint8_t s) { return s != 0; }))
-    out.warnings.push_back(saturation_warning(rec, out.saturated));
+    out.warnings.push_back(saturation_warning(rec, out.saturated, bridge));
   return out;
 }
 

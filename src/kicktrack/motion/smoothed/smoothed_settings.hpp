@@ -2,6 +2,7 @@
 // Settings of the default method (error-state Kalman filter with zero-velocity
 // updates and a Rauch-Tung-Striebel smoother). See docs/method-smoothed.md for
 // the maths and for where each default comes from.
+#include "kicktrack/motion/saturation_bridge.hpp"
 #include "kicktrack/motion/stationary/gravity_check.hpp"
 #include "kicktrack/motion/stationary/shoe_detector.hpp"
 
@@ -48,6 +49,14 @@ struct SmoothedNoise {
   /// so 1-sigma = 2 full scales; on the `hard` simulator scenario 0.6 / 2 / 4
   /// gave median peak-speed errors of 10.5 / 5.5 / 6.0 % (docs/method-smoothed.md).
   double saturation_excess_fraction = 2.0;
+  /// The same for a sample bridged by the saturation bridge
+  /// (saturation_bridge.hpp): the reconstruction is close but not exact (on the
+  /// `hard` scenario it leaves a median 43 % of the missing part wrong), so the
+  /// smoother may still move velocity there. 1-sigma = hypot(this x full scale,
+  /// saturation_bridged_relative x |bridged - recorded|); tuned on hard seeds
+  /// 2500-2599 (bench_saturation --seed-offset 500, docs/method-smoothed.md §5).
+  double saturation_bridged_excess_fraction = 0.5;
+  double saturation_bridged_relative = 0.5;
   /// Level ground: at the first block of every still phase the sensor's height
   /// is measured to be the height of the first rest, with this 1-sigma (0 turns
   /// it off). A football pitch (and a level floor) is flat: a foot that is flat
@@ -72,6 +81,9 @@ struct SmoothedSettings {
   /// World-frame check of each candidate still phase (stationary/gravity_check.hpp).
   GravityCheckSettings gravity_check;
   SmoothedNoise noise;
+  /// Clipped runs are reconstructed from their neighbours before the filter
+  /// (saturation_bridge.hpp); max_run_samples = 0 bridges nothing.
+  SaturationBridgeSettings saturation_bridge;
   /// Covariance propagation and pseudo-measurements happen once per block of
   /// samples of about this length (the nominal state is integrated at every
   /// sample). 0.01 s = every sample at 100 Hz, every 10th at 1 kHz.

@@ -1,0 +1,276 @@
+#include "kicktrack/motion/saturation_bridge.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <string>
+
+#include "kicktrack/core/error.hpp"
+
+namespace kt {
+
+void SaturationBridgeSettings::validate() const {
+  auto fail = [](const std::string& what) { throw InputError({}, "saturation bridge: " + what); };
+  if (context_samples < 1) fail("context_samples must be >= 1");
+  if (polynomial_degree < 0 || polynomial_degree > 6) fail("polynomial_degree must be in 0..6");
+  if (rigid_context_samples < 2) fail("rigid_context_samples must be >= 2");
+  if (rigid_pivot_degree < 0 || rigid_pivot_degree > 3) fail("rigid_pivot_degree must be in 0..3");
+  if (rigid_robust_iterations < 1) fail("rigid_robust_iterations must be >= 1");
+  if (max_run_samples < 0) fail("max_run_samples must be >= 0 (0: bridge nothing)");
+  if (min_context_samples < 1 || min_context_samples > 2 * context_samples)
+    fail("min_context_samples must be in 1..2*context_samples");
+  if (!(max_full_scales >= 1.0) || !std::isfinite(max_full_scales)) fail("max_full_scales must be >= 1");
+}
+
+namespace {
+
+constexpr double kHuberK = 2.0;               // Huber threshold, in robust sigmas
+constexpr double kRobustSigmaFloorMps2 = 1.0;  // below the model error of any real kick
+
+/// The value of axis `axis` (0-5) of sample k.
+double value_of(const ImuRecording& rec, std::size_t k, int axis) {
+  return axis < 3 ? rec.accel_mps2[k][axis] : rec.gyro_radps[k][axis - 3];
+}
+
+/// Clamps a fitted value onto the clipped run and records it (header: x̂_k).
+void store(const ImuRecording& rec, std::size_t k, int axis, double fitted, double full_scale, const SaturationBridgeSettings& s,
+           SaturationBridgeResult& out) {
+  const double recorded = value_of(rec, k, axis);
+  const double sign = recorded >= 0.0 ? 1.0 : -1.0;
+  const double cap = std::max(s.max_full_scales * full_scale, std::abs(recorded));
+  out.values.push_back({k, axis, sign * std::min(std::max(sign * fitted, std::abs(recorded)), cap)});
+  if (out.bridged.empty()) out.bridged.assign(rec.size(), 0);
+  out.bridged[k] |= static_cast<std::uint8_t>(1u << axis);
+}
+
+// ---- polynomial model -------------------------------------------------------
+
+/// Least-squares polynomial through the context, evaluated on a..b; false when
+/// the context does not determine it.
+bool fit_polynomial(const ImuRecording& rec, int axis, const std::vector<std::size_t>& context, std::size_t a, std::size_t b,
+                    int degree, std::vector<double>& fitted) {
+  const double t_mid = 0.5 * (rec.t_s[a] + rec.t_s[b]);
+  const double h = 0.5 * (rec.t_s[context.back()] - rec.t_s[context.front()]);
+  if (!(h > 0.0)) return false;
+  const auto m = static_cast<Eigen::Index>(context.size());
+  Eigen::MatrixXd V(m, degree + 1);
+  Eigen::VectorXd y(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const std::size_t k = context[static_cast<std::size_t>(i)];
+    const double tau = (rec.t_s[k] - t_mid) / h;
+    double p = 1.0;
+    for (int j = 0; j <= degree; ++j, p *= tau) V(i, j) = p;
+    y(i) = value_of(rec, k, axis);
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(V);
+  if (qr.rank() < degree + 1) return false;
+  const Eigen::VectorXd beta = qr.solve(y);
+  fitted.clear();
+  for (std::size_t k = a; k <= b; ++k) {
+    const double tau = (rec.t_s[k] - t_mid) / h;
+    double v = 0.0;
+    for (int j = degree; j >= 0; --j) v = v * tau + beta(j);  // Horner
+    fitted.push_back(v);
+  }
+  return true;
+}
+
+/// Bridges the run a..b of one axis with the polynomial model, or counts it as left.
+void polynomial_run(const ImuRecording& rec, const std::vector<std::uint8_t>& saturated, int axis, std::size_t a, std::size_t b,
+                    double full_scale, const SaturationBridgeSettings& s, SaturationBridgeResult& out) {
+  const std::size_t n = rec.size(), run = b - a + 1;
+  const auto bit = static_cast<std::uint8_t>(1u << axis);
+  const auto c = static_cast<std::size_t>(s.context_samples);
+  std::vector<std::size_t> context;
+  std::size_t left = 0, right = 0;
+  for (std::size_t i = a; i > 0 && left < c && !(saturated[i - 1] & bit); --i, ++left) context.insert(context.begin(), i - 1);
+  for (std::size_t i = b + 1; i < n && right < c && !(saturated[i] & bit); ++i, ++right) context.push_back(i);
+  const int degree = std::min(s.polynomial_degree, static_cast<int>(context.size()) - 1);
+  std::vector<double> fitted;
+  const bool usable = run <= static_cast<std::size_t>(s.max_run_samples) && left > 0 && right > 0 &&
+                      context.size() >= static_cast<std::size_t>(s.min_context_samples) && degree >= 0;
+  if (!usable || !fit_polynomial(rec, axis, context, a, b, degree, fitted)) {
+    ++out.runs_left;
+    out.samples_left += run;
+    return;
+  }
+  for (std::size_t k = a; k <= b; ++k) store(rec, k, axis, fitted[k - a], full_scale, s, out);
+  ++out.runs_bridged;
+}
+
+/// Calls f(a, b) for every run of `bit` in saturated[from..to].
+template <class F>
+void for_each_run(const std::vector<std::uint8_t>& saturated, std::uint8_t bit, std::size_t from, std::size_t to, F&& f) {
+  for (std::size_t k = from; k <= to && k < saturated.size(); ++k) {
+    if (!(saturated[k] & bit)) continue;
+    const std::size_t a = k;
+    while (k + 1 <= to && k + 1 < saturated.size() && (saturated[k + 1] & bit)) ++k;
+    f(a, k);
+  }
+}
+
+// ---- rigid-body model ---------------------------------------------------------
+
+/// Gyro of sample k after the gyro bridge (`gyro_values`: the bridged gyro entries).
+Vec3 gyro_at(const ImuRecording& rec, std::size_t k, const std::vector<BridgedValue>& gyro_values) {
+  Vec3 w = rec.gyro_radps[k];
+  for (const BridgedValue& v : gyro_values)
+    if (v.sample == k) w[v.axis - 3] = v.value;
+  return w;
+}
+
+/// Bridges the accelerometer cluster a..b with the rigid-body model; false
+/// (nothing stored) when the model cannot be used there.
+bool rigid_body_cluster(const ImuRecording& rec, const std::vector<std::uint8_t>& saturated, std::size_t a, std::size_t b,
+                        const std::vector<BridgedValue>& gyro_values, const std::vector<std::uint8_t>& gyro_bridged,
+                        const Vec3& full_scale, const SaturationBridgeSettings& s, SaturationBridgeResult& out) {
+  const std::size_t n = rec.size();
+  const auto C = static_cast<std::size_t>(s.rigid_context_samples);
+  if (b - a + 1 > static_cast<std::size_t>(s.max_run_samples) || a < C + 1 || b + C + 2 > n) return false;
+  const std::size_t w0 = a - C, w1 = b + C;
+  for (std::size_t k = w0 - 1; k <= w1 + 1; ++k) {
+    const std::uint8_t gyro_clipped = static_cast<std::uint8_t>(saturated[k] >> 3);
+    const std::uint8_t gyro_fixed = gyro_bridged.empty() ? 0 : static_cast<std::uint8_t>(gyro_bridged[k] >> 3);
+    if (gyro_clipped & ~gyro_fixed) return false;
+  }
+  // Window-local gyro (bridged where it was clipped), then M_k = [ω̇]× + [ω]×².
+  std::vector<Vec3> w(w1 - w0 + 3);
+  for (std::size_t k = w0 - 1; k <= w1 + 1; ++k) w[k - (w0 - 1)] = gyro_at(rec, k, gyro_values);
+  const int Q = s.rigid_pivot_degree, unknowns = 3 + 3 * (Q + 1);
+  const double t_mid = 0.5 * (rec.t_s[a] + rec.t_s[b]), h = 0.5 * (rec.t_s[w1] - rec.t_s[w0]);
+  if (!(h > 0.0)) return false;
+  auto row_of = [&](std::size_t k, int axis, Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> row) {
+    const double span = rec.t_s[k + 1] - rec.t_s[k - 1];
+    const Vec3& wk = w[k - (w0 - 1)];
+    const Vec3 wdot = span > 0.0 ? Vec3((w[k + 1 - (w0 - 1)] - w[k - 1 - (w0 - 1)]) / span) : Vec3::Zero();
+    const Mat3 M = skew(wdot) + skew(wk) * skew(wk);
+    row.setZero();
+    row.head<3>() = M.row(axis);
+    const double tau = (rec.t_s[k] - t_mid) / h;
+    double p = 1.0;
+    for (int q = 0; q <= Q; ++q, p *= tau) row(3 + 3 * q + axis) = p;
+  };
+  std::vector<std::pair<std::size_t, int>> rows;
+  for (std::size_t k = w0; k <= w1; ++k)
+    for (int axis = 0; axis < 3; ++axis)
+      if (!(saturated[k] & (1u << axis)) && rec.t_s[k + 1] > rec.t_s[k - 1]) rows.emplace_back(k, axis);
+  const auto m = static_cast<Eigen::Index>(rows.size());
+  if (m < 2 * unknowns) return false;
+  // The clipped samples of the cluster: their model rows and clip levels (s |x|).
+  std::vector<std::pair<std::size_t, int>> clipped;
+  for (std::size_t k = a; k <= b; ++k)
+    for (int axis = 0; axis < 3; ++axis)
+      if (saturated[k] & (1u << axis)) clipped.emplace_back(k, axis);
+  const auto mc = static_cast<Eigen::Index>(clipped.size());
+  Eigen::MatrixXd A(m + mc, unknowns);  // observed rows, then the clipped rows
+  Eigen::VectorXd y(m + mc), theta;
+  for (Eigen::Index i = 0; i < m + mc; ++i) {
+    const auto& [k, axis] = i < m ? rows[static_cast<std::size_t>(i)] : clipped[static_cast<std::size_t>(i - m)];
+    row_of(k, axis, A.row(i));
+    y(i) = rec.accel_mps2[k][axis];
+  }
+  // Robust fit to the observed rows plus the active clip constraints (a clipped
+  // sample whose prediction fell below its clip level is observed at the level;
+  // one round of activation, then refit).
+  Eigen::VectorXd weight = Eigen::VectorXd::Ones(m + mc);
+  weight.tail(mc).setZero();
+  for (int round = 0; round < 2; ++round) {
+    for (int pass = 0; pass < s.rigid_robust_iterations; ++pass) {
+      // Minimum-norm solution: a rotation about one fixed axis leaves the part of r
+      // along it undetermined (and without effect on f); no rotation at all leaves r
+      // undetermined and the polynomial takes over.
+      const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(weight.asDiagonal() * A);
+      if (cod.rank() < unknowns - 1) return false;
+      theta = cod.solve(weight.asDiagonal() * y);
+      const Eigen::VectorXd e = (A * theta - y).cwiseAbs();
+      std::vector<double> used;
+      for (Eigen::Index i = 0; i < m + mc; ++i)
+        if (i < m || weight(i) > 0.0) used.push_back(e(i));
+      std::nth_element(used.begin(), used.begin() + static_cast<long>(used.size() / 2), used.end());
+      const double sigma = std::max(1.4826 * used[used.size() / 2], kRobustSigmaFloorMps2);
+      for (Eigen::Index i = 0; i < m + mc; ++i)
+        if (i < m || weight(i) > 0.0) weight(i) = std::sqrt(std::min(1.0, kHuberK * sigma / std::max(e(i), 1e-300)));
+    }
+    bool activated = false;
+    for (Eigen::Index i = m; i < m + mc; ++i) {
+      const double sign = y(i) >= 0.0 ? 1.0 : -1.0;
+      if (weight(i) == 0.0 && sign * A.row(i).dot(theta) < std::abs(y(i))) {
+        weight(i) = 1.0;
+        activated = true;
+      }
+    }
+    if (!activated) break;
+  }
+  Eigen::RowVectorXd row(unknowns);
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto bit = static_cast<std::uint8_t>(1u << axis);
+    for_each_run(saturated, bit, a, b, [&](std::size_t ra, std::size_t rb) {
+      for (std::size_t k = ra; k <= rb; ++k) {
+        row_of(k, axis, row);
+        store(rec, k, axis, row.dot(theta), full_scale[axis], s, out);
+      }
+      ++out.runs_bridged;
+      ++out.runs_rigid_body;
+    });
+  }
+  return true;
+}
+
+}  // namespace
+
+SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vector<std::uint8_t>& saturated,
+                                         const Vec3& accel_full_scale_mps2, const Vec3& gyro_full_scale_radps,
+                                         const SaturationBridgeSettings& s) {
+  s.validate();
+  if (saturated.size() != rec.size())
+    throw InputError({rec.source, {}, {}}, "saturation bridge: the saturation mask has " + std::to_string(saturated.size()) +
+                                               " entries, expected one per sample (" + std::to_string(rec.size()) + ")");
+  SaturationBridgeResult out;
+  const std::size_t n = rec.size();
+  if (std::none_of(saturated.begin(), saturated.end(), [](std::uint8_t m) { return m != 0; })) return out;
+  // Gyro first: the rigid-body accelerometer model uses the bridged gyro.
+  for (int c = 0; c < 3; ++c)
+    for_each_run(saturated, static_cast<std::uint8_t>(1u << (c + 3)), 0, n - 1, [&](std::size_t a, std::size_t b) {
+      polynomial_run(rec, saturated, c + 3, a, b, gyro_full_scale_radps[c], s, out);
+    });
+  const std::vector<BridgedValue> gyro_values = out.values;
+  const std::vector<std::uint8_t> gyro_bridged = out.bridged;
+  auto polynomial_accel = [&](std::size_t from, std::size_t to) {
+    for (int c = 0; c < 3; ++c)
+      for_each_run(saturated, static_cast<std::uint8_t>(1u << c), from, to, [&](std::size_t a, std::size_t b) {
+        polynomial_run(rec, saturated, c, a, b, accel_full_scale_mps2[c], s, out);
+      });
+  };
+  if (s.accel_model == AccelBridgeModel::Polynomial) {
+    polynomial_accel(0, n - 1);
+    return out;
+  }
+  // Clusters of clipped accelerometer samples (any axis), runs closer than C merged.
+  const auto C = static_cast<std::size_t>(s.rigid_context_samples);
+  std::size_t k = 0;
+  while (k < n) {
+    if (!(saturated[k] & 7u)) {
+      ++k;
+      continue;
+    }
+    const std::size_t a = k;
+    std::size_t b = k;
+    for (++k; k < n && k <= b + C; ++k)
+      if (saturated[k] & 7u) b = k;
+    if (!rigid_body_cluster(rec, saturated, a, b, gyro_values, gyro_bridged, accel_full_scale_mps2, s, out)) polynomial_accel(a, b);
+  }
+  return out;
+}
+
+ImuRecording apply_bridge(const ImuRecording& rec, const SaturationBridgeResult& bridge) {
+  ImuRecording out = rec;
+  for (const BridgedValue& b : bridge.values) {
+    assert(b.sample < out.size() && b.axis >= 0 && b.axis < 6 && "bridged value outside the recording");
+    (b.axis < 3 ? out.accel_mps2[b.sample][b.axis] : out.gyro_radps[b.sample][b.axis - 3]) = b.value;
+  }
+  return out;
+}
+
+}  // namespace kt
