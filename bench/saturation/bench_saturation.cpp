@@ -79,7 +79,7 @@ struct Options {
   double excess = SmoothedNoise{}.saturation_excess_fraction;
   double bridged_relative = SmoothedNoise{}.saturation_bridged_relative;
   std::string windows_path;
-  std::string dump_path, json_path = "bench-saturation.json";
+  std::string dump_path, json_path = "bench_saturation.json";
 };
 
 /// One clipped axis sample.
