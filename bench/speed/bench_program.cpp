@@ -42,7 +42,7 @@ struct Options {
 };
 
 struct RunResult {
-  double wall_s = 0.0, cpu_s = 0.0;
+  double wall_s = 0.0, cpu_s = 0.0, user_s = 0.0, sys_s = 0.0;
   long max_rss_kb = 0;
   int status = 0;
 };
@@ -65,8 +65,9 @@ RunResult run_child(const std::vector<std::string>& args) {
   const auto t1 = std::chrono::steady_clock::now();
   RunResult r;
   r.wall_s = std::chrono::duration<double>(t1 - t0).count();
-  r.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-            1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  r.user_s = static_cast<double>(ru.ru_utime.tv_sec) + 1e-6 * static_cast<double>(ru.ru_utime.tv_usec);
+  r.sys_s = static_cast<double>(ru.ru_stime.tv_sec) + 1e-6 * static_cast<double>(ru.ru_stime.tv_usec);
+  r.cpu_s = r.user_s + r.sys_s;
   r.max_rss_kb = ru.ru_maxrss;
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r;
@@ -139,10 +140,13 @@ int main(int argc, char** argv) {
   j["kicktrack"] = o.kicktrack;
   j["runs"] = nlohmann::json::array();
   fmt::print("kicktrack analyze, whole program, one input (one core); {}\n", machine());
-  fmt::print("samples/s and MB/s per CPU second (user + sys of the child: one core, robust to other load);\n"
-             "wall = elapsed time; growth = (time ratio) / (length ratio) against the previous row, 1 = linear\n");
-  fmt::print("{:>6} {:>7} {:>9} {:>8} {:>9} {:>8} {:>8} {:>11} {:>8} {:>9} {:>9} {:>7}\n", "rate", "length", "samples",
-             "input", "method", "wall", "cpu", "samples/s", "MB/s", "peak RSS", "B/sample", "growth");
+  fmt::print("samples/s and MB/s per CPU second (cpu = user + sys of the child: one core, robust to other load;\n"
+             "sys = the kernel's part: page faults, writing into the page cache); wall = elapsed time;\n"
+             "growth = (CPU-time ratio) / (length ratio) against the previous row, 1 = linear; least CPU of 3 runs\n"
+             "(2 above 100 k samples)\n");
+  fmt::print("{:>6} {:>7} {:>9} {:>8} {:>9} {:>8} {:>8} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9} {:>7}\n", "rate", "length",
+             "samples", "input", "method", "wall", "cpu", "user", "sys", "samples/s", "MB/s", "peak RSS", "B/sample",
+             "growth");
   for (const std::string& method : o.methods) {
     for (const double rate : rates) {
       double prev_cpu = 0.0, prev_n = 0.0;
@@ -152,8 +156,10 @@ int main(int argc, char** argv) {
         const double mb = static_cast<double>(fs::file_size(in)) / 1e6;
         const fs::path out = o.work / "out";
         RunResult best;
-        // Short runs are repeated (least CPU time of 3) so that start-up noise does not dominate.
-        const int repeats = n <= 100000 ? 3 : 1;
+        // Runs are repeated, the least CPU time kept: short ones 3 times (start-up noise), long ones
+        // twice (on this virtual machine the first run after a while often pays for fresh memory pages
+        // in the kernel: sys time moved by 2x between two runs of the same 1 h file).
+        const int repeats = n <= 100000 ? 3 : 2;
         for (int rep = 0; rep < repeats; ++rep) {
           fs::remove_all(out);
           const RunResult r =
@@ -169,12 +175,15 @@ int main(int argc, char** argv) {
         const double bps = 1024.0 * static_cast<double>(best.max_rss_kb) / static_cast<double>(n);
         // growth: (time ratio) / (length ratio) against the previous length; 1 = linear.
         const double growth = prev_n > 0 ? (best.cpu_s / prev_cpu) / (static_cast<double>(n) / prev_n) : 0.0;
-        fmt::print("{:>4g}Hz {:>6g}s {:>9} {:>6.1f}MB {:>9} {:>7.3f}s {:>7.3f}s {:>11.0f} {:>8.1f} {:>7.1f}MB {:>9.0f} {:>7}\n",
-                   rate, length, n, mb, method, best.wall_s, best.cpu_s, rate_sps, mb / best.cpu_s,
+        fmt::print("{:>4g}Hz {:>6g}s {:>9} {:>6.1f}MB {:>9} {:>7.3f}s {:>7.3f}s {:>6.3f}s {:>6.3f}s {:>11.0f} {:>8.1f} "
+                   "{:>7.1f}MB {:>9.0f} {:>7}\n",
+                   rate, length, n, mb, method, best.wall_s, best.cpu_s, best.user_s, best.sys_s, rate_sps, mb / best.cpu_s,
                    best.max_rss_kb / 1024.0, bps, growth > 0 ? fmt::format("{:.2f}", growth) : "");
         std::fflush(stdout);
         j["runs"].push_back({{"method", method}, {"rate_hz", rate}, {"length_s", length}, {"samples", n},
                              {"input_bytes", fs::file_size(in)}, {"wall_s", best.wall_s}, {"cpu_s", best.cpu_s},
+                             {"user_s", best.user_s}, {"sys_s", best.sys_s},
+                             {"samples_per_user_s", static_cast<double>(n) / best.user_s},
                              {"samples_per_cpu_s", rate_sps}, {"samples_per_wall_s", static_cast<double>(n) / best.wall_s},
                              {"input_mb_per_cpu_s", mb / best.cpu_s},
                              {"peak_rss_bytes", 1024 * best.max_rss_kb}, {"peak_rss_bytes_per_sample", bps},
