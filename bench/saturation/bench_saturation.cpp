@@ -16,7 +16,10 @@
 //           clipped value), median and 95th percentile; and the velocity change
 //           missing per run, Σ (x − clip) Δt, before and after.
 //   kicks:  the smoothed method without the bridge and with it, scored like
-//           bench_accuracy (bench/accuracy/scoring.hpp, docs/accuracy-metrics.md).
+//           bench_accuracy (bench/accuracy/scoring.hpp, docs/accuracy-metrics.md);
+//           with --calibrated on the recording after calib::apply_calibration of
+//           the same simulated sensor (bench_accuracy's +calib rows), and how many
+//           clipped samples detect_saturation still flags there.
 //
 // A benchmark, not a test: it prints tables, writes JSON and asserts nothing.
 #include <CLI/CLI.hpp>
@@ -33,6 +36,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/method.hpp"
 #include "kicktrack/motion/saturation.hpp"
@@ -40,6 +44,7 @@
 #include "kicktrack/pipeline/analyze.hpp"
 #include "kicktrack/sim/simulate.hpp"
 #include "scoring.hpp"
+#include "shared_calibration.hpp"
 #include "summary.hpp"
 
 namespace kt::bench {
@@ -78,6 +83,7 @@ struct Options {
   double bridged_excess = SmoothedNoise{}.saturation_bridged_excess_fraction;
   double excess = SmoothedNoise{}.saturation_excess_fraction;
   double bridged_relative = SmoothedNoise{}.saturation_bridged_relative;
+  bool calibrated = false;  ///< analyse after calib::apply_calibration (bench_accuracy's +calib rows)
   std::string windows_path;
   std::string dump_path, json_path = "bench_saturation.json";
 };
@@ -95,6 +101,7 @@ struct RecordingResult {
   std::vector<ClippedSample> context;  ///< unclipped samples near a run (for --dump)
   std::string windows;                 ///< CSV rows for --dump-windows
   bool impact = false;                 ///< the kick hits a ball
+  std::size_t flagged_raw = 0, flagged_calibrated = 0, flagged_both = 0;  ///< saturated axis samples (--calibrated)
   RecordingScore without_bridge, with_bridge, oracle;
   std::size_t runs_bridged = 0, runs_left = 0, runs_rigid = 0;
   std::vector<double> run_missing_before, run_missing_after;  ///< |Σ (x − x̃) Δt| per accel run, m/s
@@ -184,8 +191,24 @@ RecordingResult run_recording(std::uint64_t seed, const sim::SimulationSettings&
   on.noise.saturation_excess_fraction = o.excess;
   on.noise.saturation_bridged_excess_fraction = o.bridged_excess;
   on.noise.saturation_bridged_relative = o.bridged_relative;
-  r.without_bridge = run(sim, off);
-  r.with_bridge = run(sim, on);
+  if (o.calibrated) {
+    const SharedCalibration cal = calibrate_like(sim);
+    if (!cal.calibration) throw InputError({}, "seed " + std::to_string(seed) + ": calibration failed: " + cal.failure);
+    const ImuRecording corrected = calib::apply_calibration(rec, *cal.calibration);
+    const std::vector<std::uint8_t> sat_c = detect_saturation(corrected);
+    for (std::size_t k = 0; k < rec.size(); ++k)
+      for (int axis = 0; axis < 6; ++axis) {
+        const bool a = sat[k] & (1u << axis), b = sat_c[k] & (1u << axis);
+        r.flagged_raw += a;
+        r.flagged_calibrated += b;
+        r.flagged_both += a && b;
+      }
+    r.without_bridge = run(sim, off, &corrected);
+    r.with_bridge = run(sim, on, &corrected);
+  } else {
+    r.without_bridge = run(sim, off);
+    r.with_bridge = run(sim, on);
+  }
   SmoothedSettings truth = off;  // a perfect bridge: the truth in the clipped samples, no extra noise
   truth.noise.saturation_excess_fraction = 0.0;
   r.oracle = run(sim, truth, &oracle);
@@ -218,6 +241,7 @@ int main(int argc, char** argv) {
   app.add_option("--bridged-excess", o.bridged_excess, "SmoothedNoise::saturation_bridged_excess_fraction")->capture_default_str();
   app.add_option("--bridged-relative", o.bridged_relative, "SmoothedNoise::saturation_bridged_relative")->capture_default_str();
   app.add_option("--excess", o.excess, "SmoothedNoise::saturation_excess_fraction (both rows)")->capture_default_str();
+  app.add_flag("--calibrated", o.calibrated, "Analyse after calib::apply_calibration of the same simulated sensor (the +calib rows)");
   app.add_option("--dump", o.dump_path, "CSV of every clipped axis sample and its unclipped neighbours within 6 samples (seed, sample, axis, t, recorded, truth, bridged, clipped)");
   app.add_option("--dump-windows", o.windows_path, "CSV of all six channels and the unclipped truth within 15 samples of a saturated sample");
   app.add_option("--json", o.json_path, "JSON results file ('' for none)");
@@ -239,7 +263,7 @@ int main(int argc, char** argv) {
 
     std::vector<double> rel_accel, rel_gyro, miss_before, miss_after;
     std::vector<RecordingScore> without, with, oracle;
-    std::size_t bridged_runs = 0, left_runs = 0, rigid_runs = 0;
+    std::size_t bridged_runs = 0, left_runs = 0, rigid_runs = 0, f_raw = 0, f_cal = 0, f_both = 0;
     for (const RecordingResult& r : results) {
       for (const ClippedSample& s : r.samples) {
         const double missing = std::abs(s.truth - s.recorded);
@@ -254,6 +278,9 @@ int main(int argc, char** argv) {
       bridged_runs += r.runs_bridged;
       left_runs += r.runs_left;
       rigid_runs += r.runs_rigid;
+      f_raw += r.flagged_raw;
+      f_cal += r.flagged_calibrated;
+      f_both += r.flagged_both;
     }
     const Stats ra = stats_of(rel_accel), rg = stats_of(rel_gyro), mb = stats_of(miss_before), ma = stats_of(miss_after);
     fmt::print("bench_saturation: {} scenario, {} recordings, seeds {}..{}; bridge: accel {} (context {}, pivot degree {}, {} passes), "
@@ -266,7 +293,11 @@ int main(int argc, char** argv) {
                bridged_runs, rigid_runs, left_runs, ra.n, ra.median, ra.p95, rg.n, rg.median, rg.p95);
     fmt::print("        missing velocity change per accel run (m/s): before med {:.3f} p95 {:.3f}; after med {:.3f} p95 {:.3f}\n",
                mb.median, mb.p95, ma.median, ma.p95);
-    const Row r0 = summarise("no bridge", false, without), r1 = summarise("bridge", false, with);
+    if (o.calibrated)
+      fmt::print("calibrated: saturated axis samples flagged on the raw recording {}, on the calibrated one {}, on both {}; "
+                 "the kick rows below analyse the calibrated recording (declip figures: the raw one)\n",
+                 f_raw, f_cal, f_both);
+    const Row r0 = summarise("no bridge", o.calibrated, without), r1 = summarise("bridge", o.calibrated, with);
     const Row r2 = summarise("truth", false, oracle);
     fmt::print("{}", format_table("kicks (smoothed method; truth = the unclipped values in the clipped samples, the best a bridge can do)",
                                   {r0, r1, r2}));
