@@ -7,6 +7,7 @@
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/core/units.hpp"
 #include "kicktrack/io/hex_codec.hpp"
+#include "kicktrack/motion/saturation.hpp"
 
 namespace kt::calib {
 namespace {
@@ -375,6 +376,9 @@ Calibration calibrate(const ImuRecording& rec, const CalibrationSettings& s) {
 
 ImuRecording apply_calibration(const ImuRecording& rec, const Calibration& cal) {
   ImuRecording out = rec;
+  // The clip levels are exact only in the raw values: the mask goes along
+  // (per raw axis; a calibrated axis is its raw axis plus <= a few % of the others).
+  out.saturated_mask = detect_saturation(rec);
   const Mat3 M = cal.accel.matrix();
   for (std::size_t k = 0; k < rec.size(); ++k) {
     out.accel_mps2[k] = M * (rec.accel_mps2[k] - cal.accel.bias_mps2);

@@ -34,6 +34,10 @@ struct ImuRecording {
   std::optional<double> accel_full_scale_mps2;
   std::optional<double> gyro_full_scale_radps;
   std::vector<Warning> warnings;      ///< found while reading (gaps, repeated time stamps)
+  /// Per-sample saturation bits of the RAW sensor axes (bits 0-2 accel, 3-5 gyro),
+  /// set by a transformation that moves the values off their clip levels (the
+  /// calibration, calib::apply_calibration); empty: kt::detect_saturation looks at the values.
+  std::vector<std::uint8_t> saturated_mask;
 
   std::size_t size() const { return t_s.size(); }
 };

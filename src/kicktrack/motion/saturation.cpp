@@ -61,6 +61,9 @@ void mark_plateaus(const std::vector<Vec3>& x, const SaturationSettings& s, std:
 }  // namespace
 
 std::vector<std::uint8_t> detect_saturation(const ImuRecording& rec, const SaturationSettings& s) {
+  // A calibrated recording carries the raw sensor's mask: after the scale and
+  // cross-axis correction a clipped axis no longer sits at one level.
+  if (!rec.saturated_mask.empty() && rec.saturated_mask.size() == rec.size()) return rec.saturated_mask;
   std::vector<std::uint8_t> mask(rec.size(), 0);
   if (rec.accel_full_scale_mps2) {
     for (int axis = 0; axis < 3; ++axis)

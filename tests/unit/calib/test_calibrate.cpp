@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "calib_test_util.hpp"
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/motion/saturation.hpp"
 
 namespace kt::calib {
 namespace {
@@ -154,6 +156,39 @@ TEST(Apply, CorrectedStillReadingsHaveMagnitudeG) {
   EXPECT_LE(*fixed.accel_full_scale_mps2, *s.recording.accel_full_scale_mps2 * 1.03);
   EXPECT_GE(*fixed.accel_full_scale_mps2, *s.recording.accel_full_scale_mps2 * 0.96);
   EXPECT_TRUE(fixed.warnings.empty());
+}
+
+// A clipped axis no longer sits at one level once scale, cross-axis and bias
+// are corrected: the raw recording's saturation mask must go along, so the
+// methods see exactly the raw clipped samples (and nothing else).
+TEST(Apply, SaturationMaskOfTheRawSensorGoesAlong) {
+  ImuRecording rec;
+  rec.source = "constructed";
+  rec.accel_full_scale_mps2 = 30.0 * kG;
+  rec.gyro_full_scale_radps = 4000.0 * kDegToRad;
+  for (int k = 0; k < 200; ++k) {
+    rec.t_s.push_back(0.01 * k);
+    // a burst that clips y at +30 g around sample 100 while x swings to -10 g
+    const double shape = std::exp(-0.5 * std::pow((k - 100) / 6.0, 2));
+    rec.accel_mps2.push_back(Vec3(-10.0 * kG * shape, std::min(40.0 * kG * shape, *rec.accel_full_scale_mps2), kG));
+    rec.gyro_radps.push_back(Vec3(0.1, -0.2, 0.05));
+  }
+  const std::vector<std::uint8_t> raw = detect_saturation(rec);
+  const auto clipped = std::count(raw.begin(), raw.end(), 2);  // bit 1: accel y
+  ASSERT_GE(clipped, 5);
+  ASSERT_EQ(clipped, std::count_if(raw.begin(), raw.end(), [](std::uint8_t b) { return b != 0; }));
+  Calibration c;
+  c.accel.bias_mps2 = Vec3(0.3, -0.2, 0.4);
+  c.accel.scale = Vec3(1.004, 0.997, 1.002);
+  c.accel.misalignment = Vec3(0.015, -0.01, 0.02);
+  const ImuRecording fixed = apply_calibration(rec, c);
+  EXPECT_EQ(detect_saturation(fixed), raw);
+  // Without the mask the corrected values do not show them: the cross-axis
+  // term t_yx k_x a_x (-1.5 m/s^2 here) pulls y below the corrected full scale.
+  ImuRecording values_only = fixed;
+  values_only.saturated_mask.clear();
+  const std::vector<std::uint8_t> from_values = detect_saturation(values_only);
+  EXPECT_LT(std::count(from_values.begin(), from_values.end(), 2), clipped);
 }
 
 TEST(Json, RoundTripThroughFile) {
