@@ -127,9 +127,60 @@ inline const char* accumulate_digits(const char* p, const char* end, unsigned lo
 /// and v = m / 10^f, which is exactly what std::from_chars returns (both are
 /// correctly rounded: m <= 2^53 and 10^f are exact doubles, and IEEE division
 /// rounds correctly; Clinger 1990). Returns the end, or nullptr to fall back.
+/// The bytes of w (little-endian, the first character in the low byte) that are
+/// not ASCII digits, flagged in bit 7 of their byte or below: zero when all 8 are
+/// digits, and the lowest flagged byte is always the first non-digit. Per byte of
+/// x = w ^ '0', a digit is 0..9: a clear high nibble and x + 6 < 16; a carry out
+/// of a non-digit byte can only corrupt the bytes after it.
+inline std::uint64_t non_digit_bytes(std::uint64_t w) {
+  const std::uint64_t x = w ^ 0x3030303030303030ULL;
+  return (x & 0xF0F0F0F0F0F0F0F0ULL) | ((x + 0x0606060606060606ULL) & 0x1010101010101010ULL);
+}
+
+/// The value of the first n (0..7) digits of the word w: padded on the left with '0' characters.
+inline std::uint32_t leading_digits_value(std::uint64_t w, int n) {
+  if (n == 0) return 0;
+  const int pad = 8 * (8 - n);
+  return eight_digits_value((w << pad) | (0x3030303030303030ULL >> (64 - pad)));
+}
+
+inline constexpr double kExactPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                         1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+/// parse_plain_decimal for the commonest shape, "[-]I.F" with 0-7 digits in I and
+/// in F (not both none), when at least 17 bytes can be read: one 8-byte word for
+/// the integer digits, one for the fraction's, each converted in one step. Returns
+/// nullptr (nothing consumed) for any other text; the value is the same m / 10^f.
+inline const char* parse_short_decimal(const char* q, const char* end, double& v) {
+  static constexpr std::uint32_t kPow10u[] = {1u, 10u, 100u, 1000u, 10000u, 100000u, 1000000u, 10000000u};
+  if (end - q < 17) return nullptr;
+  const bool negative = *q == '-';
+  const char* p = q + negative;
+  std::uint64_t w;
+  std::memcpy(&w, p, 8);
+  const std::uint64_t nd_int = non_digit_bytes(w);
+  if (nd_int == 0) return nullptr;  // 8 or more integer digits
+  const int n_int = __builtin_ctzll(nd_int) / 8;
+  if (p[n_int] != '.') return nullptr;
+  const char* const frac = p + n_int + 1;
+  std::uint64_t f;
+  std::memcpy(&f, frac, 8);
+  const std::uint64_t nd_frac = non_digit_bytes(f);
+  if (nd_frac == 0) return nullptr;  // 8 or more fraction digits
+  const int n_frac = __builtin_ctzll(nd_frac) / 8;
+  const char* const after = frac + n_frac;
+  if ((n_int | n_frac) == 0 || *after == 'e' || *after == 'E') return nullptr;
+  // at most 14 digits: m < 10^14 < 2^53, exact
+  const std::uint64_t m =
+      static_cast<std::uint64_t>(leading_digits_value(w, n_int)) * kPow10u[n_frac] + leading_digits_value(f, n_frac);
+  const double x = static_cast<double>(m) / kExactPow10[n_frac];
+  v = negative ? -x : x;
+  return after;
+}
+
 inline const char* parse_plain_decimal(const char* q, const char* end, double& v) {
-  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  if (const char* fast = parse_short_decimal(q, end, v)) return fast;
+  const double* const kPow10 = kExactPow10;
   const char* p = q;
   const bool negative = p < end && *p == '-';
   if (negative) ++p;
