@@ -13,14 +13,14 @@ const std::string kRoot = KICKTRACK_SHARED_DATA;
 
 double closure(const ImuRecording& rec) { return real::closure_error_m(reconstruct_smoothed(rec, SmoothedSettings{}).trajectory); }
 
-// Regression bounds at the measured closure plus ~20 %. The issue-4 targets
+// Regression bounds at the measured closure plus ~20-40 %. The issue-4 targets
 // (short_walk <= 0.04 m, long_walk <= 0.2 m) are NOT met yet: measured
-// 0.115 m and 0.594 m with the level-ground update (0.283 / 0.717 m without:
-// a vertical rise of 1-3 cm per stride); what is left is horizontal
-// (docs/method-smoothed.md, "Known limits").
-TEST(SmoothedReal, XioShortWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "short_walk")), 0.15); }
-TEST(SmoothedReal, XioLongWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "long_walk")), 0.7); }
-TEST(SmoothedReal, OpenShoeFigureEightCloses) { EXPECT_LT(closure(real::read_openshoe(kRoot)), 0.3); }
+// 0.045 m and 0.366 m (openshoe 0.143 m) with gravity tied to the accelerometer
+// bias and relative noise 0.0015; 0.115 / 0.594 / 0.206 m before that, 0.283 /
+// 0.717 m before the level-ground update (docs/method-smoothed.md, "Known limits").
+TEST(SmoothedReal, XioShortWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "short_walk")), 0.08); }
+TEST(SmoothedReal, XioLongWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "long_walk")), 0.45); }
+TEST(SmoothedReal, OpenShoeFigureEightCloses) { EXPECT_LT(closure(real::read_openshoe(kRoot)), 0.2); }
 
 TEST(SmoothedReal, GaitmapStrideLengthMatchesMocap) {
   const auto mocap = real::read_gaitmap_mocap(kRoot);

@@ -23,6 +23,10 @@ struct AnalyticMotion {
   double rotation_rad = M_PI;
   Quat q0 = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitX()) * Eigen::AngleAxisd(-0.2, Vec3::UnitY()));
   double g_mps2 = 9.80665;
+  /// Constant accelerometer bias (sensor frame) on every sample, rests included.
+  Vec3 accel_bias_mps2 = Vec3::Zero();
+  /// Constant gyro bias (sensor frame) on every sample.
+  Vec3 gyro_bias_radps = Vec3::Zero();
   /// Extra accelerometer bias (sensor frame) present only during the motion.
   Vec3 motion_accel_bias_mps2 = Vec3::Zero();
   /// Extra acceleration error in the WORLD frame, +this in the first half of the
@@ -89,8 +93,8 @@ struct AnalyticMotion {
       const double minus = std::max(0.0, std::min(ub, 1.0) - std::max(ua, 0.5));
       if (plus > 0.0 || minus > 0.0)
         f += q(t).inverse() * (motion_accel_doublet_world_mps2 * ((plus - minus) * motion_s / dt));
-      rec.accel_mps2.push_back(f);
-      rec.gyro_radps.push_back(axis_sensor * rotation_rad * (s(tau(ta + dt)) - s(tau(ta))) / dt);
+      rec.accel_mps2.push_back(f + accel_bias_mps2);
+      rec.gyro_radps.push_back(axis_sensor * rotation_rad * (s(tau(ta + dt)) - s(tau(ta))) / dt + gyro_bias_radps);
     }
     return rec;
   }

@@ -2,13 +2,13 @@
 
 namespace kt::eskf {
 
-void BlockTransition::add_sample(const Mat3& R, const Vec3& f_world_mps2, double dt, const SampleNoise& noise) {
+void BlockTransition::add_sample(const Mat3& R, const Mat3& A, const Vec3& f_world_mps2, double dt, const SampleNoise& noise) {
   if (!(dt > 0.0)) return;
   // Step blocks (first order in dt, with the dt^2 terms that couple into p).
   const Mat3 S = -skew(f_world_mps2);
-  const Mat3 s_vth = dt * S, s_va = -dt * R, s_thg = -dt * R;
+  const Mat3 s_vth = dt * S, s_va = -dt * A, s_thg = -dt * R;
   const Mat3 s_vg = -0.5 * dt * dt * S * R;
-  const Mat3 s_pth = 0.5 * dt * dt * S, s_pa = -0.5 * dt * dt * R;
+  const Mat3 s_pth = 0.5 * dt * dt * S, s_pa = -0.5 * dt * dt * A;
   // Phi_new = Phi_step * Phi_old (rows of p first: they use the old v rows).
   pth_ += dt * vth_ + s_pth;
   pa_ += dt * va_ + s_pa;

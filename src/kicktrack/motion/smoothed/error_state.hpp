@@ -6,11 +6,16 @@
 //   p = p_nom + dp, v = v_nom + dv, b = b_nom + db, q = Exp(dtheta) (x) q_nom
 // (dtheta in the world frame). With f = accel - b_a_nom and R = R(q_nom):
 //   dp' = dv
-//   dv' = -[R f]x dtheta - R db_a + R n_a
+//   dv' = -[R f]x dtheta - A db_a + R n_a,   A = R - e_z u^T
 //   dtheta' = -R db_g - R n_g
 //   db_a' = n_ba,  db_g' = n_bg
 // (Sola, "Quaternion kinematics for the error-state Kalman filter", 2017,
 // sec. 7.2 with the global-angular-error variant of sec. 7.3.)
+// The e_z u^T term: gravity is not a constant but what the first rest
+// measured, g = g_m - u . b_a (u = the up direction in the sensor frame at that
+// rest, g_m = |mean accel| there), so a bias component along u is absorbed by
+// g during that rest and shows only once the sensor turns (eskf_smoother.cpp).
+// With u = 0 the model is the plain one (A = R).
 //
 // Over a block of samples the transition Phi is unit upper block-triangular in
 // the order (p, v, theta, b_a, b_g); it is accumulated sample by sample as the
@@ -41,8 +46,10 @@ struct SampleNoise {
 class BlockTransition {
  public:
   /// Appends one sample interval: R = R_world_sensor at mid-interval,
-  /// f_world = R (accel - b_a), dt its length.
-  void add_sample(const Mat3& R, const Vec3& f_world_mps2, double dt_s, const SampleNoise& noise);
+  /// f_world = R (accel - b_a), dt its length; A = d(world acceleration)/d(-b_a)
+  /// (R, or R - e_z u^T with gravity measured by the first rest, see above).
+  void add_sample(const Mat3& R, const Mat3& A, const Vec3& f_world_mps2, double dt_s, const SampleNoise& noise);
+  void add_sample(const Mat3& R, const Vec3& f_world_mps2, double dt_s, const SampleNoise& noise) { add_sample(R, R, f_world_mps2, dt_s, noise); }
   /// Phi of the whole block (15 x 15).
   Mat15 phi() const;
   /// Accumulated process noise of the block.

@@ -65,6 +65,16 @@ Vec15 update_block(Mat15& P, int idx, const Vec3& y, double sigma) {
   return dx;
 }
 
+/// Kalman update with a scalar measurement y = h^T dx (1-sigma `sigma`).
+Vec15 update_linear(Mat15& P, const Vec15& h, double y, double sigma) {
+  const Vec15 PHt = P * h;
+  const double S = h.dot(PHt) + sigma * sigma;
+  const Vec15 K = PHt / S;
+  P.noalias() -= K * PHt.transpose();
+  P = 0.5 * (P + P.transpose()).eval();
+  return K * y;
+}
+
 /// Kalman update with a scalar measurement of state `idx`.
 Vec15 update_scalar(Mat15& P, int idx, double y, double sigma) {
   const double S = P(idx, idx) + sigma * sigma;
@@ -194,11 +204,21 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
   if (n == 0) return out;
 
   const std::size_t block_samples = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(settings.covariance_step_s * rate_hz)));
-  const Vec3 g_world(0.0, 0.0, -alignment.gravity_mps2);
+  // Gravity as the first rest measured it, consistent with the accelerometer
+  // bias: g = g_m - u . b_a (error_state.hpp). u = world up in the sensor frame there.
+  const Vec3 u_up_sensor = alignment.q_world_sensor.toRotationMatrix().row(2).transpose();
+  const double g_m = alignment.gravity_mps2;
   Nominal x;
   x.q = alignment.q_world_sensor;
   x.bg = alignment.gyro_bias_radps;
   Mat15 P = initial_covariance(alignment, settings);
+  if (alignment.from_still_period && nz.gravity_sigma_mps2 > 0.0) {
+    // The local gravity g0 is known to gravity_sigma: with g = g_m - u . b_a
+    // that measures the bias along u, y = g0 - g_m + u . b_a,nom = -u^T db_a.
+    Vec15 h = Vec15::Zero();
+    h.segment<3>(kBa) = -u_up_sensor;
+    inject(x, update_linear(P, h, nz.gravity_mps2 - g_m, nz.gravity_sigma_mps2));
+  }
 
   std::vector<Node> nodes;
   nodes.reserve(1024);
@@ -228,7 +248,7 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
     const Mat3 R_mid = st.q_mid.toRotationMatrix();
     const Vec3 f_world = R_mid * f;
     if (dt > 0.0) {
-      const Vec3 a_world = f_world + g_world;
+      const Vec3 a_world = f_world - Vec3(0.0, 0.0, g_m - u_up_sensor.dot(x.ba));
       x.p += x.v * dt + 0.5 * dt * dt * a_world;
       x.v += a_world * dt;
       x.q = st.q_end;
@@ -257,7 +277,7 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
       }
       sn.accel_bias_var = nz.accel_bias_walk_mps3_per_sqrthz * nz.accel_bias_walk_mps3_per_sqrthz * dt;
       sn.gyro_bias_var = nz.gyro_bias_walk_radps2_per_sqrthz * nz.gyro_bias_walk_radps2_per_sqrthz * dt;
-      block.add_sample(R_mid, f_world, dt, sn);
+      block.add_sample(R_mid, R_mid - Vec3::UnitZ() * u_up_sensor.transpose(), f_world, dt, sn);
     }
     tr.p_world_m[k] = x.p;
     tr.v_world_mps[k] = x.v;

@@ -7,6 +7,11 @@
 // (attitude/rotation_vector.hpp), specific force rotated by the mid-interval
 // attitude, then
 //   v_k = v_{k-1} + (R_mid (a_k - b_a) + g) dt,  p_k = p_{k-1} + v_{k-1} dt + 1/2 (R_mid (a_k - b_a) + g) dt^2.
+// Gravity is the first rest's, tied to the accelerometer bias,
+//   g = g_m - u . b_a   (g_m = |mean accel| there, u = world up in the sensor frame),
+// so the bias along u that the rest hides shows up as soon as the sensor turns
+// (error_state.hpp); the known local gravity (noise.gravity_mps2 +-
+// gravity_sigma_mps2) measures u . b_a once, before the first sample.
 // The covariance is propagated once per block of samples (~covariance_step_s,
 // never spanning a still/motion boundary): P- = Phi P+ Phi^T + Q. At the end of
 // every still block:

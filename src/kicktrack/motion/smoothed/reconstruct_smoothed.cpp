@@ -40,6 +40,8 @@ void SmoothedNoise::validate() const {
   non_negative(saturation_bridged_excess_fraction, "saturation_bridged_excess_fraction");
   non_negative(saturation_bridged_relative, "saturation_bridged_relative");
   non_negative(level_ground_sigma_m, "level_ground_sigma_m");
+  positive(gravity_mps2, "gravity_mps2");
+  non_negative(gravity_sigma_mps2, "gravity_sigma_mps2");
 }
 
 void SmoothedSettings::validate() const {

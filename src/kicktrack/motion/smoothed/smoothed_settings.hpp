@@ -20,14 +20,28 @@ struct SmoothedNoise {
   /// Uncalibrated scale factor / misalignment / g-sensitivity modelled as white
   /// noise proportional to the signal: density = fraction * |signal|.
   /// A 1 % constant scale error over a 0.3 s swing has the same variance as
-  /// 0.01 * sqrt(0.3 s) = 0.0055 /sqrt(Hz).
-  double accel_relative_noise_per_sqrthz = 0.005;
-  double gyro_relative_noise_per_sqrthz = 0.005;
+  /// 0.01 * sqrt(0.3 s) = 0.0055 /sqrt(Hz). But most of a constant scale /
+  /// cross-axis error integrates to R dT R^T v, zero at every rest, which no
+  /// zero-velocity update can see; what the smoother can fix is mostly the bias,
+  /// and a smaller white-noise level leaves the end-of-motion velocity error to
+  /// the bias states. 0.0015 for both: tuned on simulator seeds disjoint from the
+  /// reported ones and on the real walks (docs/method-smoothed.md section 5).
+  double accel_relative_noise_per_sqrthz = 0.0015;
+  double gyro_relative_noise_per_sqrthz = 0.0015;
   /// Bias random walks (in-run instability, temperature).
   double accel_bias_walk_mps3_per_sqrthz = 1.0e-3;
   double gyro_bias_walk_radps2_per_sqrthz = 1.0e-5;
   /// Initial 1-sigma of the accelerometer bias (uncalibrated MEMS: ~0.1 m/s^2).
   double accel_bias_sigma_mps2 = 0.1;
+  /// Gravity. The filter's gravity is what the first rest measured, consistent
+  /// with the accelerometer bias, g = g_m - u . b_a (error_state.hpp); this
+  /// known local value then measures the bias component along the rest's up
+  /// direction u: y = gravity_mps2 - g_m + u . b_a with 1-sigma gravity_sigma_mps2
+  /// (0 turns the measurement off). Local gravity is 9.780-9.832 m/s^2
+  /// (equator to pole), and an uncalibrated vertical scale factor adds
+  /// ~0.016 m/s^2 (ICM-20649, 0.5 % / 3): 0.02 m/s^2.
+  double gravity_mps2 = 9.80665;
+  double gravity_sigma_mps2 = 0.02;
   /// Floor of the initial gyro-bias 1-sigma (added to the standard error of the
   /// still-period mean).
   double gyro_bias_sigma_floor_radps = 2.0e-3;

@@ -1,0 +1,149 @@
+// The smoothed method on an uncalibrated sensor, against analytic truth
+// (tests/unit/smoothed/analytic_motion.hpp): the accelerometer bias along the
+// first rest's up direction (absorbed by the gravity that rest measures) and
+// the gyro bias refined by the rest after the motion.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "kicktrack/motion/method.hpp"
+#include "kicktrack/motion/smoothed/eskf_smoother.hpp"
+#include "kicktrack/motion/smoothed/initial_alignment.hpp"
+#include "unit/smoothed/analytic_motion.hpp"
+
+namespace kt {
+namespace {
+
+using test::AnalyticMotion;
+
+/// Largest position error after turning the reconstruction about the vertical
+/// onto the truth (the heading angle psi = atan2(sum x y' - y x', sum x x' + y y')
+/// of least horizontal squared error, as bench/accuracy scores): a tilt error at
+/// the first rest also turns the output frame's x axis (the horizontal sensor x)
+/// a little, which is a choice of frame, not an error of the track.
+double max_position_error(const AnalyticMotion& m, const Reconstruction& r) {
+  const Mat3 Ro = m.output_rotation();
+  double sn = 0.0, cs = 0.0;
+  for (std::size_t k = 0; k < r.trajectory.size(); ++k) {
+    const Vec3 a = r.trajectory.p_world_m[k], b = Ro * m.p(r.trajectory.t_s[k]);
+    sn += a.x() * b.y() - a.y() * b.x();
+    cs += a.x() * b.x() + a.y() * b.y();
+  }
+  const Mat3 Rz = rot_z(std::atan2(sn, cs));
+  double e = 0.0;
+  for (std::size_t k = 0; k < r.trajectory.size(); ++k)
+    e = std::max(e, (Rz * r.trajectory.p_world_m[k] - Ro * m.p(r.trajectory.t_s[k])).norm());
+  return e;
+}
+
+/// Dead reckoning's position error from a constant accelerometer bias b once
+/// the level has been taken from the first rest (which hides b there): the
+/// world acceleration error is (R(t) - R0) b, integrated twice to the end of
+/// the motion (trapezoid rule on 1 ms steps).
+double dead_reckoning_error_m(const AnalyticMotion& m, const Vec3& b) {
+  const Mat3 R0 = m.q(0.0).toRotationMatrix();
+  Vec3 dv = Vec3::Zero(), dp = Vec3::Zero();
+  const double h = 1e-3;
+  for (double t = m.t0(); t < m.t0() + m.motion_s; t += h) {
+    const Vec3 a0 = (m.q(t).toRotationMatrix() - R0) * b, a1 = (m.q(t + h).toRotationMatrix() - R0) * b;
+    dp += dv * h + (a0 / 3.0 + a1 / 6.0) * h * h;
+    dv += 0.5 * (a0 + a1) * h;
+  }
+  return dp.norm();
+}
+
+std::vector<std::uint8_t> true_stationary(const AnalyticMotion& m, const ImuRecording& rec) {
+  std::vector<std::uint8_t> still(rec.size());
+  const double dt = 1.0 / m.rate_hz;
+  for (std::size_t k = 0; k < rec.size(); ++k)
+    still[k] = (rec.t_s[k] + dt < m.t0() || rec.t_s[k] - dt > m.t0() + m.motion_s) ? 1 : 0;
+  return still;
+}
+
+// Known answer: a constant bias with 0.15 m/s^2 along the first rest's up
+// direction and 0.1 m/s^2 across it (1-2 sigma of an ICM-20649). The rest hides all of it (level and
+// gravity magnitude come from the mean specific force); half a turn in the
+// motion shows it, as (R(t) - R0) b. With gravity tied to the bias
+// (g = g_m - u . b_a) the smoother, knowing both rests, must recover the
+// truth (to a fifth of the drift; the bias-free track is right to 0.5 mm), and
+// the known local gravity must measure u . b from the first rest alone.
+TEST(SmoothedUncalibrated, AccelBiasAlongTheRestsUpIsRecovered) {
+  AnalyticMotion m;
+  const Vec3 u = m.q(0.0).inverse() * Vec3::UnitZ();  // world up in the sensor frame at rest
+  Vec3 across = u.cross(Vec3::UnitX()).normalized();
+  m.accel_bias_mps2 = 0.15 * u + 0.1 * across;
+  const double drift = dead_reckoning_error_m(m, m.accel_bias_mps2);
+  ASSERT_GT(drift, 0.008);  // the error to remove: a centimetre
+  const ImuRecording rec = m.record();
+
+  SmoothedSettings bias_only;  // the bias is the only error source left in the model
+  bias_only.noise.accel_relative_noise_per_sqrthz = 0.0;
+  bias_only.noise.gyro_relative_noise_per_sqrthz = 0.0;
+  SmoothedSettings no_prior;
+  no_prior.noise.gravity_sigma_mps2 = 0.0;
+  const double e_default = max_position_error(m, reconstruct_smoothed(rec, SmoothedSettings{}));
+  EXPECT_LT(e_default, 0.2 * drift);
+  EXPECT_LT(max_position_error(m, reconstruct_smoothed(rec, bias_only)), 0.2 * drift);
+  // Without the known gravity, the bias along up shows only through the turn,
+  // where it competes with the other error sources: a worse answer.
+  EXPECT_GT(max_position_error(m, reconstruct_smoothed(rec, no_prior)), 2.0 * e_default);
+
+  // The gravity prior measures the bias along up from the first rest alone.
+  const SmoothedSettings s;
+  const ShoeResult shoe = detect_stationary(rec, m.rate_hz, {}, s.stationary);
+  const InitialAlignment al = initial_alignment(rec, shoe.stationary, 25, 25);
+  ASSERT_TRUE(al.from_still_period);
+  EXPECT_NEAR(al.gravity_mps2, m.g_mps2 + 0.15, 0.01);
+  const SmoothedTrack tr = eskf_smooth(rec, true_stationary(m, rec), {}, FullScale{}, al, m.rate_hz, s);
+  EXPECT_NEAR(tr.final_accel_bias_mps2.dot(u), 0.15, 0.02);
+}
+
+// Known answer: a gyro bias the first rest got wrong by 0.03 rad/s per axis
+// (as after a rest too short for it) turns the attitude 1 degree over the
+// motion. The rest after the motion measures the bias (zero-angular-rate
+// updates) and the smoother carries it back into the motion: the final bias
+// must be right, and the attitude in the motion better than with the rest after
+// it unused for the bias.
+TEST(SmoothedUncalibrated, GyroBiasIsRefinedByTheRestAfterTheMotion) {
+  AnalyticMotion m;
+  m.still_before_s = 0.4;  // shorter than zaru_min_still_s: the first rest cannot correct the bias
+  m.still_after_s = 2.0;
+  m.gyro_bias_radps = Vec3(0.02, -0.01, 0.015);
+  const ImuRecording rec = m.record();
+  const std::vector<std::uint8_t> still = true_stationary(m, rec);
+  InitialAlignment al;
+  al.q_world_sensor = m.q(0.0);
+  al.gravity_mps2 = m.g_mps2;
+  al.from_still_period = true;
+  al.gyro_bias_radps = m.gyro_bias_radps + Vec3(0.03, -0.03, 0.03);
+  al.gyro_bias_sigma_radps = 0.05;
+
+  SmoothedSettings s;
+  s.noise.zaru_min_still_s = 0.5;
+  SmoothedSettings unused = s;
+  unused.noise.zaru_min_still_s = 1e9;
+  const SmoothedTrack refined = eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, s);
+  const SmoothedTrack plain = eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, unused);
+  EXPECT_LT((refined.final_gyro_bias_radps - m.gyro_bias_radps).norm(), 2e-3);
+  EXPECT_GT(refined.zaru_updates, 0u);
+
+  auto attitude_error_in_motion = [&](const SmoothedTrack& t) {
+    double e = 0.0;
+    for (std::size_t k = 0; k < rec.size(); ++k) {
+      const double tau = m.tau(rec.t_s[k]);
+      if (tau < 0.0 || tau > 1.0) continue;
+      // Both in the alignment's world frame (the output frame is not applied by eskf_smooth).
+      const Quat dq = m.q(rec.t_s[k] + 0.5 / m.rate_hz) * t.trajectory.q_world_sensor[k].inverse();
+      e = std::max(e, 2.0 * std::asin(std::min(1.0, dq.vec().norm())));
+    }
+    return e;
+  };
+  const double e_refined = attitude_error_in_motion(refined), e_plain = attitude_error_in_motion(plain);
+  EXPECT_LT(e_refined, 0.5 * e_plain);
+  EXPECT_LT(e_refined, 0.005);  // rad
+}
+
+}  // namespace
+}  // namespace kt
