@@ -32,8 +32,9 @@ std::vector<std::uint8_t> reference(const ImuRecording& rec, const kt::Saturatio
       const auto bit = static_cast<std::uint8_t>(1u << (axis + 3 * sensor));
       double hi = x[0][axis], lo = x[0][axis];
       for (const Vec3& v : x) hi = std::max(hi, v[axis]), lo = std::min(lo, v[axis]);
+      const double min_level = sensor == 0 ? s.min_plateau_accel_mps2 : s.min_plateau_gyro_radps;
       for (const double e : {hi, lo}) {
-        if (e == 0.0) continue;
+        if (e == 0.0 || std::abs(e) < min_level) continue;
         for (std::size_t k = 0; k < x.size();) {
           std::size_t end = k;
           while (end < x.size() && std::abs(x[end][axis] - e) <= std::abs(e) * s.plateau_rel_tol) ++end;
@@ -62,10 +63,31 @@ TEST(Saturation, PlateausAtTheExtremesOfLengthMinRunOrMoreAreMarked) {
     std::uint8_t expected = 0;
     if (k >= 10 && k < 15) expected |= 1u;          // accel x
     if (k >= 30 && k < 33) expected |= 1u << 5;     // gyro z
-    // accel y, z and gyro x, y are constant: every sample sits at the extreme (a run of 40)
-    expected |= (1u << 1) | (1u << 2) | (1u << 3) | (1u << 4);
+    // accel y, z and gyro x, y are constant (every sample sits at the extreme, a run of 40)
+    // but below the smallest full scale there is (2 g, 125 deg/s): not a clip
     EXPECT_EQ(int(mask[k]), int(expected)) << "sample " << k;
   }
+}
+
+TEST(Saturation, AConstantAxisIsAPlateauOnlyAtAPlausibleFullScale) {
+  // Noise-free still data: the z axis sits at 1 g, its extreme, in every sample.
+  ImuRecording rec = recording_of(100);
+  const auto still = kt::detect_saturation(rec, {});
+  EXPECT_TRUE(std::all_of(still.begin(), still.end(), [](std::uint8_t b) { return b == 0; }));
+  // The same with a clip at +16 g (a +-16 g sensor) for 10 samples and a gyro clip at 2000 deg/s.
+  for (std::size_t k = 40; k < 50; ++k) {
+    rec.accel_mps2[k].x() = 16.0 * 9.80665;
+    rec.gyro_radps[k].z() = 2000.0 * 0.017453292519943295;
+  }
+  const auto clipped = kt::detect_saturation(rec, {});
+  for (std::size_t k = 0; k < rec.size(); ++k)
+    EXPECT_EQ(int(clipped[k]), (k >= 40 && k < 50) ? int(1u | (1u << 5)) : 0) << "sample " << k;
+  // Below the floor (a plateau at 1.5 g) only when the floor is lowered.
+  for (std::size_t k = 40; k < 50; ++k) rec.accel_mps2[k].x() = 1.5 * 9.80665;
+  EXPECT_EQ(kt::detect_saturation(rec, {})[45] & 1u, 0);
+  kt::SaturationSettings low;
+  low.min_plateau_accel_mps2 = 0.0;
+  EXPECT_NE(kt::detect_saturation(rec, low)[45] & 1u, 0);
 }
 
 TEST(Saturation, OneSampleLessThanMinRunIsNotAPlateau) {
@@ -73,6 +95,7 @@ TEST(Saturation, OneSampleLessThanMinRunIsNotAPlateau) {
   for (std::size_t k = 0; k < rec.size(); ++k) rec.gyro_radps[k] = Vec3(std::sin(0.3 * k), std::cos(0.2 * k), 0.1 * k);
   rec.gyro_radps[5].x() = rec.gyro_radps[6].x() = 2.0;  // the maximum, twice
   kt::SaturationSettings s;
+  s.min_plateau_gyro_radps = 0.0;  // 2 rad/s is below the smallest gyro range; the run length is tested here
   s.min_run = 3;
   EXPECT_EQ(kt::detect_saturation(rec, s)[5] & (1u << 3), 0);
   s.min_run = 2;
@@ -95,6 +118,7 @@ TEST(Saturation, EqualsTheRunByRunDefinitionOnClippedNoise) {
   for (const int min_run : {1, 2, 3, 5}) {
     kt::SaturationSettings s;
     s.min_run = min_run;
+    s.min_plateau_accel_mps2 = s.min_plateau_gyro_radps = 0.0;  // the run logic, at any level
     const auto got = kt::detect_saturation(rec, s);
     const auto want = reference(rec, s);
     std::size_t marked = 0;
@@ -115,7 +139,9 @@ TEST(Saturation, AKnownFullScaleMarksEverySampleBeyondItsFraction) {
   EXPECT_EQ(mask[3] & 0x7, 1u << 1);
   EXPECT_EQ(mask[4] & 0x7, 0);
   EXPECT_EQ(mask[0] & 0x7, 0);  // with a full scale, a constant axis is not a plateau
-  EXPECT_NE(mask[0] & (1u << 3), 0);  // the gyro (no full scale) still by plateaus: constant x
+  // the gyro (no full scale) still by plateaus: a constant x at a plausible clip level
+  for (std::size_t k = 0; k < rec.size(); ++k) rec.gyro_radps[k].x() = 35.0;
+  EXPECT_NE(kt::detect_saturation(rec, {})[0] & (1u << 3), 0);
 }
 
 }  // namespace
