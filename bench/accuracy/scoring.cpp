@@ -85,6 +85,8 @@ RecordingScore score_recording(const sim::Simulation& sim, const Analysis& analy
       s.peak_speed_mps = best->peak_speed_mps;
       s.backswing_height_m = best->backswing_height_m;
       s.path_length_m = best->path_length_m;
+      s.peak_speed_sigma_mps = best->peak_speed_sigma_mps;
+      s.backswing_height_sigma_m = best->backswing_height_sigma_m;
     }
     score_trajectory(sim, sim.kicks[k], analysis.reconstruction.trajectory, s);
     out.kicks.push_back(s);

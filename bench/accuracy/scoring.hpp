@@ -40,6 +40,7 @@ struct KickScore {
   std::size_t saturated_samples = 0;  ///< recorded samples of the kick with a saturated axis
   // the method's kick metrics (when detected)
   std::optional<double> peak_speed_mps, backswing_height_m, path_length_m;
+  std::optional<double> peak_speed_sigma_mps, backswing_height_sigma_m;  ///< the method's 1-sigma, when it gives one
   // trajectory over the true kick window (when the method ran)
   std::optional<double> position_rmse_m, velocity_rmse_mps, velocity_rmse_along_kick_mps, heading_deg;
 };

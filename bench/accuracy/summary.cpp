@@ -65,12 +65,29 @@ Row summarise(const std::string& method, bool calibrated, const std::vector<Reco
         peak_rel.push_back(std::abs(pe));
         bs_abs.push_back(std::abs(be));
         bs_rel.push_back(std::abs(be) / k.true_backswing_height_m);
+        if (k.peak_speed_sigma_mps && k.backswing_height_sigma_m && *k.peak_speed_sigma_mps > 0.0 &&
+            *k.backswing_height_sigma_m > 0.0) {
+          const double zp = (*k.peak_speed_mps - k.true_peak_speed_mps) / *k.peak_speed_sigma_mps;
+          const double zb = be / *k.backswing_height_sigma_m;
+          ++r.sigma_kicks;
+          r.peak_z_rms += zp * zp;
+          r.backswing_z_rms += zb * zb;
+          r.peak_within_2sigma += std::abs(zp) <= 2.0;
+          r.backswing_within_2sigma += std::abs(zb) <= 2.0;
+        }
       } else {  // missed [5]
         peak_rel.push_back(1.0);
         bs_abs.push_back(std::abs(k.true_backswing_height_m));
         bs_rel.push_back(1.0);
       }
     }
+  }
+  if (r.sigma_kicks) {
+    const double ns = static_cast<double>(r.sigma_kicks);
+    r.peak_z_rms = std::sqrt(r.peak_z_rms / ns);
+    r.backswing_z_rms = std::sqrt(r.backswing_z_rms / ns);
+    r.peak_within_2sigma /= ns;
+    r.backswing_within_2sigma /= ns;
   }
   r.detected_once_share = r.true_kicks ? static_cast<double>(r.detected_once) / static_cast<double>(r.true_kicks) : 0.0;
   const double nd = detected ? static_cast<double>(detected) : std::nan("");
@@ -121,6 +138,12 @@ std::string format_table(const std::string& title, const std::vector<Row>& rows)
     out += fmt::format(" {}{} {}/{}/{}", r.method, r.calibrated ? "+calib" : "", r.missed, r.detected_more,
                        r.false_detections);
   out += ")\n";
+  std::string sig;
+  for (const Row& r : rows)
+    if (r.sigma_kicks)
+      sig += fmt::format(" {}{}: rms z {:.2f} / {:.2f}, within 2 sigma {:.0f}% / {:.0f}%;", r.method, r.calibrated ? "+calib" : "",
+                         r.peak_z_rms, r.backswing_z_rms, 100.0 * r.peak_within_2sigma, 100.0 * r.backswing_within_2sigma);
+  if (!sig.empty()) out += fmt::format("{:<15} (sigmas, peak / backswing, z = error/sigma:{})\n", "", sig.substr(0, sig.size() - 1));
   return out;
 }
 
@@ -139,6 +162,11 @@ nlohmann::json to_json(const Row& r) {
           {"true_kicks", r.true_kicks},
           {"detected_once", r.detected_once},
           {"detected_more_than_once", r.detected_more},
+          {"sigma_check", {{"kicks", r.sigma_kicks},
+                           {"peak_speed_z_rms", num(r.sigma_kicks ? r.peak_z_rms : std::nan(""))},
+                           {"backswing_height_z_rms", num(r.sigma_kicks ? r.backswing_z_rms : std::nan(""))},
+                           {"peak_speed_within_2_sigma", num(r.sigma_kicks ? r.peak_within_2sigma : std::nan(""))},
+                           {"backswing_height_within_2_sigma", num(r.sigma_kicks ? r.backswing_within_2sigma : std::nan(""))}}},
           {"missed", r.missed},
           {"method_failures", r.method_failures},
           {"false_detections", r.false_detections},

@@ -45,6 +45,10 @@ struct Row {
   Stats position_rmse_m, velocity_rmse_mps, velocity_rmse_along_kick_mps;
   Stats peak_rel_error, backswing_rel_error, backswing_abs_error_m;  ///< |error|, missed kicks included [5]
   Stats peak_signed_rel_error, backswing_signed_error_m;             ///< signed, detected kicks only
+  /// The method's sigmas against its errors [6], over detected kicks with a sigma:
+  /// z = error / sigma; rms z (1 for honest sigmas, < 1 conservative) and the share with |z| <= 2 (95 %).
+  std::size_t sigma_kicks = 0;
+  double peak_z_rms = 0.0, backswing_z_rms = 0.0, peak_within_2sigma = 0.0, backswing_within_2sigma = 0.0;
 };
 
 Row summarise(const std::string& method, bool calibrated, const std::vector<RecordingScore>& recordings);

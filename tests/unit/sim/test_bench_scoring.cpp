@@ -82,6 +82,30 @@ TEST(BenchScoring, MissedKicksCountAsHundredPercentAndSplitsAreCounted) {
   EXPECT_DOUBLE_EQ(r.peak_rel_error.median, 0.5);  // {0, 1}
 }
 
+// Known answer for the sigma check: errors of +1 and -3 sigma on peak speed
+// (rms z = sqrt(5), one of two within 2 sigma) and of exactly 0.5 sigma on the height.
+TEST(BenchScoring, SigmaCheckIsTheRmsOfErrorOverSigma) {
+  const sim::Simulation sim = sim::simulate(7, sim::scenario_settings("paper"));
+  std::vector<RecordingScore> recs;
+  for (const double z : {1.0, -3.0}) {
+    Analysis a = truth_as_analysis(sim);
+    KickMetrics& k = a.kicks[0];
+    k.peak_speed_sigma_mps = 0.1;
+    k.peak_speed_mps += z * 0.1;
+    k.backswing_height_sigma_m = 0.02;
+    k.backswing_height_m += 0.5 * 0.02;
+    recs.push_back(score_recording(sim, a));
+  }
+  const Row r = summarise("m", false, recs);
+  EXPECT_EQ(r.sigma_kicks, 2u);
+  EXPECT_NEAR(r.peak_z_rms, std::sqrt(5.0), 1e-9);
+  EXPECT_NEAR(r.backswing_z_rms, 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(r.peak_within_2sigma, 0.5);
+  EXPECT_DOUBLE_EQ(r.backswing_within_2sigma, 1.0);
+  // a method without sigmas is not in the check
+  EXPECT_EQ(summarise("m", false, {score_recording(sim, truth_as_analysis(sim))}).sigma_kicks, 0u);
+}
+
 TEST(BenchScoring, PercentilesInterpolateBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(percentile({1.0, 2.0, 3.0, 4.0, 5.0}, 0.5), 3.0);
   EXPECT_DOUBLE_EQ(percentile({1.0, 2.0, 3.0, 4.0, 5.0}, 0.95), 4.8);
