@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 #include <cctype>
 #include <atomic>
 #include <filesystem>
@@ -75,9 +76,16 @@ std::string run_one(const std::string& input, const fs::path& out, const Analyze
   r.kicks = a.kicks;
   r.warnings = a.warnings;
   r.write_signals = o.signals || o.report;  // the report's acceleration and angular-rate figures read signals.csv
-  io::write_analysis(r, out);
-  // the report is rendered from the folder just written (as `kicktrack report` would) and staged: all or nothing
-  if (o.report) report::write_report(io::read_analysis_dir(out), nullptr, out / "report");
+  // the report is rendered from the staged analysis (read back as `kicktrack report` would) into
+  // staging/report before anything is moved into place: the analysis and its report are all or nothing
+  std::function<void(const fs::path&)> render;
+  if (o.report)
+    render = [&](const fs::path& staging) {
+      io::AnalysisDir staged = io::read_analysis_dir(staging);
+      staged.dir = out;  // messages name the folder the user asked for
+      report::write_report(staged, nullptr, staging / "report");
+    };
+  io::write_analysis(r, out, render);
   return summary(input, a);
 }
 

@@ -10,4 +10,5 @@ kicktrack_test(test_io
     unit/io/test_format_fixed.cpp
     unit/io/test_parse_number.cpp
     unit/io/test_estimate_rows.cpp
-    unit/io/test_median_step.cpp)
+    unit/io/test_median_step.cpp
+    unit/io/test_atomic_dir.cpp)

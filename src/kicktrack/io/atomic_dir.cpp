@@ -38,7 +38,9 @@ void AtomicOutputDir::commit() {
   fs::create_directories(target_, ec);
   if (ec) throw InputError({target_.string(), {}, {}}, "cannot create the output folder: " + ec.message());
   for (const auto& entry : fs::directory_iterator(staging_)) {
-    fs::rename(entry.path(), target_ / entry.path().filename(), ec);  // atomic per file, same filesystem
+    const fs::path to = target_ / entry.path().filename();
+    if (entry.is_directory(ec) && fs::is_directory(to, ec)) fs::remove_all(to, ec);  // rename() does not replace a full folder
+    fs::rename(entry.path(), to, ec);  // atomic per file, same filesystem
     if (ec) throw InputError({target_.string(), {}, {}}, "cannot move results into place: " + ec.message());
   }
   committed_ = true;

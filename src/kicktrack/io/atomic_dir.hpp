@@ -16,7 +16,11 @@ class AtomicOutputDir {
 
   /// Path in the staging folder to write `name` into.
   std::filesystem::path file(const std::string& name) const;
-  /// Moves every staged file into the target folder (created if missing).
+  /// The staging folder itself (a finished sub-folder written there, e.g. a
+  /// report, is moved into place by commit() like a file).
+  const std::filesystem::path& staging() const { return staging_; }
+  /// Moves every staged file and sub-folder into the target folder (created if
+  /// missing); a sub-folder replaces one of the same name.
   void commit();
 
  private:

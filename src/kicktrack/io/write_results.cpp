@@ -101,7 +101,8 @@ void write_signals_csv(const ImuRecording& rec, const Reconstruction& recon, con
 
 }  // namespace
 
-void write_analysis(const AnalysisResult& r, const std::filesystem::path& dir) {
+void write_analysis(const AnalysisResult& r, const std::filesystem::path& dir,
+                    const std::function<void(const std::filesystem::path& staging)>& before_commit) {
   AtomicOutputDir out(dir);
   {
     TextFile f(out.file("kicks.json"));
@@ -114,6 +115,7 @@ void write_analysis(const AnalysisResult& r, const std::filesystem::path& dir) {
       write_attitude_csv(r.reconstruction->trajectory, out.file("attitude.csv"));
     if (r.write_signals && r.recording) write_signals_csv(*r.recording, *r.reconstruction, out.file("signals.csv"));
   }
+  if (before_commit) before_commit(out.staging());
   out.commit();
 }
 

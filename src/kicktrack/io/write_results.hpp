@@ -1,6 +1,7 @@
 #pragma once
 // The output contract of `kicktrack analyze` (README "Output files").
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,11 @@ std::string kicks_json(const AnalysisResult& result);
 /// Writes kicks.json, trajectory.csv, attitude.csv (when the method gives an
 /// attitude) and, when result.write_signals, signals.csv into `dir` atomically: everything goes to a temporary sibling folder first and is
 /// moved into place only when all files are complete.
-void write_analysis(const AnalysisResult& result, const std::filesystem::path& dir);
+/// `before_commit`, when given, runs with the staging folder once every file is
+/// written there (e.g. to render the report from it into staging/report), so
+/// that it is all or nothing together with the analysis.
+void write_analysis(const AnalysisResult& result, const std::filesystem::path& dir,
+                    const std::function<void(const std::filesystem::path& staging)>& before_commit = {});
 
 /// trajectory.csv text: header exactly "t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps".
 void write_trajectory_csv(const Trajectory& traj, const std::filesystem::path& file);

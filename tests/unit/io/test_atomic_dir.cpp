@@ -1,0 +1,64 @@
+// io::AtomicOutputDir: nothing reaches the target before commit(), a failed run
+// leaves the target as it was, and a staged sub-folder (the report) replaces
+// the previous one on commit.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "kicktrack/io/atomic_dir.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("kicktrack-atomic-" + name + "-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  fs::remove_all(d);
+  return d;
+}
+
+void write(const fs::path& f, const std::string& text) { std::ofstream(f) << text; }
+std::string read(const fs::path& f) {
+  std::ifstream in(f);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(AtomicOutputDir, NothingArrivesBeforeCommitAndAFailureLeavesTheTargetAsItWas) {
+  const fs::path target = fresh_dir("fail");
+  fs::create_directories(target);
+  write(target / "kicks.json", "old");
+  try {
+    kt::io::AtomicOutputDir out(target);
+    write(out.file("kicks.json"), "new");
+    EXPECT_EQ(read(target / "kicks.json"), "old");
+    throw std::runtime_error("the run fails before commit");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(read(target / "kicks.json"), "old");
+  for (const auto& e : fs::directory_iterator(target.parent_path()))
+    EXPECT_EQ(e.path().filename().string().find("." + target.filename().string() + ".partial-"), std::string::npos)
+        << "staging folder left behind: " << e.path();
+  fs::remove_all(target);
+}
+
+TEST(AtomicOutputDir, AStagedSubFolderReplacesThePreviousOne) {
+  const fs::path target = fresh_dir("sub");
+  fs::create_directories(target / "report");
+  write(target / "report" / "stale.svg", "stale");
+  {
+    kt::io::AtomicOutputDir out(target);
+    write(out.file("kicks.json"), "k");
+    fs::create_directory(out.staging() / "report");
+    write(out.staging() / "report" / "report.html", "fresh");
+    out.commit();
+  }
+  EXPECT_EQ(read(target / "kicks.json"), "k");
+  EXPECT_EQ(read(target / "report" / "report.html"), "fresh");
+  EXPECT_FALSE(fs::exists(target / "report" / "stale.svg"));
+  fs::remove_all(target);
+}
+
+}  // namespace
