@@ -15,7 +15,8 @@ double closure(const ImuRecording& rec) { return real::closure_error_m(reconstru
 
 // Regression bounds at the measured closure plus ~20-40 %. The issue-4 targets
 // (short_walk <= 0.04 m, long_walk <= 0.2 m) are NOT met yet: measured
-// 0.045 m and 0.366 m (openshoe 0.143 m) with gravity tied to the accelerometer
+// 0.051 m and 0.321 m (openshoe 0.141 m) with a 0.02 s covariance step (0.045 /
+// 0.366 / 0.143 m at 0.01 s) with gravity tied to the accelerometer
 // bias and relative noise 0.0015; 0.115 / 0.594 / 0.206 m before that, 0.283 /
 // 0.717 m before the level-ground update (docs/method-smoothed.md, "Known limits").
 TEST(SmoothedReal, XioShortWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "short_walk")), 0.08); }

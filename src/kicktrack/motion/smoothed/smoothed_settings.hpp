@@ -100,8 +100,11 @@ struct SmoothedSettings {
   SaturationBridgeSettings saturation_bridge;
   /// Covariance propagation and pseudo-measurements happen once per block of
   /// samples of about this length (the nominal state is integrated at every
-  /// sample). 0.01 s = every sample at 100 Hz, every 10th at 1 kHz.
-  double covariance_step_s = 0.01;
+  /// sample). 0.02 s = every 2nd sample at 100 Hz, every 20th at 1 kHz. 0.01 s
+  /// gave the same simulator figures (bench_accuracy, every scenario within
+  /// +-0.001 m / 0.002 m/s / 0.1 %) and real closures within +-5 cm (short_walk
+  /// 0.045 vs 0.051 m, long_walk 0.366 vs 0.321 m) at 1.4x the filter's cost.
+  double covariance_step_s = 0.02;
   /// A smoothing window (motion + the still phase after it) is closed after
   /// this long even without a still phase, bounding memory.
   double max_window_s = 60.0;
