@@ -221,6 +221,13 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_option("--paper-levelling", p.levelling, "eq. (8) as printed (paper) or four-quadrant (exact)")
       ->transform(CLI::CheckedTransformer(lev))->group(g);
 
+  SmoothedSettings& sm = o->analyze.method.smoothed;
+  const char* sg = "Default method (--method smoothed, docs/method-smoothed.md)";
+  cmd->add_option("--smoothed-level-ground-sigma-m", sm.noise.level_ground_sigma_m,
+                  "1-sigma of the level-ground prior (the sensor is back at the first rest's height in every still "
+                  "phase); 0 turns it off: stairs, slopes, a raised surface")
+      ->capture_default_str()->group(sg);
+
   KickSettings& k = o->analyze.kicks;
   const char* kg = "Kick detection";
   cmd->add_option("--kick-min-peak-speed-mps", k.min_peak_speed_mps, "a motion is a kick when its peak speed reaches this")

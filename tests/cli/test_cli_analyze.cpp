@@ -185,3 +185,25 @@ TEST(CliAnalyze, UnknownMethodIsAUsageError) {
 }
 
 }  // namespace
+
+namespace {
+
+// The level-ground prior can be turned off (stairs, slopes): the result changes
+// (it is in use by default) and stays a sensible kick; a negative sigma is refused.
+TEST(CliAnalyze, LevelGroundPriorCanBeTurnedOff) {
+  const fs::path on = fresh_dir("level-on") / "r", off = fresh_dir("level-off") / "r";
+  ASSERT_EQ(run_cli("analyze " + kExample + " -q --out " + on.string()).status, 0);
+  const auto r = run_cli("analyze " + kExample + " -q --smoothed-level-ground-sigma-m 0 --out " + off.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(slurp(on / "trajectory.csv"), slurp(off / "trajectory.csv"));
+  const auto j = nlohmann::json::parse(slurp(off / "kicks.json"));
+  ASSERT_EQ(j["kicks"].size(), 1u);
+  EXPECT_NEAR(j["kicks"][0]["peak_speed_mps"].get<double>(), 8.14, 0.2);  // the example's truth
+  const fs::path bad = fresh_dir("level-bad") / "r";
+  const auto b = run_cli("analyze " + kExample + " --smoothed-level-ground-sigma-m -1 --out " + bad.string());
+  EXPECT_NE(b.status, 0);
+  EXPECT_NE(b.out.find("level_ground_sigma_m"), std::string::npos) << b.out;
+  EXPECT_FALSE(fs::exists(bad));
+}
+
+}  // namespace
