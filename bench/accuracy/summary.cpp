@@ -39,6 +39,7 @@ Row summarise(const std::string& method, bool calibrated, const std::vector<Reco
   std::vector<double> pos, vel, vel_k, peak_rel, bs_rel, bs_abs, peak_signed, bs_signed;
   double path_i = 0, path_t = 0, peak_i = 0, peak_t = 0, bs_i = 0, bs_t = 0;
   std::size_t detected = 0;
+  double zp2 = 0, zb2 = 0, zp_in = 0, zb_in = 0;  // sigma check sums
   for (const RecordingScore& rec : recordings) {
     r.false_detections += rec.false_detections;
     for (const KickScore& k : rec.kicks) {
@@ -70,10 +71,10 @@ Row summarise(const std::string& method, bool calibrated, const std::vector<Reco
           const double zp = (*k.peak_speed_mps - k.true_peak_speed_mps) / *k.peak_speed_sigma_mps;
           const double zb = be / *k.backswing_height_sigma_m;
           ++r.sigma_kicks;
-          r.peak_z_rms += zp * zp;
-          r.backswing_z_rms += zb * zb;
-          r.peak_within_2sigma += std::abs(zp) <= 2.0;
-          r.backswing_within_2sigma += std::abs(zb) <= 2.0;
+          zp2 += zp * zp;
+          zb2 += zb * zb;
+          zp_in += std::abs(zp) <= 2.0;
+          zb_in += std::abs(zb) <= 2.0;
         }
       } else {  // missed [5]
         peak_rel.push_back(1.0);
@@ -84,10 +85,10 @@ Row summarise(const std::string& method, bool calibrated, const std::vector<Reco
   }
   if (r.sigma_kicks) {
     const double ns = static_cast<double>(r.sigma_kicks);
-    r.peak_z_rms = std::sqrt(r.peak_z_rms / ns);
-    r.backswing_z_rms = std::sqrt(r.backswing_z_rms / ns);
-    r.peak_within_2sigma /= ns;
-    r.backswing_within_2sigma /= ns;
+    r.peak_z_rms = std::sqrt(zp2 / ns);
+    r.backswing_z_rms = std::sqrt(zb2 / ns);
+    r.peak_within_2sigma = zp_in / ns;
+    r.backswing_within_2sigma = zb_in / ns;
   }
   r.detected_once_share = r.true_kicks ? static_cast<double>(r.detected_once) / static_cast<double>(r.true_kicks) : 0.0;
   const double nd = detected ? static_cast<double>(detected) : std::nan("");
@@ -163,10 +164,10 @@ nlohmann::json to_json(const Row& r) {
           {"detected_once", r.detected_once},
           {"detected_more_than_once", r.detected_more},
           {"sigma_check", {{"kicks", r.sigma_kicks},
-                           {"peak_speed_z_rms", num(r.sigma_kicks ? r.peak_z_rms : std::nan(""))},
-                           {"backswing_height_z_rms", num(r.sigma_kicks ? r.backswing_z_rms : std::nan(""))},
-                           {"peak_speed_within_2_sigma", num(r.sigma_kicks ? r.peak_within_2sigma : std::nan(""))},
-                           {"backswing_height_within_2_sigma", num(r.sigma_kicks ? r.backswing_within_2sigma : std::nan(""))}}},
+                           {"peak_speed_z_rms", num(r.peak_z_rms)},
+                           {"backswing_height_z_rms", num(r.backswing_z_rms)},
+                           {"peak_speed_within_2_sigma", num(r.peak_within_2sigma)},
+                           {"backswing_height_within_2_sigma", num(r.backswing_within_2sigma)}}},
           {"missed", r.missed},
           {"method_failures", r.method_failures},
           {"false_detections", r.false_detections},

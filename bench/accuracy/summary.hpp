@@ -13,6 +13,7 @@
 //  kicks, a missed kick counting as a relative error of 100 % (the method
 //  reported nothing, as if it had reported 0) and as its true height as the
 //  backswing error in metres.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -48,7 +49,9 @@ struct Row {
   /// The method's sigmas against its errors [6], over detected kicks with a sigma:
   /// z = error / sigma; rms z (1 for honest sigmas, < 1 conservative) and the share with |z| <= 2 (95 %).
   std::size_t sigma_kicks = 0;
-  double peak_z_rms = 0.0, backswing_z_rms = 0.0, peak_within_2sigma = 0.0, backswing_within_2sigma = 0.0;
+  /// NaN when no detected kick had sigmas.
+  double peak_z_rms = std::nan(""), backswing_z_rms = std::nan(""), peak_within_2sigma = std::nan(""),
+         backswing_within_2sigma = std::nan("");
 };
 
 Row summarise(const std::string& method, bool calibrated, const std::vector<RecordingScore>& recordings);

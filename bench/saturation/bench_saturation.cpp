@@ -51,28 +51,6 @@ namespace kt::bench {
 namespace {
 
 
-/// The simulator's interval mean of the ideal signals (sim/simulate.cpp, averaged_signals).
-void interval_mean(const sim::MotionPlan& plan, double a, double b, double substep_s, Vec3& f, Vec3& w) {
-  constexpr double node = 0.7745966692414834, w0 = 8.0 / 9.0, w1 = 5.0 / 9.0;
-  const int m = std::max(1, static_cast<int>(std::ceil((b - a) / substep_s - 1e-9)));
-  const double h = (b - a) / m;
-  f.setZero();
-  w.setZero();
-  Vec3 fi, wi;
-  for (int j = 0; j < m; ++j) {
-    const double mid = a + (j + 0.5) * h;
-    const double nodes[3] = {mid - node * 0.5 * h, mid, mid + node * 0.5 * h};
-    const double weights[3] = {w1, w0, w1};
-    for (int q = 0; q < 3; ++q) {
-      sim::ideal_signals(plan, nodes[q], fi, wi);
-      f += weights[q] * 0.5 * fi;
-      w += weights[q] * 0.5 * wi;
-    }
-  }
-  f /= m;
-  w /= m;
-}
-
 struct Options {
   std::string scenario = "hard";
   std::uint64_t base_seed = 2000;  ///< bench_accuracy's hard seeds (session: 5000)
@@ -139,7 +117,7 @@ RecordingResult run_recording(std::uint64_t seed, const sim::SimulationSettings&
       for (std::size_t j = k >= 15 ? k - 15 : 0; j < std::min(rec.size(), k + 16); ++j) near = near || sat[j];
       if (!near) continue;
       Vec3 f, w;
-      interval_mean(sim.plan, sim.truth_t_s[k] - 0.5 * dt, sim.truth_t_s[k] + 0.5 * dt, settings.sensor.antialias_substep_s, f, w);
+      sim::averaged_signals(sim.plan, sim.truth_t_s[k] - 0.5 * dt, sim.truth_t_s[k] + 0.5 * dt, settings.sensor.antialias_substep_s, f, w);
       const Vec3 fa_true = sim::apply_accel_errors(sim.errors, f), wg_true = sim::apply_gyro_errors(sim.errors, w);
       const Vec3 &a = rec.accel_mps2[k], &g = rec.gyro_radps[k];
       r.windows += fmt::format("{},{},{:.6f},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", seed, k,
@@ -161,7 +139,7 @@ RecordingResult run_recording(std::uint64_t seed, const sim::SimulationSettings&
       if (clipped) {
         Vec3 f, w;
         const double t = sim.truth_t_s[k];
-        interval_mean(sim.plan, t - 0.5 * dt, t + 0.5 * dt, settings.sensor.antialias_substep_s, f, w);
+        sim::averaged_signals(sim.plan, t - 0.5 * dt, t + 0.5 * dt, settings.sensor.antialias_substep_s, f, w);
         const Vec3 truth = axis < 3 ? sim::apply_accel_errors(sim.errors, f) : sim::apply_gyro_errors(sim.errors, w);
         const int c = axis % 3;
         const double x = truth[c];

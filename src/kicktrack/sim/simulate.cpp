@@ -22,6 +22,8 @@ bool still_over(const MotionPlan& plan, double a, double b) {
   return true;
 }
 
+}  // namespace
+
 /// Average of the ideal signals over [a, b] (Gauss-Legendre on sub-steps).
 void averaged_signals(const MotionPlan& plan, double a, double b, double substep_s, Vec3& f, Vec3& w) {
   const int m = std::max(1, static_cast<int>(std::ceil((b - a) / substep_s - 1e-9)));
@@ -42,8 +44,6 @@ void averaged_signals(const MotionPlan& plan, double a, double b, double substep
   f /= m;
   w /= m;
 }
-
-}  // namespace
 
 void ideal_signals(const MotionPlan& plan, double t_s, Vec3& accel_mps2, Vec3& gyro_radps) {
   const SensorJet j = plan.at(t_s);

@@ -61,6 +61,10 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings);
 /// Specific force and body rate of the plan at t (instantaneous, exact).
 void ideal_signals(const MotionPlan& plan, double t_s, Vec3& accel_mps2, Vec3& gyro_radps);
 
+/// Mean of the ideal signals over [a_s, b_s]: the simulator's anti-alias
+/// average (3-point Gauss-Legendre on sub-steps of at most `substep_s`).
+void averaged_signals(const MotionPlan& plan, double a_s, double b_s, double substep_s, Vec3& accel_mps2, Vec3& gyro_radps);
+
 /// The named scenarios (docs/simulator.md): paper, hard, fast-rate, any-mount, session.
 struct Scenario {
   std::string name;
