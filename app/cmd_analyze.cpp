@@ -1,6 +1,6 @@
 // `kicktrack analyze INPUT... --out DIR`: reconstruct every kick of a recording
-// and write the contract files (kicks.json, trajectory.csv, attitude.csv; signals.csv
-// with --signals or --report) atomically.
+// and write the contract files (kicks.json, trajectory.csv; attitude.csv with
+// --attitude or --report, signals.csv with --signals or --report) atomically.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -36,7 +36,8 @@ struct AnalyzeOptions {
   std::string frame = "world";
   std::string calibration_file;
   bool report = false;
-  bool signals = false;  // signals.csv (opt-in: it repeats the input; --report implies it)
+  bool attitude = false;  // attitude.csv (opt-in: 52 B/sample, not a contract file; --report implies it)
+  bool signals = false;   // signals.csv (opt-in: it repeats the input; --report implies it)
   bool quiet = false;
   unsigned jobs = 0;
   io::ReadSettings read;
@@ -75,6 +76,7 @@ std::string run_one(const std::string& input, const fs::path& out, const Analyze
   r.reconstruction = &a.reconstruction;
   r.kicks = a.kicks;
   r.warnings = a.warnings;
+  r.write_attitude = o.attitude || o.report;  // the report's sensor axes along the path read attitude.csv
   r.write_signals = o.signals || o.report;  // the report's acceleration and angular-rate figures read signals.csv
   // the report is rendered from the staged analysis (read back as `kicktrack report` would) into
   // staging/report before anything is moved into place: the analysis and its report are all or nothing
@@ -190,9 +192,11 @@ void add_analyze_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--calibration", o->calibration_file, "calibration JSON from `kicktrack calibrate`")
       ->check(CLI::ExistingFile);
+  cmd->add_flag("--attitude", o->attitude,
+                "also write attitude.csv: the sensor-to-world rotation per sample (t_s,qw,qx,qy,qz)");
   cmd->add_flag("--signals", o->signals,
                 "also write signals.csv: the input in SI units with the stationary and saturated flags per sample");
-  cmd->add_flag("--report", o->report, "also write the HTML report and SVG figures into DIR/report/ (implies --signals)");
+  cmd->add_flag("--report", o->report, "also write the HTML report and SVG figures into DIR/report/ (implies --attitude and --signals)");
   cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
   cmd->add_option("-j,--jobs", o->jobs, "parallel jobs for several inputs (default: all cores)");
   add_reader_options(cmd, o->read);

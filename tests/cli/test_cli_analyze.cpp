@@ -144,13 +144,14 @@ TEST(CliAnalyze, ARecordingWithoutAKickGivesZeroKicksAndAWarning) {
 TEST(CliAnalyze, SignalsCsvOnlyWithTheSignalsOption) {
   const std::string xio_example = std::string(KICKTRACK_SOURCE_DIR) + "/examples/gentle-kick/recording.xio.csv";
   const fs::path dir = fresh_dir("signals");
-  // By default: the contract files, no signals.csv.
+  // By default: the contract files only, no attitude.csv, no signals.csv.
   const auto plain = run_cli("analyze " + xio_example + " --method paper -q --out " + (dir / "plain").string());
   ASSERT_EQ(plain.status, 0) << plain.out;
   EXPECT_TRUE(fs::exists(dir / "plain" / "kicks.json"));
   EXPECT_TRUE(fs::exists(dir / "plain" / "trajectory.csv"));
-  EXPECT_TRUE(fs::exists(dir / "plain" / "attitude.csv"));
+  EXPECT_FALSE(fs::exists(dir / "plain" / "attitude.csv"));
   EXPECT_FALSE(fs::exists(dir / "plain" / "signals.csv"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "plain"), fs::directory_iterator()), 2);
   // --signals: the input in SI units, one row per sample, and the same other files.
   const auto with = run_cli("analyze " + xio_example + " --method paper -q --signals --out " + (dir / "with").string());
   ASSERT_EQ(with.status, 0) << with.out;
@@ -176,6 +177,34 @@ TEST(CliAnalyze, SignalsCsvOnlyWithTheSignalsOption) {
   ASSERT_EQ(rep.status, 0) << rep.out;
   EXPECT_EQ(slurp(dir / "rep" / "signals.csv"), sig);
   EXPECT_TRUE(fs::exists(dir / "rep" / "report" / "kick1_acceleration.svg"));
+  EXPECT_TRUE(fs::exists(dir / "rep" / "attitude.csv"));  // --report implies --attitude too
+}
+
+TEST(CliAnalyze, AttitudeCsvOnlyWithTheAttitudeOption) {
+  const std::string xio_example = std::string(KICKTRACK_SOURCE_DIR) + "/examples/gentle-kick/recording.xio.csv";
+  const fs::path dir = fresh_dir("attitude");
+  for (const std::string method : {"paper", "smoothed"}) {
+    const fs::path plain = dir / (method + "-plain"), with = dir / (method + "-with");
+    ASSERT_EQ(run_cli("analyze " + xio_example + " --method " + method + " -q --out " + plain.string()).status, 0);
+    EXPECT_FALSE(fs::exists(plain / "attitude.csv")) << method;
+    const auto r = run_cli("analyze " + xio_example + " --method " + method + " -q --attitude --out " + with.string());
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_FALSE(fs::exists(with / "signals.csv")) << method;
+    // The other files do not change with the option.
+    EXPECT_EQ(slurp(with / "trajectory.csv"), slurp(plain / "trajectory.csv")) << method;
+    EXPECT_EQ(slurp(with / "kicks.json"), slurp(plain / "kicks.json")) << method;
+    // attitude.csv: the header, one row per sample, unit quaternions; the first row is the first sample's time.
+    const std::string att = slurp(with / "attitude.csv");
+    ASSERT_FALSE(att.empty()) << method;
+    EXPECT_EQ(att.substr(0, att.find('\n')), "t_s,qw,qx,qy,qz");
+    const auto j = nlohmann::json::parse(slurp(with / "kicks.json"));
+    EXPECT_EQ(static_cast<std::size_t>(std::count(att.begin(), att.end(), '\n')) - 1, j["samples"].get<std::size_t>());
+    const std::string row1 = att.substr(att.find('\n') + 1, att.find('\n', att.find('\n') + 1) - att.find('\n') - 1);
+    double v[5];
+    ASSERT_EQ(std::sscanf(row1.c_str(), "%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4]), 5) << row1;
+    EXPECT_EQ(v[0], 0.0);
+    EXPECT_NEAR(v[1] * v[1] + v[2] * v[2] + v[3] * v[3] + v[4] * v[4], 1.0, 1e-6) << row1;
+  }
 }
 
 TEST(CliAnalyze, UnknownMethodIsAUsageError) {

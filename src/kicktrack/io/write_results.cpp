@@ -111,7 +111,7 @@ void write_analysis(const AnalysisResult& r, const std::filesystem::path& dir,
   }
   if (r.reconstruction) {
     write_trajectory_csv(r.reconstruction->trajectory, out.file("trajectory.csv"));
-    if (!r.reconstruction->trajectory.q_world_sensor.empty())
+    if (r.write_attitude && !r.reconstruction->trajectory.q_world_sensor.empty())
       write_attitude_csv(r.reconstruction->trajectory, out.file("attitude.csv"));
     if (r.write_signals && r.recording) write_signals_csv(*r.recording, *r.reconstruction, out.file("signals.csv"));
   }

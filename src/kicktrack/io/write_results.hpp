@@ -19,6 +19,9 @@ struct AnalysisResult {
   const Reconstruction* reconstruction = nullptr;
   std::vector<KickMetrics> kicks;
   std::vector<Warning> warnings;  ///< all warnings (reader, method, kick detection)
+  /// Also write attitude.csv (q_world_sensor per sample, when the method gives one;
+  /// `analyze --attitude`, implied by --report). Not a contract file: 52 B/sample.
+  bool write_attitude = false;
   /// Also write signals.csv (the input in SI units with the stationary and saturated
   /// flags; `analyze --signals`, implied by --report). Needs `recording`.
   bool write_signals = false;
@@ -27,9 +30,10 @@ struct AnalysisResult {
 /// kicks.json as a JSON text (the contract: method, sample_rate_hz, samples, warnings, kicks).
 std::string kicks_json(const AnalysisResult& result);
 
-/// Writes kicks.json, trajectory.csv, attitude.csv (when the method gives an
-/// attitude) and, when result.write_signals, signals.csv into `dir` atomically: everything goes to a temporary sibling folder first and is
-/// moved into place only when all files are complete.
+/// Writes kicks.json and trajectory.csv (the contract files), and, when asked,
+/// attitude.csv (result.write_attitude, when the method gives an attitude) and
+/// signals.csv (result.write_signals) into `dir` atomically: everything goes to a
+/// temporary sibling folder first and is moved into place only when all files are complete.
 /// `before_commit`, when given, runs with the staging folder once every file is
 /// written there (e.g. to render the report from it into staging/report), so
 /// that it is all or nothing together with the analysis.
