@@ -132,6 +132,8 @@ void run(const AnalyzeOptions& o_in) {
   const bool from_folder = expand_folders(o.inputs);
   o.read.validate();
   o.analyze.method.method = parse_method(o.method);
+  // the paper method's attitude per sample is only needed for attitude.csv (and the report's sensor axes)
+  o.analyze.method.paper.attitude_per_sample = o.attitude || o.report;
   o.analyze.frame = o.frame == "kick" ? OutputFrame::Kick : OutputFrame::World;
   o.analyze.validate();
   if (o.inputs.size() == 1 && !from_folder) {

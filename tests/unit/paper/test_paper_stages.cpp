@@ -133,6 +133,53 @@ TEST(PaperPipeline, VelocityResetsAfterTheStillRun) {
   EXPECT_EQ(r.stationary[560], 0);
 }
 
+// A tumbling sensor (rates up to ~10 rad/s about a moving axis, uneven time steps):
+// the one-pass attitude + rotation gives bit for bit integrate_attitude then rotate_to_initial.
+TEST(PaperStages, OnePassAttitudeAndRotationEqualsTheTwoStages) {
+  const std::size_t n = 5000;
+  std::vector<double> t(n);
+  std::vector<Vec3> gyro(n), accel(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = static_cast<double>(k);
+    t[k] = 0.001 * x + 0.0002 * std::sin(0.37 * x);  // jittered 1 kHz
+    gyro[k] = Vec3(8.0 * std::sin(0.011 * x), -5.0 * std::cos(0.007 * x + 1.0), 10.0 * std::sin(0.003 * x) * std::cos(0.02 * x));
+    accel[k] = Vec3(3.0 * std::cos(0.013 * x), 9.8 + std::sin(0.05 * x), -20.0 * std::sin(0.002 * x));
+  }
+  const std::vector<Quat> q = paper::integrate_attitude(t, gyro);
+  const std::vector<Vec3> a = paper::rotate_to_initial(q, accel);
+  const paper::InitialFrameAccel kept = paper::integrate_and_rotate_to_initial(t, gyro, accel, true);
+  const paper::InitialFrameAccel bare = paper::integrate_and_rotate_to_initial(t, gyro, accel, false);
+  ASSERT_EQ(kept.q_init_sensor.size(), n);
+  ASSERT_EQ(kept.accel_init_mps2.size(), n);
+  EXPECT_TRUE(bare.q_init_sensor.empty());
+  for (std::size_t k = 0; k < n; ++k) {
+    ASSERT_EQ(kept.q_init_sensor[k].coeffs(), q[k].coeffs()) << k;
+    ASSERT_EQ(kept.accel_init_mps2[k], a[k]) << k;
+    ASSERT_EQ(bare.accel_init_mps2[k], a[k]) << k;
+  }
+  // it did turn: the last attitude is far from the first
+  EXPECT_LT(std::abs(q.back().w()), 0.99);
+}
+
+// attitude_per_sample = false leaves q_world_sensor empty and changes nothing else.
+TEST(PaperPipeline, WithoutTheAttitudePerSampleTheRestIsUnchanged) {
+  const ImuRecording rec = test::ideal_recording(
+      100.0, 8.0, [](double t) { return Quat(Eigen::AngleAxisd(t > 5.0 ? 2.0 * (t - 5.0) : 0.0, Vec3(0.2, 1, 0.1).normalized())); },
+      [](double t) { return t > 5.0 ? Vec3(0.4, 2.0, 0.2) : Vec3::Zero(); },
+      [](double t) { return t > 5.0 && t < 6.0 ? Vec3(2.0, -1.0, 0.5) : Vec3::Zero(); });
+  PaperSettings with, without;
+  without.attitude_per_sample = false;
+  const Reconstruction a = reconstruct_paper(rec, with), b = reconstruct_paper(rec, without);
+  EXPECT_EQ(a.trajectory.q_world_sensor.size(), rec.size());
+  EXPECT_TRUE(b.trajectory.q_world_sensor.empty());
+  EXPECT_EQ(a.trajectory.t_s, b.trajectory.t_s);
+  EXPECT_EQ(a.trajectory.p_world_m, b.trajectory.p_world_m);
+  EXPECT_EQ(a.trajectory.v_world_mps, b.trajectory.v_world_mps);
+  EXPECT_EQ(a.stationary, b.stationary);
+  EXPECT_EQ(a.saturated, b.saturated);
+  EXPECT_GT(a.trajectory.p_world_m.back().norm(), 0.1);  // it moved
+}
+
 TEST(PaperPipeline, TooShortForTheGravityWindowIsAnInputError) {
   const ImuRecording rec = test::ideal_recording(
       100.0, 2.0, [](double) { return Quat::Identity(); }, [](double) { return Vec3::Zero(); },

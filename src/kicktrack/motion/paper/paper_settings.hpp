@@ -40,6 +40,10 @@ struct PaperSettings {
   double velocity_threshold_mps = 0.196;
   VelocityThresholdUse velocity_threshold_use = VelocityThresholdUse::PositionInput;
   LevellingFormula levelling = LevellingFormula::Exact;
+  /// Fill trajectory.q_world_sensor, the attitude of every sample (32 B/sample: 115 MB
+  /// per hour at 1 kHz); false leaves it empty (`analyze` without --attitude or --report,
+  /// which write nothing that needs it). Nothing else in the result depends on it.
+  bool attitude_per_sample = true;
 
   void validate() const;
 };

@@ -8,23 +8,25 @@
 
 namespace kt::paper {
 
+namespace {
+/// One step of eqs. (4)-(6).
+inline Quat attitude_step(const Quat& p, const Vec3& w, double dt) {
+  // dQ/dt = 1/2 Q ⊗ [0, ω]  (eq. 4);  Q_k = Q_{k-1} + dQ/dt Δt  (eqs. 5, 6)
+  const Quat omega(0.0, w.x(), w.y(), w.z());
+  const Quat dq = p * omega;
+  Quat next(p.w() + 0.5 * dt * dq.w(), p.x() + 0.5 * dt * dq.x(), p.y() + 0.5 * dt * dq.y(),
+            p.z() + 0.5 * dt * dq.z());
+  next.normalize();  // "after each update of the quaternion, the quaternion must be normalized"
+  return next;
+}
+}  // namespace
+
 std::vector<Quat> integrate_attitude(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps) {
   assert(t_s.size() == gyro_radps.size());
   std::vector<Quat> q(t_s.size());
   if (q.empty()) return q;
   q[0] = Quat::Identity();
-  for (std::size_t k = 1; k < q.size(); ++k) {
-    const double dt = t_s[k] - t_s[k - 1];
-    const Vec3& w = gyro_radps[k];
-    const Quat& p = q[k - 1];
-    // dQ/dt = 1/2 Q ⊗ [0, ω]  (eq. 4);  Q_k = Q_{k-1} + dQ/dt Δt  (eqs. 5, 6)
-    const Quat omega(0.0, w.x(), w.y(), w.z());
-    Quat dq = p * omega;
-    Quat next(p.w() + 0.5 * dt * dq.w(), p.x() + 0.5 * dt * dq.x(), p.y() + 0.5 * dt * dq.y(),
-              p.z() + 0.5 * dt * dq.z());
-    next.normalize();  // "after each update of the quaternion, the quaternion must be normalized"
-    q[k] = next;
-  }
+  for (std::size_t k = 1; k < q.size(); ++k) q[k] = attitude_step(q[k - 1], gyro_radps[k], t_s[k] - t_s[k - 1]);
   return q;
 }
 
@@ -33,6 +35,23 @@ std::vector<Vec3> rotate_to_initial(const std::vector<Quat>& q_init_sensor, cons
   std::vector<Vec3> out(accel_mps2.size());
   for (std::size_t k = 0; k < out.size(); ++k) out[k] = q_init_sensor[k] * accel_mps2[k];  // Q acc Q*
   return out;
+}
+
+InitialFrameAccel integrate_and_rotate_to_initial(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps,
+                                                  const std::vector<Vec3>& accel_mps2, bool keep_attitude) {
+  assert(t_s.size() == gyro_radps.size() && t_s.size() == accel_mps2.size());
+  const std::size_t n = t_s.size();
+  InitialFrameAccel r;
+  if (n == 0) return r;
+  r.accel_init_mps2.resize(n);
+  if (keep_attitude) r.q_init_sensor.resize(n);
+  Quat q = Quat::Identity();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k > 0) q = attitude_step(q, gyro_radps[k], t_s[k] - t_s[k - 1]);
+    r.accel_init_mps2[k] = q * accel_mps2[k];  // Q acc Q*
+    if (keep_attitude) r.q_init_sensor[k] = q;
+  }
+  return r;
 }
 
 GravityOffset gravity_offset(const std::vector<double>& t_s, const std::vector<Vec3>& accel_init_mps2,

@@ -19,6 +19,18 @@ std::vector<Quat> integrate_attitude(const std::vector<double>& t_s, const std::
 /// Eq. (7): acc_transformed = Q ⊗ acc ⊗ Q*, i.e. each sample rotated into the initial frame.
 std::vector<Vec3> rotate_to_initial(const std::vector<Quat>& q_init_sensor, const std::vector<Vec3>& accel_mps2);
 
+/// Eqs. (4)-(7) in one pass: integrate_attitude's recursion, each acceleration sample
+/// rotated by the attitude of its sample as in rotate_to_initial (the same arithmetic,
+/// so the same values, bit for bit). The rotation runs in the shadow of the recursion's
+/// latency (a square root and a division per sample on its chain), and the attitudes
+/// are kept only when asked for (32 B/sample).
+struct InitialFrameAccel {
+  std::vector<Vec3> accel_init_mps2;
+  std::vector<Quat> q_init_sensor;  ///< empty unless keep_attitude
+};
+InitialFrameAccel integrate_and_rotate_to_initial(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps,
+                                                  const std::vector<Vec3>& accel_mps2, bool keep_attitude);
+
 /// Section 2.3: offset_accl = mean of the first samples covering `window_s`
 /// (the paper: 500 samples at 100 Hz). Returns the mean and the sample count used.
 struct GravityOffset {

@@ -27,14 +27,15 @@ Reconstruction reconstruct_paper(const ImuRecording& rec, const PaperSettings& s
   const std::size_t n = rec.size();
   if (n < 2) throw InputError({rec.source, {}, {}}, "the recording holds fewer than 2 samples");
 
-  // 2.2: attitude from the gyro (eqs. 4-6).
-  std::vector<Quat> q_init_sensor = paper::integrate_attitude(rec.t_s, rec.gyro_radps);
+  // 2.2: attitude from the gyro (eqs. 4-6), and the acceleration in the initial frame (eq. 7), in one pass.
+  paper::InitialFrameAccel initial =
+      paper::integrate_and_rotate_to_initial(rec.t_s, rec.gyro_radps, rec.accel_mps2, s.attitude_per_sample);
+  std::vector<Quat> q_init_sensor = std::move(initial.q_init_sensor);  // empty unless s.attitude_per_sample
   paper::GravityOffset g;
   Mat3 T_world_init;
   std::vector<Vec3> accel_db;
   {  // (a scope, so that the intermediate arrays are freed before integration: peak memory)
-    // Acceleration in the initial frame (eq. 7).
-    std::vector<Vec3> accel_init = paper::rotate_to_initial(q_init_sensor, rec.accel_mps2);
+    std::vector<Vec3> accel_init = std::move(initial.accel_init_mps2);
 
     // 2.3: gravity offset from the still start, then levelling by roll and pitch (eqs. 8-10).
     g = paper::gravity_offset(rec.t_s, accel_init, s.gravity_window_s);
@@ -68,9 +69,9 @@ Reconstruction reconstruct_paper(const ImuRecording& rec, const PaperSettings& s
   out.trajectory.t_s = rec.t_s;
   out.trajectory.p_world_m = std::move(integ.p_world_m);
   out.trajectory.v_world_mps = std::move(integ.v_world_mps);
-  // q_world_sensor = q_world_init * q_init_sensor, in place (peak memory).
+  // q_world_sensor = q_world_init * q_init_sensor, in place (peak memory); empty unless s.attitude_per_sample.
   const Quat q_world_init(T_world_init);
-  for (std::size_t k = 0; k < n; ++k) q_init_sensor[k] = (q_world_init * q_init_sensor[k]).normalized();
+  for (std::size_t k = 0; k < q_init_sensor.size(); ++k) q_init_sensor[k] = (q_world_init * q_init_sensor[k]).normalized();
   out.trajectory.q_world_sensor = std::move(q_init_sensor);
   out.stationary = std::move(integ.stationary);
   out.saturated = detect_saturation(rec);
