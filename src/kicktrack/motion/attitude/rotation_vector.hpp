@@ -21,6 +21,33 @@
 // accelerometer sample of the same interval, whose mean specific force is best
 // represented by the attitude at the middle of the interval (the first-order
 // sculling error of using q_k instead is 1/2 [alpha_k]x f dt in velocity).
+//
+// How Exp(phi) and Exp(phi/2) are computed (exp_full_and_half), with a = |phi|:
+//   Exp(phi/2) = [cos(a/4), S(a) phi],  S(a) = sin(a/4)/a,
+// and, both rotations having the same axis, Exp(phi) = Exp(phi/2)^2:
+//   Exp(phi)   = [c^2 - |v|^2, 2 c v]   with c = cos(a/4), v = S(a) phi,
+// (the quaternion square [c, v] (x) [c, v] = [c^2 - v.v, 2 c v] since v x v = 0).
+// For a <= kExpSeriesMaxAngleRad = 2 rad (115 deg in one sample: 11 500 deg/s
+// at 100 Hz, three times any MEMS gyro's range) c and S are Taylor series in
+// y = (a/4)^2 <= 1/4, up to y^7:
+//   cos(a/4) = sum_k (-1)^k y^k / (2k)!,   S(a) = 1/4 sum_k (-1)^k y^k / (2k+1)!.
+// The series alternate with decreasing terms, so the truncation error is below
+// the first omitted term: y^8/16! < 7.3e-19 and y^8/(4 17!) < 1.1e-20, far
+// below a double's rounding (1.1e-16). No square root, division or sine: the
+// angle never appears, only a^2 = phi.phi (and no special case near a = 0).
+// Above 2 rad, quat_exp (sine and cosine) is used. Same values as quat_exp to a
+// few units in the last place (tests/unit/smoothed/test_attitude.cpp).
+//
+// integrate_attitude (batch) splits each block of samples into two passes: the
+// increments Exp(phi_k), Exp(phi_k/2), which do not depend on the attitude,
+// for the whole block first; then the chain q_k = q_{k-1} (x) Exp(phi_k), whose
+// latency limits the speed, with a cheap renormalisation instead of dividing by
+// the norm: with |p|^2 = 1 + e,
+//   q_k = p (3 - |p|^2) / 2   has   |q_k|^2 = (1 + e)(1 - e/2)^2 = 1 - 3/4 e^2 + O(e^3),
+// one Newton step for 1/sqrt(|p|^2) from 1. Applied every step, where e is a few
+// rounding errors (~1e-16), it keeps |q| = 1 to rounding, like the exact
+// normalisation. attitude_step (one step from any caller's q_prev) keeps the
+// exact normalisation, which holds for any |q_prev|.
 #include <vector>
 
 #include "kicktrack/core/rotation.hpp"
@@ -28,6 +55,17 @@
 namespace kt {
 
 enum class AttitudeUpdate { FirstOrder, RotationVector, ConingCorrected };
+
+/// Largest |phi| (rad) for which exp_full_and_half uses its series (see above).
+inline constexpr double kExpSeriesMaxAngleRad = 2.0;
+
+struct ExpFullHalf {
+  Quat full;  ///< Exp(phi)
+  Quat half;  ///< Exp(phi / 2)
+};
+
+/// Exp(phi) and Exp(phi/2) of a rotation vector phi (rad), as quat_exp gives them.
+ExpFullHalf exp_full_and_half(const Vec3& phi_rad);
 
 struct AttitudeStep {
   Quat q_end;  ///< q_world_sensor at t_k
@@ -46,6 +84,8 @@ struct AttitudeTrack {
 
 /// Integrates a whole recording from q0 with a constant gyro bias. Time steps
 /// are the measured ones; a repeated time stamp (dt = 0) leaves the attitude.
+/// q_world_sensor[0] = q_mid[0] = q0; the later ones start from q0 / |q0|.
+/// Equal to chaining attitude_step to rounding (~1e-15 rad per 1000 steps).
 AttitudeTrack integrate_attitude(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps, const Vec3& gyro_bias_radps,
                                  const Quat& q0, AttitudeUpdate update = AttitudeUpdate::ConingCorrected);
 
