@@ -14,35 +14,47 @@ void mark_full_scale(const std::vector<Vec3>& x, int axis, double limit, std::ui
     if (std::abs(x[k][axis]) >= limit) mask[k] |= bit;
 }
 
-/// Without a known full scale: runs of >= min_run samples sitting at the
-/// axis's recording-wide maximum (or minimum) value. A clipped ADC produces
-/// exactly such plateaus; a smooth signal touches its extreme once.
-/// Two passes over x for its three axes: the extremes, then the runs (a run is
-/// marked back to its start when it reaches min_run samples, and sample by
-/// sample after that), which marks exactly the runs of length >= min_run.
-void mark_plateaus(const std::vector<Vec3>& x, const SaturationSettings& s, double min_level, std::uint8_t first_bit,
-                   std::vector<std::uint8_t>& mask) {
-  if (x.empty()) return;
-  Vec3 hi = x[0], lo = x[0];
-  for (const Vec3& v : x) {
-    hi = hi.cwiseMax(v);
-    lo = lo.cwiseMin(v);
-  }
-  // channel c: axis c / 2, the maximum (even c) or the minimum (odd c); an extreme of 0,
-  // or one below the smallest full scale there is, is never a plateau (tolerance -1:
-  // nothing is within it)
-  double extreme[6], tol[6];
-  std::size_t run[6] = {};
+/// The per-channel constants of the plateau test. Channel c: axis c / 2, the maximum
+/// (even c) or the minimum (odd c); an extreme of 0, or one below the smallest full
+/// scale there is, is never a plateau (tolerance -1: nothing is within it).
+struct PlateauLevels {
+  double extreme[6];
+  double tol[6];
+};
+
+PlateauLevels plateau_levels(const Vec3& hi, const Vec3& lo, const SaturationSettings& s, double min_level) {
+  PlateauLevels l;
   for (int c = 0; c < 6; ++c) {
-    extreme[c] = c % 2 == 0 ? hi[c / 2] : lo[c / 2];
-    tol[c] = extreme[c] != 0.0 && std::abs(extreme[c]) >= min_level ? std::abs(extreme[c]) * s.plateau_rel_tol : -1.0;
+    l.extreme[c] = c % 2 == 0 ? hi[c / 2] : lo[c / 2];
+    l.tol[c] = l.extreme[c] != 0.0 && std::abs(l.extreme[c]) >= min_level ? std::abs(l.extreme[c]) * s.plateau_rel_tol : -1.0;
   }
-  const std::size_t min_run = static_cast<std::size_t>(std::max(1, s.min_run));
+  return l;
+}
+
+/// Bit c: sample v sits at channel c's extreme (branch-free).
+inline unsigned at_extremes(const Vec3& v, const PlateauLevels& l) {
+  unsigned at = 0;
+  for (int c = 0; c < 6; ++c) at |= static_cast<unsigned>(std::abs(v[c / 2] - l.extreme[c]) <= l.tol[c]) << c;
+  return at;
+}
+
+/// Marks the runs of >= min_run samples at a channel's extreme, given the samples that may be
+/// at one (`index(i)`, increasing; every sample not listed is at none): a run is marked back to
+/// its start when it reaches min_run samples, and sample by sample after that.
+template <typename Index>
+void mark_runs(const std::vector<Vec3>& x, std::size_t count, Index index, const PlateauLevels& l, std::size_t min_run,
+               std::uint8_t first_bit, std::vector<std::uint8_t>& mask) {
+  std::size_t run[6] = {};
   unsigned in_run = 0;  // bit c: channel c's run is going on
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    const Vec3& v = x[k];
-    unsigned at = 0;  // bit c: sample k sits at channel c's extreme (branch-free)
-    for (int c = 0; c < 6; ++c) at |= static_cast<unsigned>(std::abs(v[c / 2] - extreme[c]) <= tol[c]) << c;
+  std::size_t prev = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t k = index(i);
+    if (i > 0 && k != prev + 1) {  // a sample at no extreme in between ends every run
+      for (std::size_t& r : run) r = 0;
+      in_run = 0;
+    }
+    prev = k;
+    const unsigned at = at_extremes(x[k], l);
     if ((at | in_run) == 0) continue;  // the common case: at no extreme, no run to end
     for (int c = 0; c < 6; ++c) {
       if (!((at >> c) & 1u)) {
@@ -57,6 +69,64 @@ void mark_plateaus(const std::vector<Vec3>& x, const SaturationSettings& s, doub
     }
     in_run = at;
   }
+}
+
+/// Without a known full scale: runs of >= min_run samples sitting at the
+/// axis's recording-wide maximum (or minimum) value. A clipped ADC produces
+/// exactly such plateaus; a smooth signal touches its extreme once.
+///
+/// One pass over x for its three axes in the common case: the running extremes and,
+/// on the way, the samples that may sit at the final ones (candidates); the runs are then
+/// found among the candidates alone. A sample within the tolerance of the final maximum E,
+/// E - v <= |E| r (r = plateau_rel_tol), is within 2 |M| r of the running maximum M <= E
+/// that includes it: E - M <= E - v <= |E| r gives |E| <= |M| / (1 - r) (|E| <= |M| when
+/// E < 0), so M - v <= E - v <= |M| r / (1 - r) <= 2 |M| r for r <= 1/2, and the factor 2
+/// also covers the rounding of both tests; likewise for the minimum. The candidates are
+/// therefore a superset of the samples at an extreme, and the exact test is applied to them.
+/// When they are many (a signal that keeps reaching new extremes, or sits at them for a
+/// large share of the recording), or r is outside {0} u [1e-12, 1/4] or an extreme is tiny, the runs
+/// are found by a second pass over all samples instead. The result is the same either way.
+void mark_plateaus(const std::vector<Vec3>& x, const SaturationSettings& s, double min_level, std::uint8_t first_bit,
+                   std::vector<std::uint8_t>& mask) {
+  if (x.empty()) return;
+  const double r = s.plateau_rel_tol;
+  const bool candidates_ok = r == 0.0 || (r >= 1e-12 && r <= 0.25);  // (no underflow in |M| 2r, see above)
+  const double c2 = 2.0 * r;
+  const std::size_t max_candidates = x.size() / 16 + 64;
+  std::vector<std::uint32_t> candidates;
+  bool use_candidates = candidates_ok && x.size() < (std::size_t{1} << 32);
+  Vec3 hi = x[0], lo = x[0];
+  const std::size_t n = x.size();
+  const Vec3* const data = x.data();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3& v = data[k];
+    // 1.5 KB ahead: this streaming pass is memory-bound, and on the benchmark machine the hardware
+    // prefetcher alone left it waiting on the loads (mark_plateaus 7 % -> 2 % of `analyze --method paper`
+    // on 1 h at 1 kHz; a hint only, no effect on the result)
+    __builtin_prefetch(data + k + 64);
+    hi = hi.cwiseMax(v);
+    lo = lo.cwiseMin(v);
+    if (!use_candidates) continue;
+    bool near = false;
+    for (int a = 0; a < 3; ++a)
+      near |= (hi[a] - v[a] <= std::abs(hi[a]) * c2) | (v[a] - lo[a] <= std::abs(lo[a]) * c2);
+    if (near) [[unlikely]] {
+      candidates.push_back(static_cast<std::uint32_t>(k));
+      if (candidates.size() > max_candidates) {
+        use_candidates = false;
+        candidates = {};
+      }
+    }
+  }
+  const PlateauLevels levels = plateau_levels(hi, lo, s, min_level);
+  for (int c = 0; c < 6; ++c)  // (away from underflow, where the rounding argument above holds)
+    if (levels.tol[c] >= 0.0 && std::abs(levels.extreme[c]) < 1e-250) use_candidates = false;
+  const std::size_t min_run = static_cast<std::size_t>(std::max(1, s.min_run));
+  if (use_candidates)
+    mark_runs(x, candidates.size(), [&](std::size_t i) { return std::size_t{candidates[i]}; }, levels, min_run,
+              first_bit, mask);
+  else
+    mark_runs(x, x.size(), [](std::size_t i) { return i; }, levels, min_run, first_bit, mask);
 }
 
 }  // namespace

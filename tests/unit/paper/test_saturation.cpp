@@ -130,6 +130,67 @@ TEST(Saturation, EqualsTheRunByRunDefinitionOnClippedNoise) {
   }
 }
 
+// Recordings where few samples come near the extremes (the one-pass candidate search)
+// and where many do (a ramp: every sample is a new maximum; long clipped stretches), each
+// against the definition, at the default tolerance, at zero tolerance and at a wide one.
+TEST(Saturation, EqualsTheRunByRunDefinitionOnSparseAndDensePlateaus) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const std::size_t n = 60000;
+  std::vector<ImuRecording> cases;
+  {  // a random walk with bursts clipped at +-full scale (a few % of the samples), values with 7 digits
+    ImuRecording rec = recording_of(n);
+    Vec3 a(0.1, 0.2, 9.8), g(0.0, 0.0, 0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const bool burst = (k / 2000) % 7 == 3;
+      for (int i = 0; i < 3; ++i) {
+        a[i] += (burst ? 40.0 : 0.3) * noise(rng) - 0.01 * a[i];
+        g[i] += (burst ? 5.0 : 0.05) * noise(rng) - 0.01 * g[i];
+        rec.accel_mps2[k][i] = std::round(std::clamp(a[i], -156.9064, 156.9064) * 1e4) / 1e4;
+        rec.gyro_radps[k][i] = std::round(std::clamp(g[i], -34.9066, 34.9066) * 1e5) / 1e5;
+      }
+    }
+    cases.push_back(rec);
+  }
+  {  // short stretches hovering at the edge of the default tolerance band (0.999 in, 1.001 out)
+    ImuRecording rec = recording_of(n);
+    const double f[8] = {0.0, 0.5, 0.999, 0.2, 1.001, 0.0, 0.3, 0.9};  // runs of 4 and 3 at the default band
+    for (std::size_t k = 0; k < n; ++k)
+      for (int i = 0; i < 3; ++i) {
+        const double e = 50.0 * (i + 1);
+        const std::size_t j = (k + 100 * i) % 997;
+        const double u = std::uniform_real_distribution<double>(-0.5, 0.5)(rng);
+        rec.accel_mps2[k][i] = j < 8 ? e - e * 1e-6 * f[j] : j >= 400 && j < 408 ? -e + e * 1e-6 * f[j - 400] : e * u;
+        rec.gyro_radps[k][i] = rec.accel_mps2[k][i] / 10.0;
+      }
+    cases.push_back(rec);
+  }
+  {  // a ramp: every sample a new maximum (too many candidates: the two-pass search)
+    ImuRecording rec = recording_of(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = 30.0 * static_cast<double>(k) / static_cast<double>(n);
+      rec.accel_mps2[k] = Vec3(x, -x, k > n - 10 ? 30.0 : x);
+      rec.gyro_radps[k] = Vec3(x / 5.0, std::min(x / 5.0, 4.0), -x / 5.0);
+    }
+    cases.push_back(rec);
+  }
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    for (const double tol : {1e-6, 0.0, 1e-3, 0.2})
+      for (const int min_run : {1, 3}) {
+        kt::SaturationSettings s;
+        s.plateau_rel_tol = tol;
+        s.min_run = min_run;
+        const auto got = kt::detect_saturation(cases[i], s);
+        const auto want = reference(cases[i], s);
+        std::size_t marked = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+          ASSERT_EQ(int(got[k]), int(want[k])) << "case " << i << ", sample " << k << ", tol " << tol << ", min_run " << min_run;
+          marked += got[k] != 0;
+        }
+        if (tol == 1e-6 && min_run == 3) EXPECT_GT(marked, i == 2 ? 5u : 100u) << "case " << i << " should hold plateaus";
+      }
+}
+
 TEST(Saturation, AKnownFullScaleMarksEverySampleBeyondItsFraction) {
   ImuRecording rec = recording_of(10);
   rec.accel_full_scale_mps2 = 100.0;
