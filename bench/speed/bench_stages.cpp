@@ -1,9 +1,10 @@
 // Google Benchmark of kicktrack's stages, one core, on a tiled simulated
 // session (synthetic.hpp) at 1 kHz held in memory:
 //   readers (x-io CSV, ICM-20649 hex, generic CSV) on in-memory text,
-//   attitude integration (default coning-corrected rotation vector, and the
-//   paper's first-order update), the paper and smoothed methods and the
-//   smoothed method's sub-stages, kick detection, and the output writers.
+//   attitude integration (default coning-corrected rotation vector, batch and
+//   one attitude_step per sample, and the paper's first-order update), the
+//   paper and smoothed methods and the smoothed method's sub-stages, kick
+//   detection, and the output writers.
 // Each reports samples/s ("samples_per_s"); readers also bytes/s.
 //
 //   bench_speed_stages [--length-s=300] [--quick] [google benchmark flags]
@@ -92,6 +93,28 @@ void BM_attitude_coning(benchmark::State& state) {
   const ImuRecording& r = data().rec;
   for (auto _ : state) {
     AttitudeTrack a = integrate_attitude(r.t_s, r.gyro_radps, Vec3::Zero(), Quat::Identity());
+    benchmark::DoNotOptimize(a.q_world_sensor.data());
+  }
+  per_sample(state, r.size());
+}
+
+// The same update one sample at a time through attitude_step, as the smoothed
+// method's filter calls it (exact normalisation per step, no blocks).
+void BM_attitude_coning_per_step(benchmark::State& state) {
+  const ImuRecording& r = data().rec;
+  for (auto _ : state) {
+    AttitudeTrack a;
+    a.q_world_sensor.resize(r.size());
+    a.q_mid.resize(r.size());
+    Quat q = Quat::Identity();
+    Vec3 alpha_prev = Vec3::Zero();
+    a.q_world_sensor[0] = a.q_mid[0] = q;
+    for (std::size_t k = 1; k < r.size(); ++k) {
+      const AttitudeStep st = attitude_step(q, r.gyro_radps[k], r.t_s[k] - r.t_s[k - 1], alpha_prev, AttitudeUpdate::ConingCorrected);
+      q = a.q_world_sensor[k] = st.q_end;
+      a.q_mid[k] = st.q_mid;
+      alpha_prev = st.alpha;
+    }
     benchmark::DoNotOptimize(a.q_world_sensor.data());
   }
   per_sample(state, r.size());
@@ -202,6 +225,7 @@ BENCHMARK(BM_read_xio_csv)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_read_icm20649_hex)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_read_generic_csv)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_attitude_coning)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_attitude_coning_per_step)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_attitude_paper_eq6)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_method_paper)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_method_smoothed)->Unit(benchmark::kMillisecond);

@@ -8,6 +8,8 @@ namespace kt {
 namespace {
 
 constexpr double kSeriesMaxA2 = kExpSeriesMaxAngleRad * kExpSeriesMaxAngleRad;
+// The batch loops read the gyro as 3 and write quaternions as 4 packed doubles.
+static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(Quat) == 4 * sizeof(double));
 
 // c = cos(a/4) and s = sin(a/4)/a from a2 = a^2 <= kSeriesMaxA2, the Taylor
 // series in y = (a/4)^2 up to y^7 (header comment), by Horner.
@@ -43,15 +45,6 @@ inline void exp_full_half_into(const Vec3& phi, Quat& full, Quat& half) {
     full = quat_exp(phi);
     half = quat_exp(0.5 * phi);
   }
-}
-
-// The Hamilton product a (x) b, each sum as a balanced tree (3 rounding steps
-// deep, not 4): it is the whole critical path of the batch integration.
-inline Quat hamilton(const Quat& a, const Quat& b) {
-  return Quat((a.w() * b.w() - a.x() * b.x()) - (a.y() * b.y() + a.z() * b.z()),
-              (a.w() * b.x() + a.x() * b.w()) + (a.y() * b.z() - a.z() * b.y()),
-              (a.w() * b.y() + a.y() * b.w()) + (a.z() * b.x() - a.x() * b.z()),
-              (a.w() * b.z() + a.z() * b.w()) + (a.x() * b.y() - a.y() * b.x()));
 }
 
 inline double coning_factor(AttitudeUpdate update) { return update == AttitudeUpdate::ConingCorrected ? 1.0 / 12.0 : 0.0; }
@@ -130,7 +123,7 @@ void block_increments(const double* t, const double* gyro, const Vec3& bias, dou
 // chain itself is not normalised inside a block (the product is bilinear, so
 // the norm does not change the direction); it restarts from the corrected
 // q_k at each block's end, so |p_k|^2 - 1 stays below 128 steps' rounding
-// (~1e-14) and the correction's residual 3/4 (|p|^2 - 1)^2 is far below rounding.
+// (< 1e-13) and the correction's residual 3/4 (|p|^2 - 1)^2 is far below rounding.
 void integrate_rotation_vector(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps, const Vec3& bias,
                                AttitudeUpdate update, AttitudeTrack& out) {
   const std::size_t n = t_s.size();
@@ -149,7 +142,8 @@ void integrate_rotation_vector(const std::vector<double>& t_s, const std::vector
     double* h_out = out.q_mid[k0].coeffs().data();
     for (std::size_t j = 0; j < m; ++j) {
       const double ew = b.fw[j], ex = b.fx[j], ey = b.fy[j], ez = b.fz[j];
-      const double nw = (pw * ew - px * ex) - (py * ey + pz * ez);  // p_k = p_{k-1} (x) Exp(phi_k)
+      // p_k = p_{k-1} (x) Exp(phi_k), each sum as a balanced tree (3 additions deep, not 4)
+      const double nw = (pw * ew - px * ex) - (py * ey + pz * ez);
       const double nx = (pw * ex + px * ew) + (py * ez - pz * ey);
       const double ny = (pw * ey + py * ew) + (pz * ex - px * ez);
       const double nz = (pw * ez + pz * ew) + (px * ey - py * ex);
@@ -205,7 +199,7 @@ AttitudeStep attitude_step(const Quat& q_prev, const Vec3& gyro_unbiased_radps, 
       const Vec3 phi = s.alpha + coning_factor(update) * alpha_prev.cross(s.alpha);
       Quat full, half;
       exp_full_half_into(phi, full, half);
-      s.q_end = hamilton(q_prev, full).normalized();
+      s.q_end = (q_prev * full).normalized();
       s.q_mid = q_prev * half;
       return s;
     }

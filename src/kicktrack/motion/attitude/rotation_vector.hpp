@@ -28,8 +28,8 @@
 //   Exp(phi)   = [c^2 - |v|^2, 2 c v]   with c = cos(a/4), v = S(a) phi,
 // (the quaternion square [c, v] (x) [c, v] = [c^2 - v.v, 2 c v] since v x v = 0).
 // For a <= kExpSeriesMaxAngleRad = 2 rad (115 deg in one sample: 11 500 deg/s
-// at 100 Hz, three times any MEMS gyro's range) c and S are Taylor series in
-// y = (a/4)^2 <= 1/4, up to y^7:
+// at 100 Hz, nearly three times the largest MEMS gyro range of 4000 deg/s),
+// c and S are Taylor series in y = (a/4)^2 <= 1/4, up to y^7:
 //   cos(a/4) = sum_k (-1)^k y^k / (2k)!,   S(a) = 1/4 sum_k (-1)^k y^k / (2k+1)!.
 // The series alternate with decreasing terms, so the truncation error is below
 // the first omitted term: y^8/16! < 7.3e-19 and y^8/(4 17!) < 1.1e-20, far
@@ -38,16 +38,20 @@
 // Above 2 rad, quat_exp (sine and cosine) is used. Same values as quat_exp to a
 // few units in the last place (tests/unit/smoothed/test_attitude.cpp).
 //
-// integrate_attitude (batch) splits each block of samples into two passes: the
-// increments Exp(phi_k), Exp(phi_k/2), which do not depend on the attitude,
-// for the whole block first; then the chain q_k = q_{k-1} (x) Exp(phi_k), whose
-// latency limits the speed, with a cheap renormalisation instead of dividing by
-// the norm: with |p|^2 = 1 + e,
-//   q_k = p (3 - |p|^2) / 2   has   |q_k|^2 = (1 + e)(1 - e/2)^2 = 1 - 3/4 e^2 + O(e^3),
-// one Newton step for 1/sqrt(|p|^2) from 1. Applied every step, where e is a few
-// rounding errors (~1e-16), it keeps |q| = 1 to rounding, like the exact
-// normalisation. attitude_step (one step from any caller's q_prev) keeps the
-// exact normalisation, which holds for any |q_prev|.
+// integrate_attitude (batch) works in blocks of 128 samples, in two passes:
+// first the increments Exp(phi_k), Exp(phi_k/2) of the whole block, which do
+// not depend on the attitude (structure of arrays, vectorised); then the chain
+//   p_k = p_{k-1} (x) Exp(phi_k),
+// the only loop-carried dependency, whose latency (one quaternion product, no
+// square root or division) limits the speed. Off the chain, each output is
+// renormalised by one Newton step for 1/sqrt(|p|^2) from 1: with |p|^2 = 1 + e,
+//   q_k = p_k (3 - |p_k|^2) / 2   has   |q_k|^2 = (1 + e)(1 - e/2)^2 = 1 - 3/4 e^2 + O(e^3),
+// and q_mid_k = q_{k-1} (x) Exp(phi_k / 2). The chain is not normalised inside
+// a block: the product is bilinear, so the norm of p never changes its
+// direction, and p restarts from the renormalised q at each block's end, so
+// e stays below 128 steps' rounding (< 1e-13) and 3/4 e^2 is far below a
+// double's. attitude_step (one step from any caller's q_prev) keeps the exact
+// normalisation, which holds for any |q_prev|. The two agree to rounding.
 #include <vector>
 
 #include "kicktrack/core/rotation.hpp"
