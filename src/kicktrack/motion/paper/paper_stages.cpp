@@ -9,6 +9,16 @@
 namespace kt::paper {
 
 namespace {
+/// A hint to fetch the array some 64 samples (1.5 KB) ahead in the streaming passes below:
+/// on the benchmark machine the hardware prefetcher alone left such passes waiting on their
+/// loads (docs/speed.md). No effect on the values.
+template <typename T>
+inline void prefetch_ahead(T* at) {
+  __builtin_prefetch(at + 64);
+}
+}  // namespace
+
+namespace {
 /// One step of eqs. (4)-(6).
 inline Quat attitude_step(const Quat& p, const Vec3& w, double dt) {
   // dQ/dt = 1/2 Q ⊗ [0, ω]  (eq. 4);  Q_k = Q_{k-1} + dQ/dt Δt  (eqs. 5, 6)
@@ -47,6 +57,9 @@ InitialFrameAccel integrate_and_rotate_to_initial(const std::vector<double>& t_s
   if (keep_attitude) r.q_init_sensor.resize(n);
   Quat q = Quat::Identity();
   for (std::size_t k = 0; k < n; ++k) {
+    prefetch_ahead(gyro_radps.data() + k);
+    prefetch_ahead(accel_mps2.data() + k);
+    prefetch_ahead(t_s.data() + k);
     if (k > 0) q = attitude_step(q, gyro_radps[k], t_s[k] - t_s[k - 1]);
     r.accel_init_mps2[k] = q * accel_mps2[k];  // Q acc Q*
     if (keep_attitude) r.q_init_sensor[k] = q;
@@ -91,12 +104,18 @@ Mat3 levelling_rotation(const Vec3& o, LevellingFormula formula) {
 }
 
 std::vector<Vec3> remove_gravity_and_level(std::vector<Vec3> a, const Vec3& offset_init_mps2, const Mat3& T_world_init) {
-  for (Vec3& v : a) v = T_world_init * (v - offset_init_mps2);  // in place: v is read before it is written
+  Vec3* const x = a.data();
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    prefetch_ahead(x + k);
+    x[k] = T_world_init * (x[k] - offset_init_mps2);  // in place: x[k] is read before it is written
+  }
   return a;
 }
 
 std::vector<Vec3> apply_deadband(std::vector<Vec3> a, double threshold_mps2, ThresholdMode mode) {
-  for (Vec3& v : a) {
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    prefetch_ahead(a.data() + k);
+    Vec3& v = a[k];
     if (mode == ThresholdMode::PerAxis) {
       for (int i = 0; i < 3; ++i)
         if (std::abs(v[i]) < threshold_mps2) v[i] = 0.0;
@@ -139,6 +158,8 @@ IntegrationResult integrate_with_resets(const std::vector<double>& t_s, std::vec
   Vec3 v_pos_prev = Vec3::Zero();  // velocity as fed to the position integral
   std::size_t next_unmarked = 0;   // stationary[j] is final for j < next_unmarked
   for (std::size_t k = 1; k < n; ++k) {
+    prefetch_ahead(a.data() + k);
+    prefetch_ahead(t_s.data() + k);
     const double dt = t_s[k] - t_s[k - 1];
     const Vec3 a_k = a[k];
     // Eq. (11): v_i = v_{i-1} + (a_i + a_{i-1})/2 Δt
