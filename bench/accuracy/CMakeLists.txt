@@ -4,7 +4,8 @@ add_executable(bench_accuracy
   bench_accuracy.cpp
   scoring.cpp
   summary.cpp
-  shared_calibration.cpp)
+  shared_calibration.cpp
+  ../common/smoothed_overrides.cpp)
 target_link_libraries(bench_accuracy PRIVATE
   kicktrack_sim kicktrack_calib kicktrack_pipeline kicktrack_motion kicktrack_kick kicktrack_io kicktrack_core
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt Threads::Threads kicktrack_options)

@@ -16,6 +16,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -30,6 +31,7 @@
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/method.hpp"
+#include "../common/smoothed_overrides.hpp"
 #include "kicktrack/pipeline/analyze.hpp"
 #include "kicktrack/sim/simulate.hpp"
 #include "scoring.hpp"
@@ -65,7 +67,41 @@ struct Options {
   unsigned threads = 0;                ///< 0: hardware concurrency
   bool calibration = true;
   std::uint64_t seed_offset = 0;       ///< added to every base seed: a disjoint set for tuning
+  std::vector<std::string> smoothed_overrides;  ///< NAME=VALUE of SmoothedNoise fields (tuning)
+  std::vector<std::string> sensor_error_overrides;  ///< NAME=VALUE of sim::SensorErrorRanges (ablation by error source)
 };
+
+/// --sensor-error NAME=VALUE: the simulated sensor's error bounds
+/// (sim::SensorErrorRanges), e.g. cross_axis=0 to see what the cross-axis
+/// sensitivity costs each method.
+void apply_sensor_error_overrides(sim::SensorErrorRanges& r, const std::vector<std::string>& overrides) {
+  struct Field {
+    const char* name;
+    double sim::SensorErrorRanges::* member;
+  };
+  static const Field fields[] = {{"accel_bias_mps2", &sim::SensorErrorRanges::accel_bias_mps2},
+                                 {"gyro_bias_radps", &sim::SensorErrorRanges::gyro_bias_radps},
+                                 {"accel_scale", &sim::SensorErrorRanges::accel_scale},
+                                 {"gyro_scale", &sim::SensorErrorRanges::gyro_scale},
+                                 {"cross_axis", &sim::SensorErrorRanges::cross_axis}};
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    const Field* f = nullptr;
+    for (const Field& c : fields)
+      if (o.substr(0, eq) == c.name) f = &c;
+    char* end = nullptr;
+    const double v = eq == std::string::npos ? 0.0 : std::strtod(o.c_str() + eq + 1, &end);
+    if (f == nullptr || eq == std::string::npos || end == o.c_str() + eq + 1 || *end != '\0')
+      throw InputError({}, "--sensor-error '" + o + "': expected NAME=NUMBER with NAME one of: accel_bias_mps2, gyro_bias_radps, "
+                           "accel_scale, gyro_scale, cross_axis");
+    r.*(f->member) = v;
+  }
+  r.validate();
+}
+
+/// The smoothed method's settings for this run: the defaults, with --smoothed
+/// NAME=VALUE overrides (set once before the worker threads start, read-only after).
+SmoothedSettings g_smoothed;
 
 /// The results of one recording: one RecordingScore per row (method x calibrated).
 struct JobResult {
@@ -78,6 +114,7 @@ struct JobResult {
 RecordingScore run_method(const sim::Simulation& sim, const ImuRecording& rec, Method m, double& seconds) {
   AnalyzeSettings as;
   as.method.method = m;
+  as.method.smoothed = g_smoothed;
   const auto t0 = std::chrono::steady_clock::now();
   RecordingScore out;
   try {
@@ -134,6 +171,7 @@ void parallel_for(std::size_t jobs, unsigned threads, F&& work) {
 nlohmann::json run_scenario(const BenchScenario& bs, const Options& o, const std::vector<Method>& methods) {
   sim::SimulationSettings settings = sim::scenario_settings(bs.sim_name);
   if (bs.rate_hz > 0.0) settings.sensor.rate_hz = bs.rate_hz;
+  apply_sensor_error_overrides(settings.sensor.errors, o.sensor_error_overrides);
   settings.validate();
   // Enough recordings for N kicks whatever the draw (a session holds >= kicks_min kicks).
   const int per_recording = settings.motion.kicks_min;
@@ -258,8 +296,15 @@ int main(int argc, char** argv) {
   app.add_option("--seed-offset", o.seed_offset,
                  "Add this to every scenario's base seed (tune on one set of seeds, report on the default one)")
       ->capture_default_str();
+  app.add_option("--smoothed", o.smoothed_overrides,
+                 "NAME=VALUE: override a field of the smoothed method's noise settings (SmoothedNoise), for tuning on "
+                 "--seed-offset seeds (repeatable)");
+  app.add_option("--sensor-error", o.sensor_error_overrides,
+                 "NAME=VALUE: override a bound of the simulated sensor's errors (sim::SensorErrorRanges: accel_bias_mps2, "
+                 "gyro_bias_radps, accel_scale, gyro_scale, cross_axis), to see what each error source costs (repeatable)");
   try {
     app.parse(argc, argv);
+    kt::bench::apply_smoothed_overrides(kt::bench::g_smoothed, o.smoothed_overrides);
     return kt::bench::run(o);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);

@@ -9,25 +9,30 @@
 #include <nlohmann/json.hpp>
 
 #include "kicktrack/motion/method.hpp"
+#include "../common/smoothed_overrides.hpp"
 #include "real_data.hpp"
 
 using namespace kt;
 
 namespace {
-int run(const std::string& root, const std::string& json_path);
+int run(const std::string& root, const std::string& json_path, const SmoothedSettings& smoothed);
 }
 
 int main(int argc, char** argv) {
   std::string root = KICKTRACK_SHARED_DATA, json_path = "bench_real.json";
+  std::vector<std::string> overrides;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--json" && i + 1 < argc) {
       json_path = argv[++i];
+    } else if (a == "--smoothed" && i + 1 < argc) {
+      overrides.push_back(argv[++i]);
     } else if (a == "-h" || a == "--help" || (!a.empty() && a[0] == '-')) {
-      std::printf("usage: bench_real [DATA_DIR] [--json FILE]\n"
+      std::printf("usage: bench_real [DATA_DIR] [--json FILE] [--smoothed NAME=VALUE]...\n"
                   "  every method on the shared real recordings (DATA_DIR, default %s): closed-loop closure\n"
                   "  errors and gaitmap stride length / clearance against motion capture; writes FILE\n"
-                  "  (default bench_real.json)\n",
+                  "  (default bench_real.json). --smoothed overrides a field of the smoothed method's\n"
+                  "  noise settings (SmoothedNoise) by name, for experiments.\n",
                   KICKTRACK_SHARED_DATA);
       return a == "-h" || a == "--help" ? 0 : 2;
     } else {
@@ -35,7 +40,9 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    return run(root, json_path);
+    SmoothedSettings smoothed;
+    bench::apply_smoothed_overrides(smoothed, overrides);
+    return run(root, json_path, smoothed);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_real: error: %s\n", e.what());
     return 1;
@@ -43,7 +50,7 @@ int main(int argc, char** argv) {
 }
 
 namespace {
-int run(const std::string& root, const std::string& json_path) {
+int run(const std::string& root, const std::string& json_path, const SmoothedSettings& smoothed) {
   nlohmann::json out;
   std::printf("%-10s %-22s %10s %10s %12s %9s\n", "method", "recording", "samples", "path_m", "closure_m", "time_s");
   struct Loop { std::string name; ImuRecording rec; };
@@ -57,6 +64,7 @@ int run(const std::string& root, const std::string& json_path) {
   for (Method m : all_methods()) {
     MethodSettings ms;
     ms.method = m;
+    ms.smoothed = smoothed;
     for (const auto& l : loops) {
       const auto t0 = std::chrono::steady_clock::now();
       const Reconstruction r = reconstruct(l.rec, ms);

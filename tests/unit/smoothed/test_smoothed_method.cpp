@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/method.hpp"
+#include "kicktrack/motion/smoothed/output_frame.hpp"
 #include "unit/smoothed/analytic_motion.hpp"
 
 namespace kt {
@@ -177,6 +179,46 @@ TEST(SmoothedSettings, ValidateRejectsNonsense) {
   SmoothedSettings t;
   t.stationary.window_s = -1.0;
   EXPECT_THROW(t.validate(), InputError);
+  SmoothedSettings u;
+  u.noise.gyro_cross_axis_sigma_fraction = -0.01;
+  EXPECT_THROW(u.validate(), InputError);
+  SmoothedSettings w;
+  w.transition_substep_s = std::nan("");
+  EXPECT_THROW(w.validate(), InputError);
+  SmoothedSettings x;
+  x.smoothing_rest_s = -1.0;
+  EXPECT_THROW(x.validate(), InputError);
+}
+
+// Known answer: the integration gives the state at the end of each sample's
+// centred interval, t_k + dt/2; to_sample_instants must give the state at t_k.
+// For a cubic position (linear acceleration, constant jerk) the velocity at
+// t_k is the mean of the two interval ends minus jerk dt^2/8 (the jerk from
+// the neighbouring intervals' mean accelerations), and the position formula is
+// exact as well: both must come out to rounding, and the plain mean of the ends
+// must not (the test would pass trivially otherwise).
+TEST(OutputFrame, SampleInstantsAreExactForConstantJerk) {
+  const double c = 7.0, d = -3.0, dt = 0.01;  // p = c t^3 + d t^2 along x, jerk 6c
+  auto p = [&](double t) { return c * t * t * t + d * t * t; };
+  auto v = [&](double t) { return 3 * c * t * t + 2 * d * t; };
+  Trajectory tr;
+  for (int k = 0; k < 40; ++k) {
+    const double t = k * dt;
+    tr.t_s.push_back(t);
+    tr.p_world_m.push_back(Vec3(p(t + 0.5 * dt), 0.0, 0.0));
+    tr.v_world_mps.push_back(Vec3(v(t + 0.5 * dt), 0.0, 0.0));
+  }
+  const Trajectory ends = tr;
+  to_sample_instants(tr);
+  double e_v = 0.0, e_p = 0.0, e_plain = 0.0;
+  for (std::size_t k = 2; k + 1 < tr.size(); ++k) {  // interior: both neighbours exist
+    e_v = std::max(e_v, std::abs(tr.v_world_mps[k].x() - v(tr.t_s[k])));
+    e_p = std::max(e_p, std::abs(tr.p_world_m[k].x() - p(tr.t_s[k])));
+    e_plain = std::max(e_plain, std::abs(0.5 * (ends.v_world_mps[k - 1].x() + ends.v_world_mps[k].x()) - v(tr.t_s[k])));
+  }
+  EXPECT_LT(e_v, 1e-12);
+  EXPECT_LT(e_p, 1e-12);
+  EXPECT_NEAR(e_plain, 6.0 * c * dt * dt / 8.0, 1e-12);
 }
 
 }  // namespace

@@ -120,14 +120,25 @@ TEST(SmoothedUncalibrated, GyroBiasIsRefinedByTheRestAfterTheMotion) {
   al.gyro_bias_radps = m.gyro_bias_radps + Vec3(0.03, -0.03, 0.03);
   al.gyro_bias_sigma_radps = 0.05;
 
+  // The bias alone: without the error-matrix states, which would otherwise
+  // explain part of a bias in a one-axis turn as a cross-axis error (E w with
+  // w along the axis) in the run without the rest's bias information.
   SmoothedSettings s;
   s.noise.zaru_min_still_s = 0.5;
+  s.noise.gyro_scale_sigma_fraction = 0.0;
+  s.noise.gyro_cross_axis_sigma_fraction = 0.0;
   SmoothedSettings unused = s;
   unused.noise.zaru_min_still_s = 1e9;
   const SmoothedTrack refined = eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, s);
   const SmoothedTrack plain = eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, unused);
   EXPECT_LT((refined.final_gyro_bias_radps - m.gyro_bias_radps).norm(), 2e-3);
   EXPECT_GT(refined.zaru_updates, 0u);
+  // With the defaults (error-matrix states on) the rest after the motion still
+  // gives the bias.
+  SmoothedSettings defaults;
+  defaults.noise.zaru_min_still_s = 0.5;
+  const SmoothedTrack with_matrix = eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, defaults);
+  EXPECT_LT((with_matrix.final_gyro_bias_radps - m.gyro_bias_radps).norm(), 2e-3);
 
   auto attitude_error_in_motion = [&](const SmoothedTrack& t) {
     double e = 0.0;
@@ -143,6 +154,56 @@ TEST(SmoothedUncalibrated, GyroBiasIsRefinedByTheRestAfterTheMotion) {
   const double e_refined = attitude_error_in_motion(refined), e_plain = attitude_error_in_motion(plain);
   EXPECT_LT(e_refined, 0.5 * e_plain);
   EXPECT_LT(e_refined, 0.005);  // rad
+  EXPECT_LT(attitude_error_in_motion(with_matrix), 0.005);
+}
+
+// Known answer: a gyro cross-axis error of 1.5 % that couples the rotation
+// axis n into a perpendicular axis m (E = 0.015 m n^T) tilts the attitude by
+// 0.015 pi = 2.7 degrees over the half turn. The rest after the motion sees
+// the tilt; with the error-matrix states (the default) the smoother explains it
+// by E w, which grows with the turn as the true error does, instead of by
+// rate-proportional white noise: the tilt in the motion must be much smaller,
+// and the learnt matrix must give the same rate error along n.
+TEST(SmoothedUncalibrated, GyroCrossAxisErrorIsLearntFromTheTiltAfterTheMotion) {
+  AnalyticMotion m;
+  m.still_after_s = 1.5;
+  const Vec3 n = m.axis_sensor;
+  const Vec3 across = n.cross(m.q(0.0).inverse() * Vec3::UnitZ()).normalized();  // tilts: horizontal at the first rest
+  m.gyro_error_matrix = 0.015 * across * n.transpose();
+  const ImuRecording rec = m.record();
+  const std::vector<std::uint8_t> still = true_stationary(m, rec);
+  InitialAlignment al;
+  al.q_world_sensor = m.q(0.0);
+  al.gravity_mps2 = m.g_mps2;
+  al.from_still_period = true;
+  al.gyro_bias_sigma_radps = 1e-3;
+
+  const SmoothedSettings with_matrix;
+  ASSERT_GT(with_matrix.noise.gyro_cross_axis_sigma_fraction, 0.0);  // on by default
+  SmoothedSettings without = with_matrix;
+  without.noise.gyro_scale_sigma_fraction = 0.0;
+  without.noise.gyro_cross_axis_sigma_fraction = 0.0;
+  const SmoothedTrack learnt = eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, with_matrix);
+  const SmoothedTrack plain = eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, without);
+  EXPECT_EQ(plain.final_gyro_matrix, Mat3::Zero());
+
+  auto tilt_error_in_motion = [&](const SmoothedTrack& t) {  // angle between the true and estimated up, sensor frame
+    double e = 0.0;
+    for (std::size_t k = 0; k < rec.size(); ++k) {
+      const double tau = m.tau(rec.t_s[k]);
+      if (tau < 0.0 || tau > 1.0) continue;
+      const Vec3 up_true = m.q(rec.t_s[k] + 0.5 / m.rate_hz).inverse() * Vec3::UnitZ();
+      const Vec3 up = t.trajectory.q_world_sensor[k].inverse() * Vec3::UnitZ();
+      e = std::max(e, std::acos(std::clamp(up_true.dot(up), -1.0, 1.0)));
+    }
+    return e;
+  };
+  const double e_learnt = tilt_error_in_motion(learnt), e_plain = tilt_error_in_motion(plain);
+  EXPECT_GT(e_plain, 0.004);  // rad: there is an error to remove
+  EXPECT_LT(e_learnt, 0.5 * e_plain);
+  // (I - M)(I + E) w = w to first order: M n = E n = 0.015 across, in the
+  // directions the tilt shows (across; n itself only turns about n).
+  EXPECT_NEAR((learnt.final_gyro_matrix * n).dot(across), 0.015, 0.005);
 }
 
 }  // namespace

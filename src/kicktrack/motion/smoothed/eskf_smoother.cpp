@@ -11,186 +11,271 @@ namespace kt {
 namespace {
 
 using eskf::kBa;
-using eskf::kBg;
 using eskf::kP;
 using eskf::kTh;
 using eskf::kV;
-using eskf::Mat15;
-using eskf::Vec15;
 
 struct Nominal {
   Vec3 p = Vec3::Zero(), v = Vec3::Zero();
   Quat q = Quat::Identity();
   Vec3 ba = Vec3::Zero(), bg = Vec3::Zero();
+  Mat3 Ma = Mat3::Zero(), Mg = Mat3::Zero();  ///< error matrices: f = (I - Ma)(a - ba), w = (I - Mg)(g - bg)
 };
 
+template <int N>
+using VecN = Eigen::Matrix<double, N, 1>;
+template <int N>
+using MatN = Eigen::Matrix<double, N, N>;
+
+template <int N>
 struct Node {
   std::size_t sample = 0;
-  Mat15 phi_p_post_prev = Mat15::Zero();  ///< Phi_j P+_{j-1}: transition from the previous node times its posterior
-  Mat15 p_prior = Mat15::Zero();
-  Mat15 p_post = Mat15::Zero();
-  Vec15 dx = Vec15::Zero();  ///< correction injected at this node
+  MatN<N> phi_p_post_prev = MatN<N>::Zero();  ///< Phi_j P+_{j-1}: transition from the previous node times its posterior
+  MatN<N> p_prior = MatN<N>::Zero();
+  MatN<N> p_post = MatN<N>::Zero();
+  VecN<N> dx = VecN<N>::Zero();  ///< correction injected at this node
 };
 
 constexpr double kPositionFloorM = 1e-4;
+/// Variance floor of an error-matrix entry whose prior sigma is 0, keeping
+/// P positive definite (the entry then stays at 0 to within 1e-7).
+constexpr double kMatrixVarianceFloor = 1e-14;
 
-Mat15 initial_covariance(const InitialAlignment& al, const SmoothedSettings& s) {
-  Mat15 P = Mat15::Zero();
-  P.block<3, 3>(kP, kP) = kPositionFloorM * kPositionFloorM * Mat3::Identity();
-  P.block<3, 3>(kV, kV) = s.noise.zupt_sigma_mps * s.noise.zupt_sigma_mps * Mat3::Identity();
-  // Level from the mean specific force absorbs the horizontal accel bias:
-  // -[g_up]x dtheta = R db_a  =>  dtheta = M db_a (initial_alignment.hpp).
-  const double sa2 = s.noise.accel_bias_sigma_mps2 * s.noise.accel_bias_sigma_mps2;
+/// Prior variances of the 9 entries of an error matrix, row-major.
+Eigen::Matrix<double, 9, 1> matrix_prior_variance(double scale_sigma, double cross_sigma) {
+  Eigen::Matrix<double, 9, 1> v;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) v(3 * i + j) = std::max(kMatrixVarianceFloor, i == j ? scale_sigma * scale_sigma : cross_sigma * cross_sigma);
+  return v;
+}
+
+template <int NA, int NG>
+MatN<eskf::state_size(NA, NG)> initial_covariance(const InitialAlignment& al, const SmoothedSettings& s) {
+  constexpr int N = eskf::state_size(NA, NG), kG = eskf::gyro_index(NA);
+  MatN<N> P = MatN<N>::Zero();
+  P.template block<3, 3>(kP, kP) = kPositionFloorM * kPositionFloorM * Mat3::Identity();
+  P.template block<3, 3>(kV, kV) = s.noise.zupt_sigma_mps * s.noise.zupt_sigma_mps * Mat3::Identity();
+  // Accel parameters alpha = [b_a, vec(M_a)], independent a priori.
+  Eigen::Matrix<double, NA, 1> var_a;
+  var_a.template head<3>().setConstant(s.noise.accel_bias_sigma_mps2 * s.noise.accel_bias_sigma_mps2);
+  if constexpr (NA == eskf::kBiasAndMatrix)
+    var_a.template tail<9>() = matrix_prior_variance(s.noise.accel_scale_sigma_fraction, s.noise.accel_cross_axis_sigma_fraction);
+  const Eigen::Matrix<double, NA, NA> P_aa = var_a.asDiagonal();
+  // Level from the mean specific force absorbs its horizontal error: the rest
+  // measured a + db_a + dM_a a = a + L d alpha, L = [I, F(a)] (a = the rest's
+  // mean accel, sensor frame), and -[g_up]x dtheta = R L d alpha
+  // =>  dtheta = M L d alpha (initial_alignment.hpp).
   Mat3 J = Mat3::Zero();
   J(0, 1) = -1.0;
   J(1, 0) = 1.0;
-  const Mat3 M = J * al.q_world_sensor.toRotationMatrix() / al.gravity_mps2;
-  P.block<3, 3>(kBa, kBa) = sa2 * Mat3::Identity();
-  P.block<3, 3>(kTh, kBa) = sa2 * M;
-  P.block<3, 3>(kBa, kTh) = sa2 * M.transpose();
-  P.block<3, 3>(kTh, kTh) = sa2 * M * M.transpose() + 1e-8 * Mat3::Identity();
+  const Mat3 R0 = al.q_world_sensor.toRotationMatrix();
+  const Mat3 M = J * R0 / al.gravity_mps2;
+  Eigen::Matrix<double, 3, NA> L;
+  L.template leftCols<3>().setIdentity();
+  if constexpr (NA == eskf::kBiasAndMatrix) L.template rightCols<9>() = eskf::matrix_sensitivity(al.gravity_mps2 * R0.row(2).transpose());
+  const Eigen::Matrix<double, 3, NA> ML = M * L;
+  P.template block<NA, NA>(kBa, kBa) = P_aa;
+  P.template block<3, NA>(kTh, kBa) = ML * P_aa;
+  P.template block<NA, 3>(kBa, kTh) = (ML * P_aa).transpose();
+  P.template block<3, 3>(kTh, kTh) = ML * P_aa * ML.transpose() + 1e-8 * Mat3::Identity();
   const double sg = std::hypot(al.gyro_bias_sigma_radps, s.noise.gyro_bias_sigma_floor_radps);
-  P.block<3, 3>(kBg, kBg) = sg * sg * Mat3::Identity();
+  P.template block<3, 3>(kG, kG) = sg * sg * Mat3::Identity();
+  if constexpr (NG == eskf::kBiasAndMatrix)
+    P.template block<9, 9>(kG + 3, kG + 3) = matrix_prior_variance(s.noise.gyro_scale_sigma_fraction, s.noise.gyro_cross_axis_sigma_fraction).asDiagonal();
   return P;
 }
 
 /// Kalman update with a measurement of the 3 states starting at `idx`.
-Vec15 update_block(Mat15& P, int idx, const Vec3& y, double sigma) {
-  const Mat3 S = P.block<3, 3>(idx, idx) + sigma * sigma * Mat3::Identity();
-  const Eigen::Matrix<double, 15, 3> PHt = P.middleCols<3>(idx);
-  const Eigen::Matrix<double, 15, 3> K = PHt * S.inverse();
-  const Vec15 dx = K * y;
+template <int N>
+VecN<N> update_block(MatN<N>& P, int idx, const Vec3& y, double sigma) {
+  const Mat3 S = P.template block<3, 3>(idx, idx) + sigma * sigma * Mat3::Identity();
+  const Eigen::Matrix<double, N, 3> PHt = P.template middleCols<3>(idx);
+  const Eigen::Matrix<double, N, 3> K = PHt * S.inverse();
+  const VecN<N> dx = K * y;
   P.noalias() -= K.lazyProduct(PHt.transpose());
   P = 0.5 * (P + P.transpose()).eval();
   return dx;
 }
 
 /// Kalman update with a scalar measurement y = h^T dx (1-sigma `sigma`).
-Vec15 update_linear(Mat15& P, const Vec15& h, double y, double sigma) {
-  const Vec15 PHt = P * h;
+template <int N>
+VecN<N> update_linear(MatN<N>& P, const VecN<N>& h, double y, double sigma) {
+  const VecN<N> PHt = P * h;
   const double S = h.dot(PHt) + sigma * sigma;
-  const Vec15 K = PHt / S;
+  const VecN<N> K = PHt / S;
   P.noalias() -= K * PHt.transpose();
   P = 0.5 * (P + P.transpose()).eval();
   return K * y;
 }
 
 /// Kalman update with a scalar measurement of state `idx`.
-Vec15 update_scalar(Mat15& P, int idx, double y, double sigma) {
-  const double S = P(idx, idx) + sigma * sigma;
-  const Vec15 PHt = P.col(idx);
-  const Vec15 K = PHt / S;
-  P.noalias() -= K * PHt.transpose();
-  P = 0.5 * (P + P.transpose()).eval();
-  return K * y;
+template <int N>
+VecN<N> update_scalar(MatN<N>& P, int idx, double y, double sigma) {
+  VecN<N> h = VecN<N>::Zero();
+  h(idx) = 1.0;
+  return update_linear<N>(P, h, y, sigma);
 }
 
-// Fixed-size 15 x 15 kernels for the smoother. Eigen's default product at
+// Fixed-size N x N kernels for the smoother. Eigen's default product at
 // this size goes through its general GEMM (packing, blocking) and its
 // triangular solver likewise; these plain loops, vectorised over contiguous
 // columns, take about half the time (and give the same values up to rounding).
 
-/// Solves (L L^T) X = B in place for the 15 columns of X = B, with L the lower
-/// Cholesky factor in the lower triangle of `LLt` (Eigen::LLT::matrixLLT()).
-/// Works on Y = X^T so that forward and back substitution are operations on
-/// whole (contiguous) columns of Y, i.e. on all right-hand sides at once.
-void cholesky_solve_in_place(const Mat15& LLt, Mat15& X) {
-  Mat15 Y = X.transpose();
-  double inv_diag[15];
-  for (int k = 0; k < 15; ++k) inv_diag[k] = 1.0 / LLt(k, k);
-  for (int k = 0; k < 15; ++k) {  // L Z = B:  z_k = (b_k - sum_{i<k} L_ki z_i) / L_kk
+/// Solves (L L^T) X = B in place for the K columns of X = B (N rows), with L
+/// the lower Cholesky factor in the lower triangle of `LLt`
+/// (Eigen::LLT::matrixLLT()). Works on Y = X^T so that forward and back
+/// substitution are operations on whole (contiguous) columns of Y, i.e. on all
+/// right-hand sides at once.
+template <int N, int K>
+void cholesky_solve_in_place(const MatN<N>& LLt, Eigen::Matrix<double, N, K>& X) {
+  Eigen::Matrix<double, K, N> Y = X.transpose();
+  double inv_diag[N];
+  for (int k = 0; k < N; ++k) inv_diag[k] = 1.0 / LLt(k, k);
+  for (int k = 0; k < N; ++k) {  // L Z = B:  z_k = (b_k - sum_{i<k} L_ki z_i) / L_kk
     Y.col(k) *= inv_diag[k];
-    for (int i = k + 1; i < 15; ++i) Y.col(i) -= LLt(i, k) * Y.col(k);
+    for (int i = k + 1; i < N; ++i) Y.col(i) -= LLt(i, k) * Y.col(k);
   }
-  for (int k = 14; k >= 0; --k) {  // L^T X = Z:  x_k = (z_k - sum_{i>k} L_ik x_i) / L_kk
-    for (int i = k + 1; i < 15; ++i) Y.col(k) -= LLt(i, k) * Y.col(i);
+  for (int k = N - 1; k >= 0; --k) {  // L^T X = Z:  x_k = (z_k - sum_{i>k} L_ik x_i) / L_kk
+    for (int i = k + 1; i < N; ++i) Y.col(k) -= LLt(i, k) * Y.col(i);
     Y.col(k) *= inv_diag[k];
   }
   X = Y.transpose();
 }
 
-/// out = C0 + A B, column by column as sums of A's columns.
-void multiply_add(const Mat15& C0, const Mat15& A, const Mat15& B, Mat15& out) {
-  for (int j = 0; j < 15; ++j) {
-    Vec15 c = C0.col(j);
-    for (int k = 0; k < 15; ++k) c += A.col(k) * B(k, j);
+/// out = C0 + A B (R x C, with A: R x K), column by column as sums of A's columns.
+template <int R, int K, int C, typename Out>
+void multiply_add(const Eigen::Matrix<double, R, C>& C0, const Eigen::Matrix<double, R, K>& A, const Eigen::Matrix<double, K, C>& B,
+                  Out&& out) {
+  for (int j = 0; j < C; ++j) {
+    Eigen::Matrix<double, R, 1> c = C0.col(j);
+    for (int k = 0; k < K; ++k) c += A.col(k) * B(k, j);
     out.col(j) = c;
   }
 }
 
-void inject(Nominal& x, const Vec15& dx) {
-  x.p += dx.segment<3>(kP);
-  x.v += dx.segment<3>(kV);
-  x.q = (quat_exp(dx.segment<3>(kTh)) * x.q).normalized();
-  x.ba += dx.segment<3>(kBa);
-  x.bg += dx.segment<3>(kBg);
+/// A 9-vector (row-major) as a 3 x 3 matrix.
+Mat3 unvec(const Eigen::Matrix<double, 9, 1>& m) {
+  Mat3 M;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) M(i, j) = m(3 * i + j);
+  return M;
 }
 
+template <int NA, int NG, typename Derived>
+void inject(Nominal& x, const Eigen::MatrixBase<Derived>& dx) {
+  constexpr int kG = eskf::gyro_index(NA);
+  x.p += dx.template segment<3>(kP);
+  x.v += dx.template segment<3>(kV);
+  x.q = (quat_exp(dx.template segment<3>(kTh)) * x.q).normalized();
+  x.ba += dx.template segment<3>(kBa);
+  x.bg += dx.template segment<3>(kG);
+  if constexpr (NA == eskf::kBiasAndMatrix) x.Ma += unvec(dx.template segment<9>(kBa + 3));
+  if constexpr (NG == eskf::kBiasAndMatrix) x.Mg += unvec(dx.template segment<9>(kG + 3));
+}
+
+/// RTS smoother over a window. The last NC states are constants of the
+/// sensor (the error matrices: no process noise, Phi rows [0 I]); for them
+/// P-_{c,:} = P+_{c,:} Phi^T, so the gain's rows are C_{c,:} = P+_{c,:} Phi^T
+/// (P-)^-1 = [0 I]: their smoothed error is carried back unchanged, and only
+/// the first ND = N - NC rows of C are computed,
+///   C_d = (P+ Phi^T)_{d,:} (P-)^-1,   e_{j-1} = [C_d e; e_c],
+///   CD = C (Ps_j - P-_j) = [C_d D; D_{c,:}],
+///   Ps_{j-1} = P+_{j-1} + [CD C_d^T, CD_{:,c}]
+/// (the same as the full C up to rounding, at about 60 % of the arithmetic).
+template <int N, int NC>
 class Smoother {
+  static constexpr int ND = N - NC;
+
  public:
   Smoother(const ImuRecording& rec, SmoothedTrack& out) : rec_(rec), out_(out) {}
 
   /// Smooths the window `nodes` (nodes.front() is the previous terminal node).
-  void smooth(const std::vector<Node>& nodes) {
+  void smooth(const std::vector<Node<N>>& nodes) {
     const std::size_t J = nodes.size() - 1;
     if (J == 0) return;
-    e_.assign(J + 1, Vec15::Zero());
+    e_.assign(J + 1, VecN<N>::Zero());
     ps_.resize(J + 1);
     ps_[J] = nodes[J].p_post;
     for (std::size_t j = J; j >= 1; --j) {
-      const Node& nj = nodes[j];
-      const Vec15 e_prior = e_[j] + nj.dx;
-      // C^T = (P-_j)^-1 Phi_j P+_{j-1}; P-_j is symmetric positive definite
-      // (Phi P Phi^T + Q with P > 0), so a Cholesky factor does; LDLT only if
-      // rounding ever made it fail.
-      Ct_ = nj.phi_p_post_prev;
+      const Node<N>& nj = nodes[j];
+      const VecN<N> e_prior = e_[j] + nj.dx;
+      // C_d^T = (P-_j)^-1 (Phi_j P+_{j-1})_{:,d}; P-_j is symmetric positive
+      // definite (Phi P Phi^T + Q with P > 0), so a Cholesky factor does; LDLT
+      // only if rounding ever made it fail.
+      Ctd_ = nj.phi_p_post_prev.template leftCols<ND>();
       llt_.compute(nj.p_prior);
       if (llt_.info() == Eigen::Success)
-        cholesky_solve_in_place(llt_.matrixLLT(), Ct_);
+        cholesky_solve_in_place<N, ND>(llt_.matrixLLT(), Ctd_);
       else
-        Ct_ = Eigen::LDLT<Mat15>(nj.p_prior).solve(nj.phi_p_post_prev);
-      C_ = Ct_.transpose();
-      e_[j - 1].noalias() = C_ * e_prior;
+        Ctd_ = Eigen::LDLT<MatN<N>>(nj.p_prior).solve(nj.phi_p_post_prev.template leftCols<ND>());
+      Cd_ = Ctd_.transpose();
+      e_[j - 1].template head<ND>().noalias() = Cd_ * e_prior;
+      e_[j - 1].template tail<NC>() = e_prior.template tail<NC>();
       D_ = ps_[j] - nj.p_prior;
-      multiply_add(Mat15::Zero(), C_, D_, CD_);
-      multiply_add(nodes[j - 1].p_post, CD_, Ct_, ps_[j - 1]);
+      multiply_add(Eigen::Matrix<double, ND, N>::Zero().eval(), Cd_, D_, CD_.template topRows<ND>());
+      CD_.template bottomRows<NC>() = D_.template bottomRows<NC>();
+      const MatN<N>& P_post = nodes[j - 1].p_post;
+      multiply_add(Eigen::Matrix<double, N, ND>(P_post.template leftCols<ND>()), CD_, Ctd_, ps_[j - 1].template leftCols<ND>());
+      ps_[j - 1].template rightCols<NC>() = P_post.template rightCols<NC>() + CD_.template rightCols<NC>();
     }
     auto& tr = out_.trajectory;
     for (std::size_t j = 1; j <= J; ++j) {
       const std::size_t a = nodes[j - 1].sample, b = nodes[j].sample;
       const double ta = rec_.t_s[a], tb = rec_.t_s[b];
-      const Vec15 e_prior = e_[j] + nodes[j].dx;
+      const VecN<N> e_prior = e_[j] + nodes[j].dx;
       for (std::size_t i = a + 1; i <= b; ++i) {
         const double alpha = tb > ta ? (rec_.t_s[i] - ta) / (tb - ta) : 1.0;
-        const Vec15 e = i == b ? e_[j] : Vec15((1.0 - alpha) * e_[j - 1] + alpha * e_prior);
+        // Only the navigation part of the error is needed between nodes.
+        const Eigen::Matrix<double, 9, 1> e =
+            i == b ? Eigen::Matrix<double, 9, 1>(e_[j].template head<9>())
+                   : Eigen::Matrix<double, 9, 1>((1.0 - alpha) * e_[j - 1].template head<9>() + alpha * e_prior.template head<9>());
         tr.p_world_m[i] += e.segment<3>(kP);
         tr.v_world_mps[i] += e.segment<3>(kV);
         tr.q_world_sensor[i] = (quat_exp(e.segment<3>(kTh)) * tr.q_world_sensor[i]).normalized();
-        const Mat3 pvv = (1.0 - alpha) * ps_[j - 1].block<3, 3>(kV, kV) + alpha * ps_[j].block<3, 3>(kV, kV);
-        const Vec3 ppd = (1.0 - alpha) * ps_[j - 1].block<3, 3>(kP, kP).diagonal() + alpha * ps_[j].block<3, 3>(kP, kP).diagonal();
-        const Vec3& v = tr.v_world_mps[i];
-        const double speed = v.norm();
-        const double var_speed = speed > 1e-6 ? (v.transpose() * pvv * v)(0) / (speed * speed) : pvv.trace() / 3.0;
-        out_.speed_sigma_mps[i] = std::sqrt(std::max(0.0, var_speed));
-        out_.p_sigma_m[i] = ppd.cwiseMax(0.0).cwiseSqrt();
+        write_sigmas(i, alpha, ps_[j - 1], ps_[j]);
       }
     }
   }
 
+  /// A block of a long rest that is not smoothed (smoothing_rest_s): the
+  /// filtered state stands; only the sigmas of its samples are written, from
+  /// the posteriors at its two ends.
+  void filtered_only(const Node<N>& a, const Node<N>& b) {
+    const double ta = rec_.t_s[a.sample], tb = rec_.t_s[b.sample];
+    for (std::size_t i = a.sample + 1; i <= b.sample; ++i)
+      write_sigmas(i, tb > ta ? (rec_.t_s[i] - ta) / (tb - ta) : 1.0, a.p_post, b.p_post);
+  }
+
  private:
+  /// Speed and position 1-sigma of sample i from the covariances at the ends
+  /// of its block, interpolated linearly (alpha = 0 at the start).
+  void write_sigmas(std::size_t i, double alpha, const MatN<N>& Pa, const MatN<N>& Pb) {
+    const Mat3 pvv = (1.0 - alpha) * Pa.template block<3, 3>(kV, kV) + alpha * Pb.template block<3, 3>(kV, kV);
+    const Vec3 ppd = (1.0 - alpha) * Pa.template block<3, 3>(kP, kP).diagonal() + alpha * Pb.template block<3, 3>(kP, kP).diagonal();
+    const Vec3& v = out_.trajectory.v_world_mps[i];
+    const double speed = v.norm();
+    const double var_speed = speed > 1e-6 ? (v.transpose() * pvv * v)(0) / (speed * speed) : pvv.trace() / 3.0;
+    out_.speed_sigma_mps[i] = std::sqrt(std::max(0.0, var_speed));
+    out_.p_sigma_m[i] = ppd.cwiseMax(0.0).cwiseSqrt();
+  }
+
   const ImuRecording& rec_;
   SmoothedTrack& out_;
-  std::vector<Vec15> e_;
-  std::vector<Mat15> ps_;
-  Eigen::LLT<Mat15> llt_;
-  Mat15 Ct_, C_, D_, CD_;
+  std::vector<VecN<N>> e_;
+  std::vector<MatN<N>> ps_;
+  Eigen::LLT<MatN<N>> llt_;
+  Eigen::Matrix<double, N, ND> Ctd_;
+  Eigen::Matrix<double, ND, N> Cd_;
+  MatN<N> D_, CD_;
 };
 
-}  // namespace
-
-SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary, const std::vector<std::uint8_t>& saturated,
-                          const FullScale& full_scale, const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings,
-                          const std::vector<BridgedNoise>& bridged) {
+template <int NA, int NG>
+SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary, const std::vector<std::uint8_t>& saturated,
+                               const FullScale& full_scale, const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings,
+                               const std::vector<BridgedNoise>& bridged) {
+  constexpr int N = eskf::state_size(NA, NG), kG = eskf::gyro_index(NA);
+  constexpr bool accel_matrix = NA == eskf::kBiasAndMatrix, gyro_matrix = NG == eskf::kBiasAndMatrix;
+  using Transition = eskf::BlockTransitionT<NA, NG>;
   const std::size_t n = rec.size();
   const SmoothedNoise& nz = settings.noise;
   SmoothedTrack out;
@@ -205,30 +290,40 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
 
   const std::size_t block_samples = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(settings.covariance_step_s * rate_hz)));
   // Gravity as the first rest measured it, consistent with the accelerometer
-  // bias: g = g_m - u . b_a (error_state.hpp). u = world up in the sensor frame there.
+  // parameters: g = g_m - u . b_a - g_m u^T M_a u (error_state.hpp). u = world
+  // up in the sensor frame there.
   const Vec3 u_up_sensor = alignment.q_world_sensor.toRotationMatrix().row(2).transpose();
   const double g_m = alignment.gravity_mps2;
+  Eigen::Matrix<double, 1, 9> vec_uuT;  // vec(u u^T)^T, row-major
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) vec_uuT(3 * i + j) = u_up_sensor(i) * u_up_sensor(j);
+  auto gravity_of = [&](const Nominal& x) {
+    double g = g_m - u_up_sensor.dot(x.ba);
+    if constexpr (accel_matrix) g -= g_m * u_up_sensor.dot(x.Ma * u_up_sensor);
+    return g;
+  };
   Nominal x;
   x.q = alignment.q_world_sensor;
   x.bg = alignment.gyro_bias_radps;
-  Mat15 P = initial_covariance(alignment, settings);
+  MatN<N> P = initial_covariance<NA, NG>(alignment, settings);
   if (alignment.from_still_period && nz.gravity_sigma_mps2 > 0.0) {
-    // The local gravity g0 is known to gravity_sigma: with g = g_m - u . b_a
-    // that measures the bias along u, y = g0 - g_m + u . b_a,nom = -u^T db_a.
-    Vec15 h = Vec15::Zero();
-    h.segment<3>(kBa) = -u_up_sensor;
-    inject(x, update_linear(P, h, nz.gravity_mps2 - g_m, nz.gravity_sigma_mps2));
+    // The local gravity g0 is known to gravity_sigma: with g as above that
+    // measures the accel parameters along u, y = g0 - g_nom = -(u^T db_a + g_m u^T dM_a u).
+    VecN<N> h = VecN<N>::Zero();
+    h.template segment<3>(kBa) = -u_up_sensor;
+    if constexpr (accel_matrix) h.template segment<9>(kBa + 3) = -g_m * vec_uuT.transpose();
+    inject<NA, NG>(x, update_linear<N>(P, h, nz.gravity_mps2 - gravity_of(x), nz.gravity_sigma_mps2));
   }
 
-  std::vector<Node> nodes;
-  nodes.reserve(1024);
-  Node first;
+  std::vector<Node<N>> nodes;
+  nodes.reserve(64);
+  Node<N> first;
   first.sample = 0;
   first.p_prior = first.p_post = P;
   nodes.push_back(first);
-  Smoother smoother(rec, out);
+  Smoother<N, gyro_matrix ? 9 : 0> smoother(rec, out);
 
-  eskf::BlockTransition block;
+  Transition block;
   std::size_t block_start = 0;
   Vec3 block_gyro_sum = Vec3::Zero();
   double window_start_t = rec.t_s[0];
@@ -239,16 +334,57 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
   const double ka = nz.accel_relative_noise_per_sqrthz, kg = nz.gyro_relative_noise_per_sqrthz;
   const double sa2 = nz.accel_noise_density_mps2_per_sqrthz * nz.accel_noise_density_mps2_per_sqrthz;
   const double sg2 = nz.gyro_noise_density_radps_per_sqrthz * nz.gyro_noise_density_radps_per_sqrthz;
+  typename Transition::MatA A;
+  typename Transition::MatG G;
+  // The transition is accumulated over sub-steps of ~transition_substep_s
+  // (one sample at 100 Hz, several at 1 kHz) with the sub-step's mean R, f
+  // and w (error_state.hpp); the nominal state is integrated at every sample.
+  struct SubStep {
+    double dt_s = 0.0;
+    Mat3 R_dt = Mat3::Zero();
+    Vec3 f_dt = Vec3::Zero(), w_dt = Vec3::Zero(), f_world_dt = Vec3::Zero();
+    eskf::SampleNoise noise;
+    void add(const Mat3& R, const Vec3& f, const Vec3& w, const Vec3& f_world, double dt, const eskf::SampleNoise& sn) {
+      dt_s += dt;
+      R_dt += R * dt;
+      f_dt += f * dt;
+      w_dt += w * dt;
+      f_world_dt += f_world * dt;
+      noise.accel_vel_var_m2ps2 += sn.accel_vel_var_m2ps2;
+      noise.gyro_att_var_rad2 += sn.gyro_att_var_rad2;
+      noise.accel_bias_var += sn.accel_bias_var;
+      noise.gyro_bias_var += sn.gyro_bias_var;
+    }
+  } sub;
+  auto flush_substep = [&] {
+    if (!(sub.dt_s > 0.0)) return;
+    const double inv = 1.0 / sub.dt_s;
+    const Mat3 R = sub.R_dt * inv;
+    const Vec3 f = sub.f_dt * inv, w = sub.w_dt * inv;
+    // A = [R - e_z u^T, R F(f) - g_m e_z vec(u u^T)^T], G = [R, R F(w)]
+    // (error_state.hpp); (R F(x)) column 3i + j = R column i times x_j.
+    A.template leftCols<3>() = R - Vec3::UnitZ() * u_up_sensor.transpose();
+    G.template leftCols<3>() = R;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        if constexpr (accel_matrix) A.col(3 + 3 * i + j) = R.col(i) * f(j) - Vec3::UnitZ() * (g_m * vec_uuT(3 * i + j));
+        if constexpr (gyro_matrix) G.col(3 + 3 * i + j) = R.col(i) * w(j);
+      }
+    block.add_sample(R, A, G, sub.f_world_dt * inv, sub.dt_s, sub.noise);
+    sub = SubStep();
+  };
 
   for (std::size_t k = 1; k < n; ++k) {
     const double dt = rec.t_s[k] - rec.t_s[k - 1];
-    const Vec3 w = rec.gyro_radps[k] - x.bg;
-    const Vec3 f = rec.accel_mps2[k] - x.ba;
+    Vec3 w = rec.gyro_radps[k] - x.bg;
+    Vec3 f = rec.accel_mps2[k] - x.ba;
+    if constexpr (gyro_matrix) w -= x.Mg * w;
+    if constexpr (accel_matrix) f -= x.Ma * f;
     const AttitudeStep st = attitude_step(x.q, w, dt, alpha_prev, AttitudeUpdate::ConingCorrected);
     const Mat3 R_mid = st.q_mid.toRotationMatrix();
     const Vec3 f_world = R_mid * f;
     if (dt > 0.0) {
-      const Vec3 a_world = f_world - Vec3(0.0, 0.0, g_m - u_up_sensor.dot(x.ba));
+      const Vec3 a_world = f_world - Vec3(0.0, 0.0, gravity_of(x));
       x.p += x.v * dt + 0.5 * dt * dt * a_world;
       x.v += a_world * dt;
       x.q = st.q_end;
@@ -277,7 +413,8 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
       }
       sn.accel_bias_var = nz.accel_bias_walk_mps3_per_sqrthz * nz.accel_bias_walk_mps3_per_sqrthz * dt;
       sn.gyro_bias_var = nz.gyro_bias_walk_radps2_per_sqrthz * nz.gyro_bias_walk_radps2_per_sqrthz * dt;
-      block.add_sample(R_mid, R_mid - Vec3::UnitZ() * u_up_sensor.transpose(), f_world, dt, sn);
+      sub.add(R_mid, f, w, f_world, dt, sn);
+      if (sub.dt_s >= settings.transition_substep_s) flush_substep();
     }
     tr.p_world_m[k] = x.p;
     tr.v_world_mps[k] = x.v;
@@ -292,20 +429,21 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
     if (!(k - block_start >= block_samples || last || boundary)) continue;
 
     // Node: propagate the covariance over the block, then the still updates.
-    Node& node = nodes.emplace_back();
+    flush_substep();
+    Node<N>& node = nodes.emplace_back();
     node.sample = k;
     node.p_prior = block.propagate(P, node.phi_p_post_prev);
     P = node.p_prior;
     if (still) {
       const Vec3 gyro_mean = block_gyro_sum / static_cast<double>(k - block_start);
       const double zupt_sigma = std::hypot(nz.zupt_sigma_mps, nz.zupt_lever_arm_m * (gyro_mean - x.bg).norm());
-      node.dx = update_block(P, kV, -x.v, zupt_sigma);
+      node.dx = update_block<N>(P, kV, -x.v, zupt_sigma);
       ++out.zupt_updates;
-      inject(x, node.dx);
+      inject<NA, NG>(x, node.dx);
       if (rec.t_s[k] - still_since_t >= nz.zaru_min_still_s) {
         const Vec3 y = gyro_mean - x.bg;
-        const Vec15 dx2 = update_block(P, kBg, y, nz.zaru_sigma_radps);
-        inject(x, dx2);
+        const VecN<N> dx2 = update_block<N>(P, kG, y, nz.zaru_sigma_radps);
+        inject<NA, NG>(x, dx2);
         node.dx += dx2;
         ++out.zaru_updates;
       }
@@ -315,8 +453,8 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
       // phase's first when the sample before it moved.)
       const bool first_block_of_still = !stationary[block_start];
       if (nz.level_ground_sigma_m > 0.0 && first_block_of_still && seen_motion) {
-        const Vec15 dx3 = update_scalar(P, kP + 2, -x.p.z(), nz.level_ground_sigma_m);
-        inject(x, dx3);
+        const VecN<N> dx3 = update_scalar<N>(P, kP + 2, -x.p.z(), nz.level_ground_sigma_m);
+        inject<NA, NG>(x, dx3);
         node.dx += dx3;
       }
       tr.p_world_m[k] = x.p;
@@ -325,20 +463,28 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
     }
     if (!still) seen_motion = true;
     node.p_post = P;
-    block = eskf::BlockTransition();
+    block = Transition();
     block_start = k;
     block_gyro_sum.setZero();
 
     const bool end_of_still = still && (last || !stationary[k + 1]);
-    if (end_of_still || last || rec.t_s[k] - window_start_t >= settings.max_window_s) {
-      smoother.smooth(nodes);
-      ++out.windows;
+    // Long rest: once a still phase has lasted smoothing_rest_s the window is
+    // closed, and every later block of that rest is its own window, filtered
+    // only (a two-node window: nothing after it to smooth with).
+    const bool long_rest = still && settings.smoothing_rest_s > 0.0 && rec.t_s[k] - still_since_t >= settings.smoothing_rest_s;
+    if (end_of_still || last || long_rest || rec.t_s[k] - window_start_t >= settings.max_window_s) {
+      if (long_rest && nodes.size() == 2) {
+        smoother.filtered_only(nodes[0], nodes[1]);
+      } else {
+        smoother.smooth(nodes);
+        ++out.windows;
+      }
       // The next window starts from this (terminal, filtered) node; position
       // is re-anchored: its covariance is reset to the floor.
-      P.middleRows<3>(kP).setZero();
-      P.middleCols<3>(kP).setZero();
-      P.block<3, 3>(kP, kP) = kPositionFloorM * kPositionFloorM * Mat3::Identity();
-      Node start;
+      P.template middleRows<3>(kP).setZero();
+      P.template middleCols<3>(kP).setZero();
+      P.template block<3, 3>(kP, kP) = kPositionFloorM * kPositionFloorM * Mat3::Identity();
+      Node<N> start;
       start.sample = k;
       start.p_prior = start.p_post = P;
       nodes.clear();
@@ -348,7 +494,28 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
   }
   out.final_accel_bias_mps2 = x.ba;
   out.final_gyro_bias_radps = x.bg;
+  out.final_accel_matrix = x.Ma;
+  out.final_gyro_matrix = x.Mg;
   return out;
+}
+
+}  // namespace
+
+SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary, const std::vector<std::uint8_t>& saturated,
+                          const FullScale& full_scale, const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings,
+                          const std::vector<BridgedNoise>& bridged) {
+  using eskf::kBiasAndMatrix;
+  using eskf::kBiasOnly;
+  const SmoothedNoise& nz = settings.noise;
+  const bool accel_matrix = nz.accel_scale_sigma_fraction > 0.0 || nz.accel_cross_axis_sigma_fraction > 0.0;
+  const bool gyro_matrix = nz.gyro_scale_sigma_fraction > 0.0 || nz.gyro_cross_axis_sigma_fraction > 0.0;
+  if (accel_matrix && gyro_matrix)
+    return eskf_smooth_impl<kBiasAndMatrix, kBiasAndMatrix>(rec, stationary, saturated, full_scale, alignment, rate_hz, settings, bridged);
+  if (accel_matrix)
+    return eskf_smooth_impl<kBiasAndMatrix, kBiasOnly>(rec, stationary, saturated, full_scale, alignment, rate_hz, settings, bridged);
+  if (gyro_matrix)
+    return eskf_smooth_impl<kBiasOnly, kBiasAndMatrix>(rec, stationary, saturated, full_scale, alignment, rate_hz, settings, bridged);
+  return eskf_smooth_impl<kBiasOnly, kBiasOnly>(rec, stationary, saturated, full_scale, alignment, rate_hz, settings, bridged);
 }
 
 }  // namespace kt

@@ -49,6 +49,8 @@ struct SmoothedTrack {
   std::vector<Vec3> p_sigma_m;
   Vec3 final_accel_bias_mps2 = Vec3::Zero();
   Vec3 final_gyro_bias_radps = Vec3::Zero();
+  Mat3 final_accel_matrix = Mat3::Zero();  ///< error matrices at the end (zero without their states): f = (I - M)(a - b)
+  Mat3 final_gyro_matrix = Mat3::Zero();
   std::size_t windows = 0;     ///< smoothing windows
   std::size_t zupt_updates = 0;
   std::size_t zaru_updates = 0;

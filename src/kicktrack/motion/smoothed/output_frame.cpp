@@ -22,11 +22,28 @@ void anchor_output_frame(Trajectory& tr) {
 }
 
 void to_sample_instants(Trajectory& tr) {
-  for (std::size_t k = tr.size(); k-- > 1;) {  // backwards: k-1 still holds the interval-end state
+  const std::size_t n = tr.size();
+  if (n < 2) return;
+  // Backwards in place: v[k-1], v[k-2] still hold interval-end values; the
+  // interval-end v[k+1] is kept from the previous step before it is replaced.
+  Vec3 v_next_end = Vec3::Zero();
+  for (std::size_t k = n; k-- > 1;) {
     const double dt = tr.t_s[k] - tr.t_s[k - 1];
-    tr.p_world_m[k] = 0.5 * (tr.p_world_m[k - 1] + tr.p_world_m[k]) - (tr.v_world_mps[k] - tr.v_world_mps[k - 1]) * (dt / 8.0);
-    tr.v_world_mps[k] = 0.5 * (tr.v_world_mps[k - 1] + tr.v_world_mps[k]);
+    const Vec3 v_end = tr.v_world_mps[k];
+    Vec3 v_mid = 0.5 * (tr.v_world_mps[k - 1] + v_end);
+    if (k >= 2 && k + 1 < n && dt > 0.0) {
+      const double dt_prev = tr.t_s[k - 1] - tr.t_s[k - 2], dt_next = tr.t_s[k + 1] - tr.t_s[k];
+      if (dt_prev > 0.0 && dt_next > 0.0) {
+        const Vec3 a_prev = (tr.v_world_mps[k - 1] - tr.v_world_mps[k - 2]) / dt_prev;
+        const Vec3 a_next = (v_next_end - v_end) / dt_next;
+        const Vec3 jerk = (a_next - a_prev) / (dt + dt_next);  // their centres: t_{k-1} and t_{k+1}
+        v_mid -= jerk * (dt * dt / 8.0);
+      }
+    }
+    tr.p_world_m[k] = 0.5 * (tr.p_world_m[k - 1] + tr.p_world_m[k]) - (v_end - tr.v_world_mps[k - 1]) * (dt / 8.0);
+    tr.v_world_mps[k] = v_mid;
     if (k < tr.q_world_sensor.size()) tr.q_world_sensor[k] = tr.q_world_sensor[k - 1].slerp(0.5, tr.q_world_sensor[k]);
+    v_next_end = v_end;
   }
 }
 

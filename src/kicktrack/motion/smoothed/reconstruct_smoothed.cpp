@@ -31,6 +31,10 @@ void SmoothedNoise::validate() const {
   non_negative(accel_bias_walk_mps3_per_sqrthz, "accel_bias_walk_mps3_per_sqrthz");
   non_negative(gyro_bias_walk_radps2_per_sqrthz, "gyro_bias_walk_radps2_per_sqrthz");
   positive(accel_bias_sigma_mps2, "accel_bias_sigma_mps2");
+  non_negative(accel_scale_sigma_fraction, "accel_scale_sigma_fraction");
+  non_negative(accel_cross_axis_sigma_fraction, "accel_cross_axis_sigma_fraction");
+  non_negative(gyro_scale_sigma_fraction, "gyro_scale_sigma_fraction");
+  non_negative(gyro_cross_axis_sigma_fraction, "gyro_cross_axis_sigma_fraction");
   positive(gyro_bias_sigma_floor_radps, "gyro_bias_sigma_floor_radps");
   positive(zupt_sigma_mps, "zupt_sigma_mps");
   non_negative(zupt_lever_arm_m, "zupt_lever_arm_m");
@@ -54,6 +58,11 @@ void SmoothedSettings::validate() const {
   };
   positive(covariance_step_s, "covariance_step_s");
   positive(max_window_s, "max_window_s");
+  auto non_negative = [](double v, const char* name) {
+    if (!(v >= 0.0) || !std::isfinite(v)) throw InputError({}, std::string("smoothed method: ") + name + " must be >= 0");
+  };
+  non_negative(smoothing_rest_s, "smoothing_rest_s");
+  non_negative(transition_substep_s, "transition_substep_s");
   positive(min_initial_still_s, "min_initial_still_s");
   positive(fallback_initial_s, "fallback_initial_s");
 }

@@ -8,7 +8,8 @@
 
 namespace kt {
 
-/// Process and measurement noise of the 15-state error-state filter.
+/// Process and measurement noise of the error-state filter (15 states, or up to
+/// 33 with the error-matrix states).
 /// Densities are one-sided white-noise densities (sigma of a 1 s average).
 struct SmoothedNoise {
   /// Accelerometer white noise. ICM-20649 datasheet: 285 ug/sqrt(Hz)
@@ -31,8 +32,20 @@ struct SmoothedNoise {
   /// Bias random walks (in-run instability, temperature).
   double accel_bias_walk_mps3_per_sqrthz = 1.0e-3;
   double gyro_bias_walk_radps2_per_sqrthz = 1.0e-5;
-  /// Initial 1-sigma of the accelerometer bias (uncalibrated MEMS: ~0.1 m/s^2).
-  double accel_bias_sigma_mps2 = 0.1;
+  /// Initial 1-sigma of the accelerometer bias: an uncalibrated MEMS unit has a
+  /// zero-g offset of up to ~50 mg on the board (ICM-20649): 1-sigma a third of it.
+  double accel_bias_sigma_mps2 = 0.16;
+  /// Error-matrix states (error_state.hpp): initial 1-sigma of each
+  /// scale-factor error (diagonal of M) and each cross-axis sensitivity
+  /// (off-diagonal), as fractions. They are constants of the sensor, estimated
+  /// over the whole recording from every still phase after a motion. 0 for
+  /// both of a sensor drops its 9 states (the 15-state filter for both).
+  /// Defaults: about half the datasheet tolerances of a consumer MEMS unit
+  /// (ICM-20649: accel sensitivity +-0.5 %, gyro +-1 %, cross-axis +-2 %).
+  double accel_scale_sigma_fraction = 0.0;
+  double accel_cross_axis_sigma_fraction = 0.0;
+  double gyro_scale_sigma_fraction = 0.005;
+  double gyro_cross_axis_sigma_fraction = 0.01;
   /// Gravity. The filter's gravity is what the first rest measured, consistent
   /// with the accelerometer bias, g = g_m - u . b_a (error_state.hpp); this
   /// known local value then measures the bias component along the rest's up
@@ -105,9 +118,22 @@ struct SmoothedSettings {
   /// +-0.001 m / 0.002 m/s / 0.1 %) and real closures within +-5 cm (short_walk
   /// 0.045 vs 0.051 m, long_walk 0.366 vs 0.321 m) at 1.4x the filter's cost.
   double covariance_step_s = 0.02;
+  /// Inside a block the error-state transition is accumulated over sub-steps
+  /// of about this length, each with the sub-step's mean attitude, specific
+  /// force and rate (one sample at 100 Hz, 5 at 1 kHz): the transition needs
+  /// far less time resolution than the nominal integration, which runs at every
+  /// sample. 0 = every sample.
+  double transition_substep_s = 0.005;
   /// A smoothing window (motion + the still phase after it) is closed after
   /// this long even without a still phase, bounding memory.
   double max_window_s = 60.0;
+  /// A window is also closed once the still phase after a motion has lasted
+  /// this long; the rest of a longer still phase is filtered only, block by
+  /// block. The smoother carries the rest's zero-velocity and zero-rate updates
+  /// back into the motion; what the rest adds after its first seconds is
+  /// little (the gyro bias to 1e-5 rad/s) and costs a smoother step per block.
+  /// 0 smooths whole still phases.
+  double smoothing_rest_s = 2.0;
   /// The initial still period (gyro bias, roll, pitch) must last at least this
   /// long; otherwise the first `fallback_initial_s` of samples are used and a
   /// warning is returned.

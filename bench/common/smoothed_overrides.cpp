@@ -1,0 +1,74 @@
+#include "smoothed_overrides.hpp"
+
+#include <exception>
+
+#include "kicktrack/core/error.hpp"
+
+namespace kt::bench {
+
+void apply_smoothed_overrides(SmoothedSettings& settings, const std::vector<std::string>& overrides) {
+  struct Field {
+    const char* name;
+    double SmoothedNoise::* member;
+  };
+  static const Field fields[] = {
+      {"accel_noise_density_mps2_per_sqrthz", &SmoothedNoise::accel_noise_density_mps2_per_sqrthz},
+      {"gyro_noise_density_radps_per_sqrthz", &SmoothedNoise::gyro_noise_density_radps_per_sqrthz},
+      {"accel_relative_noise_per_sqrthz", &SmoothedNoise::accel_relative_noise_per_sqrthz},
+      {"gyro_relative_noise_per_sqrthz", &SmoothedNoise::gyro_relative_noise_per_sqrthz},
+      {"accel_bias_walk_mps3_per_sqrthz", &SmoothedNoise::accel_bias_walk_mps3_per_sqrthz},
+      {"gyro_bias_walk_radps2_per_sqrthz", &SmoothedNoise::gyro_bias_walk_radps2_per_sqrthz},
+      {"accel_bias_sigma_mps2", &SmoothedNoise::accel_bias_sigma_mps2},
+      {"accel_scale_sigma_fraction", &SmoothedNoise::accel_scale_sigma_fraction},
+      {"accel_cross_axis_sigma_fraction", &SmoothedNoise::accel_cross_axis_sigma_fraction},
+      {"gyro_scale_sigma_fraction", &SmoothedNoise::gyro_scale_sigma_fraction},
+      {"gyro_cross_axis_sigma_fraction", &SmoothedNoise::gyro_cross_axis_sigma_fraction},
+      {"gravity_sigma_mps2", &SmoothedNoise::gravity_sigma_mps2},
+      {"gyro_bias_sigma_floor_radps", &SmoothedNoise::gyro_bias_sigma_floor_radps},
+      {"zupt_sigma_mps", &SmoothedNoise::zupt_sigma_mps},
+      {"zupt_lever_arm_m", &SmoothedNoise::zupt_lever_arm_m},
+      {"zaru_sigma_radps", &SmoothedNoise::zaru_sigma_radps},
+      {"zaru_min_still_s", &SmoothedNoise::zaru_min_still_s},
+      {"level_ground_sigma_m", &SmoothedNoise::level_ground_sigma_m},
+  };
+  struct TopField {
+    const char* name;
+    double SmoothedSettings::* member;
+  };
+  static const TopField top_fields[] = {
+      {"covariance_step_s", &SmoothedSettings::covariance_step_s},
+      {"transition_substep_s", &SmoothedSettings::transition_substep_s},
+      {"smoothing_rest_s", &SmoothedSettings::smoothing_rest_s},
+      {"max_window_s", &SmoothedSettings::max_window_s},
+  };
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    const std::string name = o.substr(0, eq);
+    const Field* f = nullptr;
+    const TopField* top = nullptr;
+    for (const Field& c : fields)
+      if (name == c.name) f = &c;
+    for (const TopField& c : top_fields)
+      if (name == c.name) top = &c;
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      if (eq != std::string::npos) value = std::stod(o.substr(eq + 1), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if ((f == nullptr && top == nullptr) || eq == std::string::npos || used == 0 || used != o.size() - eq - 1) {
+      std::string names;
+      for (const Field& c : fields) names += std::string(names.empty() ? "" : ", ") + c.name;
+      for (const TopField& c : top_fields) names += std::string(", ") + c.name;
+      throw InputError({}, "--smoothed '" + o + "': expected NAME=NUMBER with NAME one of: " + names);
+    }
+    if (f != nullptr)
+      settings.noise.*(f->member) = value;
+    else
+      settings.*(top->member) = value;
+  }
+  settings.validate();
+}
+
+}  // namespace kt::bench
