@@ -2,21 +2,24 @@
 // Error-state Kalman filter with zero-velocity (and zero-angular-rate) updates,
 // and a Rauch-Tung-Striebel smoother over each motion between still phases.
 //
-// Forward pass (error model: error_state.hpp). The nominal state is integrated
-// at every sample: attitude by the coning-corrected rotation vector
-// (attitude/rotation_vector.hpp), specific force rotated by the mid-interval
-// attitude, then
-//   v_k = v_{k-1} + (R_mid (a_k - b_a) + g) dt,  p_k = p_{k-1} + v_{k-1} dt + 1/2 (R_mid (a_k - b_a) + g) dt^2.
-// Gravity is the first rest's, tied to the accelerometer bias,
-//   g = g_m - u . b_a   (g_m = |mean accel| there, u = world up in the sensor frame),
+// Forward pass (error model: error_state.hpp; 15 states, plus 9 for each
+// sensor error matrix that has a prior: the gyro's by default). The nominal
+// state is integrated at every sample with the corrected measurements
+// f = (I - M_a)(a - b_a), w = (I - M_g)(g - b_g): attitude by the
+// coning-corrected rotation vector (attitude/rotation_vector.hpp), specific
+// force rotated by the mid-interval attitude, then
+//   v_k = v_{k-1} + (R_mid f_k - g e_z) dt,  p_k = p_{k-1} + v_{k-1} dt + 1/2 (R_mid f_k - g e_z) dt^2.
+// Gravity is the first rest's, tied to the accelerometer bias (and matrix),
+//   g = g_m - u . b_a - g_m u^T M_a u  (g_m = |mean accel| there, u = world up in the sensor frame),
 // so the bias along u that the rest hides shows up as soon as the sensor turns
 // (error_state.hpp); the known local gravity (noise.gravity_mps2 +-
 // gravity_sigma_mps2) measures u . b_a once, before the first sample.
 // The covariance is propagated once per block of samples (~covariance_step_s,
-// never spanning a still/motion boundary): P- = Phi P+ Phi^T + Q. At the end of
+// never spanning a still/motion boundary): P- = Phi P+ Phi^T + Q, with Phi
+// accumulated per sub-step (~transition_substep_s) of mean R, f, w. At the end of
 // every still block:
-//   ZUPT  y = -v_nom,               H = [0 I 0 0 0], R = zupt_sigma^2 I
-//   ZARU  y = mean(gyro) - b_g,nom,  H = [0 0 0 0 I], R = zaru_sigma^2 I  (long rests only)
+//   ZUPT  y = -v_nom,               H on dv,   R = zupt_sigma^2 I
+//   ZARU  y = mean(gyro) - b_g,nom,  H on db_g, R = zaru_sigma^2 I  (long rests only)
 // and the correction dx = K y is injected into the nominal state (reset).
 //
 // Backward pass: a window ends at the last block of a still phase (the motion
@@ -28,8 +31,11 @@
 //   C_{j-1} = P+_{j-1} Phi_j^T (P-_j)^-1
 //   e_{j-1} = C_{j-1} (e_j + dx_j),  e_J = 0
 //   Ps_{j-1} = P+_{j-1} + C_{j-1} (Ps_j - P-_j) C_{j-1}^T
-// Between nodes the error is interpolated linearly in time. Only the nodes of
-// the current window are stored, so memory is bounded by the longest motion.
+// (the gain rows of the constant error-matrix states are [0 I]: not computed,
+// eskf_smoother.cpp). Between nodes the error is interpolated linearly in
+// time. Only the nodes of the current window are stored, so memory is bounded
+// by the longest motion; once a rest has lasted smoothing_rest_s the window is
+// closed and the rest of it is filtered only.
 //
 // Position is never measured, so its covariance is reset to a floor at the
 // start of each window: p_sigma is the 1-sigma of the position relative to the
