@@ -261,7 +261,13 @@ int run(const Options& o_in) {
   nlohmann::json out = {{"benchmark", "accuracy"},
                         {"kicks_per_scenario", o.kicks},
                         {"calibration_rows", o.calibration},
-                        {"definitions", "docs/accuracy-metrics.md"}};
+                        {"definitions", "docs/accuracy-metrics.md"},
+                        {"seed_offset", o.seed_offset},
+                        {"smoothed_overrides", o.smoothed_overrides},
+                        {"sensor_error_overrides", o.sensor_error_overrides}};
+  if (!o.smoothed_overrides.empty() || !o.sensor_error_overrides.empty() || o.seed_offset != 0)
+    std::printf("  NOT the reported configuration: seed offset %llu, %zu --smoothed and %zu --sensor-error overrides\n\n",
+                static_cast<unsigned long long>(o.seed_offset), o.smoothed_overrides.size(), o.sensor_error_overrides.size());
   nlohmann::json scen = nlohmann::json::array();
   for (const BenchScenario& s : chosen) scen.push_back(run_scenario(s, o, methods));
   out["scenarios"] = scen;
