@@ -16,7 +16,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -85,13 +84,13 @@ void apply_sensor_error_overrides(sim::SensorErrorRanges& r, const std::vector<s
                                  {"gyro_scale", &sim::SensorErrorRanges::gyro_scale},
                                  {"cross_axis", &sim::SensorErrorRanges::cross_axis}};
   for (const std::string& o : overrides) {
-    const auto eq = o.find('=');
+    std::string name;
+    double v = 0.0;
+    const bool parsed = split_name_number(o, name, v);
     const Field* f = nullptr;
     for (const Field& c : fields)
-      if (o.substr(0, eq) == c.name) f = &c;
-    char* end = nullptr;
-    const double v = eq == std::string::npos ? 0.0 : std::strtod(o.c_str() + eq + 1, &end);
-    if (f == nullptr || eq == std::string::npos || end == o.c_str() + eq + 1 || *end != '\0')
+      if (name == c.name) f = &c;
+    if (!parsed || f == nullptr)
       throw InputError({}, "--sensor-error '" + o + "': expected NAME=NUMBER with NAME one of: accel_bias_mps2, gyro_bias_radps, "
                            "accel_scale, gyro_scale, cross_axis");
     r.*(f->member) = v;
@@ -311,6 +310,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     kt::bench::apply_smoothed_overrides(kt::bench::g_smoothed, o.smoothed_overrides);
+    kt::sim::SensorErrorRanges check;  // refuse a bad --sensor-error before any output
+    kt::bench::apply_sensor_error_overrides(check, o.sensor_error_overrides);
     return kt::bench::run(o);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);

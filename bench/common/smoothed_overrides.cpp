@@ -1,10 +1,21 @@
 #include "smoothed_overrides.hpp"
 
-#include <exception>
+#include <cmath>
+#include <cstdlib>
 
 #include "kicktrack/core/error.hpp"
 
 namespace kt::bench {
+
+bool split_name_number(const std::string& option, std::string& name, double& value) {
+  const auto eq = option.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == option.size()) return false;
+  name = option.substr(0, eq);
+  const char* begin = option.c_str() + eq + 1;
+  char* end = nullptr;
+  value = std::strtod(begin, &end);
+  return end == option.c_str() + option.size() && std::isfinite(value);
+}
 
 void apply_smoothed_overrides(SmoothedSettings& settings, const std::vector<std::string>& overrides) {
   struct Field {
@@ -42,22 +53,16 @@ void apply_smoothed_overrides(SmoothedSettings& settings, const std::vector<std:
       {"max_window_s", &SmoothedSettings::max_window_s},
   };
   for (const std::string& o : overrides) {
-    const auto eq = o.find('=');
-    const std::string name = o.substr(0, eq);
+    std::string name;
+    double value = 0.0;
+    const bool parsed = split_name_number(o, name, value);
     const Field* f = nullptr;
     const TopField* top = nullptr;
     for (const Field& c : fields)
       if (name == c.name) f = &c;
     for (const TopField& c : top_fields)
       if (name == c.name) top = &c;
-    std::size_t used = 0;
-    double value = 0.0;
-    try {
-      if (eq != std::string::npos) value = std::stod(o.substr(eq + 1), &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if ((f == nullptr && top == nullptr) || eq == std::string::npos || used == 0 || used != o.size() - eq - 1) {
+    if (!parsed || (f == nullptr && top == nullptr)) {
       std::string names;
       for (const Field& c : fields) names += std::string(names.empty() ? "" : ", ") + c.name;
       for (const TopField& c : top_fields) names += std::string(", ") + c.name;

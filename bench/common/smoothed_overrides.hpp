@@ -10,6 +10,10 @@
 
 namespace kt::bench {
 
+/// Splits "NAME=NUMBER"; false unless both parts are there and the number is
+/// all of the rest and finite.
+bool split_name_number(const std::string& option, std::string& name, double& value);
+
 /// Applies each NAME=VALUE; throws kt::InputError naming the bad entry (and
 /// the known names) or the field that fails SmoothedSettings::validate().
 void apply_smoothed_overrides(SmoothedSettings& settings, const std::vector<std::string>& overrides);
