@@ -30,9 +30,11 @@ using MatN = Eigen::Matrix<double, N, N>;
 template <int N>
 struct Node {
   std::size_t sample = 0;
-  MatN<N> phi_p_post_prev = MatN<N>::Zero();  ///< Phi_j P+_{j-1}: transition from the previous node times its posterior
-  MatN<N> p_prior = MatN<N>::Zero();
-  MatN<N> p_post = MatN<N>::Zero();
+  // The matrices are set by whoever makes the node (no zero fill: a node is
+  // made per block, and these are 3 N x N).
+  MatN<N> phi_p_post_prev;  ///< Phi_j P+_{j-1}: transition from the previous node times its posterior
+  MatN<N> p_prior;
+  MatN<N> p_post;
   VecN<N> dx = VecN<N>::Zero();  ///< correction injected at this node
 };
 
@@ -320,6 +322,7 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
   Node<N> first;
   first.sample = 0;
   first.p_prior = first.p_post = P;
+  first.phi_p_post_prev.setZero();  // a window's first node has no transition into it
   nodes.push_back(first);
   Smoother<N, gyro_matrix ? 9 : 0> smoother(rec, out);
 
@@ -487,6 +490,7 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
       Node<N> start;
       start.sample = k;
       start.p_prior = start.p_post = P;
+      start.phi_p_post_prev.setZero();
       nodes.clear();
       nodes.push_back(start);
       window_start_t = rec.t_s[k];

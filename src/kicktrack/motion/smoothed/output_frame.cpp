@@ -42,7 +42,14 @@ void to_sample_instants(Trajectory& tr) {
     }
     tr.p_world_m[k] = 0.5 * (tr.p_world_m[k - 1] + tr.p_world_m[k]) - (v_end - tr.v_world_mps[k - 1]) * (dt / 8.0);
     tr.v_world_mps[k] = v_mid;
-    if (k < tr.q_world_sensor.size()) tr.q_world_sensor[k] = tr.q_world_sensor[k - 1].slerp(0.5, tr.q_world_sensor[k]);
+    if (k < tr.q_world_sensor.size()) {
+      // slerp(q_{k-1}, q_k, 1/2) is the normalised sum of the two (on the same
+      // hemisphere): the midpoint of the arc bisects the chord.
+      const Quat& a = tr.q_world_sensor[k - 1];
+      Quat& b = tr.q_world_sensor[k];
+      const double sign = a.coeffs().dot(b.coeffs()) < 0.0 ? -1.0 : 1.0;
+      b.coeffs() = (a.coeffs() + sign * b.coeffs()).normalized();
+    }
     v_next_end = v_end;
   }
 }
