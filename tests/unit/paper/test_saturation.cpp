@@ -187,7 +187,9 @@ TEST(Saturation, EqualsTheRunByRunDefinitionOnSparseAndDensePlateaus) {
           ASSERT_EQ(int(got[k]), int(want[k])) << "case " << i << ", sample " << k << ", tol " << tol << ", min_run " << min_run;
           marked += got[k] != 0;
         }
-        if (tol == 1e-6 && min_run == 3) EXPECT_GT(marked, i == 2 ? 5u : 100u) << "case " << i << " should hold plateaus";
+        if (tol == 1e-6 && min_run == 3) {
+          EXPECT_GT(marked, i == 2 ? 5u : 100u) << "case " << i << " should hold plateaus";
+        }
       }
 }
 
