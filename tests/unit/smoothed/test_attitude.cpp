@@ -220,5 +220,47 @@ TEST(RotationVector, BatchEqualsPreviousFormulaAndAttitudeStep) {
   }
 }
 
+// Stretches chained with integrate_attitude_span (as the smoothed filter calls
+// it, one stretch per block between its nodes, with its own bias) must give the
+// whole-recording batch's values to rounding, across repeated time stamps and
+// stretches of 1 to 300 samples (shorter and longer than the batch's 128).
+TEST(RotationVector, ChainedStretchesEqualTheWholeBatch) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const std::size_t n = 5000;
+  std::vector<double> t(n);
+  std::vector<Vec3> g(n);
+  Vec3 w = Vec3::Zero();
+  for (std::size_t k = 0; k < n; ++k) {
+    t[k] = k == 0 ? 0.0 : t[k - 1] + (k % 331 == 0 ? 0.0 : 0.004);
+    w = 0.95 * w + Vec3(n01(rng), n01(rng), n01(rng)) * 3.0;
+    g[k] = w;
+  }
+  const Vec3 bias(0.02, 0.01, -0.03);
+  const Quat q0(Eigen::AngleAxisd(0.7, Vec3(1, 2, -1).normalized()));
+  const AttitudeTrack whole = integrate_attitude(t, g, bias, q0);
+  std::vector<Vec3> w_unbiased(n);
+  for (std::size_t k = 0; k < n; ++k) w_unbiased[k] = g[k] - bias;
+  std::vector<Quat> q_end(n), q_mid(n);
+  Quat q = q0;
+  Vec3 alpha_prev = Vec3::Zero();
+  double d = 0.0;
+  const std::size_t lengths[] = {1, 2, 20, 127, 128, 129, 300, 7};
+  std::size_t start = 0;  // the sample before the stretch
+  for (std::size_t i = 0; start + 1 < n; ++i) {
+    const std::size_t m = std::min(lengths[i % 8], n - 1 - start);
+    const Quat last = integrate_attitude_span(&t[start], &w_unbiased[start + 1], m, q, alpha_prev, &q_end[start + 1], &q_mid[start + 1]);
+    EXPECT_EQ(last.coeffs(), q_end[start + m].coeffs());
+    q = last;
+    start += m;
+  }
+  for (std::size_t k = 1; k < n; ++k)
+    d = std::max({d, angle_between(q_end[k], whole.q_world_sensor[k]), angle_between(q_mid[k], whole.q_mid[k])});
+  EXPECT_LT(d, 1e-13);
+  Vec3 unchanged = Vec3::Ones();
+  EXPECT_EQ(integrate_attitude_span(&t[0], &w_unbiased[1], 0, q0, unchanged, nullptr, nullptr).coeffs(), q0.coeffs());
+  EXPECT_EQ(unchanged, Vec3::Ones());
+}
+
 }  // namespace
 }  // namespace kt

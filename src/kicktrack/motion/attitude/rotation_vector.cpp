@@ -124,22 +124,22 @@ void block_increments(const double* t, const double* gyro, const Vec3& bias, dou
 // the norm does not change the direction); it restarts from the corrected
 // q_k at each block's end, so |p_k|^2 - 1 stays below 128 steps' rounding
 // (< 1e-13) and the correction's residual 3/4 (|p|^2 - 1)^2 is far below rounding.
-void integrate_rotation_vector(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps, const Vec3& bias,
-                               AttitudeUpdate update, AttitudeTrack& out) {
-  const std::size_t n = t_s.size();
-  const double coning = coning_factor(update);
+// Samples 0 .. m-1 of a span: t and gyro point at the span's first sample (t[-1]
+// is the sample before it), q_last is the attitude at t[-1]; writes q_out[j],
+// h_out[j] (Eigen's x, y, z, w order) and returns the attitude at the last sample.
+Quat integrate_rotation_vector_span(const double* t, const Vec3* gyro, std::size_t n_span, const Vec3& bias, double coning,
+                                    Quat q_last, Vec3& alpha_prev, Quat* q_span, Quat* h_span) {
   BlockScratch b;
-  Quat q_last = out.q_world_sensor[0].normalized();  // q_{k-1}
-  Vec3 alpha_prev = Vec3::Zero();
-  for (std::size_t k0 = 1; k0 < n; k0 += kBlock) {
-    const std::size_t m = std::min(n - k0, kBlock);
-    block_increments(t_s.data() + k0, gyro_radps[k0].data(), bias, coning, m, alpha_prev, b);
+  q_last.normalize();
+  for (std::size_t k0 = 0; k0 < n_span; k0 += kBlock) {
+    const std::size_t m = std::min(n_span - k0, kBlock);
+    block_increments(t + k0, gyro[k0].data(), bias, coning, m, alpha_prev, b);
     // In scalars: Eigen's packet operations on a Quat that was just written as
     // scalars stall on store forwarding here.
     double pw = q_last.w(), px = q_last.x(), py = q_last.y(), pz = q_last.z();  // p_{k-1}
     double qw = pw, qx = px, qy = py, qz = pz;                                  // q_{k-1}
-    double* q_out = out.q_world_sensor[k0].coeffs().data();                     // x, y, z, w
-    double* h_out = out.q_mid[k0].coeffs().data();
+    double* q_out = q_span[k0].coeffs().data();                                 // x, y, z, w
+    double* h_out = h_span[k0].coeffs().data();
     for (std::size_t j = 0; j < m; ++j) {
       const double ew = b.fw[j], ex = b.fx[j], ey = b.fy[j], ez = b.fz[j];
       // p_k = p_{k-1} (x) Exp(phi_k), each sum as a balanced tree (3 additions deep, not 4)
@@ -162,6 +162,22 @@ void integrate_rotation_vector(const std::vector<double>& t_s, const std::vector
     }
     q_last = Quat(qw, qx, qy, qz);
   }
+  return q_last;
+}
+
+// The rotation-vector updates of integrate_attitude, block by block: first all
+// increments (block_increments), then the chain p_k = p_{k-1} (x) Exp(phi_k),
+// the only loop-carried dependency. Off the chain, each output is
+// q_k = p_k (3 - |p_k|^2) / 2 and q_mid_k = q_{k-1} (x) Exp(phi_k / 2). The
+// chain itself is not normalised inside a block (the product is bilinear, so
+// the norm does not change the direction); it restarts from the corrected
+// q_k at each block's end, so |p_k|^2 - 1 stays below 128 steps' rounding
+// (< 1e-13) and the correction's residual 3/4 (|p|^2 - 1)^2 is far below rounding.
+void integrate_rotation_vector(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps, const Vec3& bias,
+                               AttitudeUpdate update, AttitudeTrack& out) {
+  Vec3 alpha_prev = Vec3::Zero();
+  integrate_rotation_vector_span(t_s.data() + 1, gyro_radps.data() + 1, t_s.size() - 1, bias, coning_factor(update), out.q_world_sensor[0],
+                                 alpha_prev, out.q_world_sensor.data() + 1, out.q_mid.data() + 1);
 }
 
 }  // namespace
@@ -206,6 +222,13 @@ AttitudeStep attitude_step(const Quat& q_prev, const Vec3& gyro_unbiased_radps, 
   }
   assert(false && "unknown AttitudeUpdate");
   return s;
+}
+
+Quat integrate_attitude_span(const double* t_s, const Vec3* gyro_unbiased_radps, std::size_t m, const Quat& q0, Vec3& alpha_prev,
+                             Quat* q_end, Quat* q_mid, AttitudeUpdate update) {
+  assert(update != AttitudeUpdate::FirstOrder);
+  if (m == 0) return q0;
+  return integrate_rotation_vector_span(t_s + 1, gyro_unbiased_radps, m, Vec3::Zero(), coning_factor(update), q0, alpha_prev, q_end, q_mid);
 }
 
 AttitudeTrack integrate_attitude(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps, const Vec3& gyro_bias_radps,

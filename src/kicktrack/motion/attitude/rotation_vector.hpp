@@ -93,4 +93,15 @@ struct AttitudeTrack {
 AttitudeTrack integrate_attitude(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps, const Vec3& gyro_bias_radps,
                                  const Quat& q0, AttitudeUpdate update = AttitudeUpdate::ConingCorrected);
 
+/// The same batch update (RotationVector or ConingCorrected) over a stretch of
+/// m samples, for a caller that integrates in stretches with a changing
+/// correction (the smoothed filter between its nodes): t_s[0] is the time of
+/// the sample before the stretch and t_s[1..m] the stretch's, gyro_unbiased[0..m-1]
+/// its corrected rates, q0 the attitude at t_s[0], alpha_prev the increment of
+/// the interval before the stretch (updated to the stretch's last). Writes
+/// q_end[0..m-1] and q_mid[0..m-1] and returns q_end[m-1] (q0 when m = 0).
+/// Chained stretches give integrate_attitude's values to rounding.
+Quat integrate_attitude_span(const double* t_s, const Vec3* gyro_unbiased_radps, std::size_t m, const Quat& q0, Vec3& alpha_prev,
+                             Quat* q_end, Quat* q_mid, AttitudeUpdate update = AttitudeUpdate::ConingCorrected);
+
 }  // namespace kt

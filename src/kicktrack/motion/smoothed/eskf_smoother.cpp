@@ -377,21 +377,36 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
     sub = SubStep();
   };
 
+  // The attitude of a block in one batch (attitude_step's values to rounding,
+  // at twice its speed): the gyro correction only changes at the nodes.
+  std::vector<Vec3> w_block;
+  std::vector<Quat> q_end_block, q_mid_block;
   for (std::size_t k = 1; k < n; ++k) {
+    if (k == block_start + 1) {
+      std::size_t k1 = k;  // this block's node, by the test below
+      while (!(k1 - block_start >= block_samples || k1 + 1 == n || stationary[k1 + 1] != stationary[k1])) ++k1;
+      const std::size_t m = k1 - block_start;
+      w_block.resize(m);
+      q_end_block.resize(m);
+      q_mid_block.resize(m);
+      for (std::size_t j = 0; j < m; ++j) {
+        w_block[j] = rec.gyro_radps[block_start + 1 + j] - x.bg;
+        if constexpr (gyro_matrix) w_block[j] -= x.Mg * w_block[j];
+      }
+      integrate_attitude_span(&rec.t_s[block_start], w_block.data(), m, x.q, alpha_prev, q_end_block.data(), q_mid_block.data());
+    }
+    const std::size_t j_block = k - block_start - 1;
     const double dt = rec.t_s[k] - rec.t_s[k - 1];
-    Vec3 w = rec.gyro_radps[k] - x.bg;
+    const Vec3& w = w_block[j_block];
     Vec3 f = rec.accel_mps2[k] - x.ba;
-    if constexpr (gyro_matrix) w -= x.Mg * w;
     if constexpr (accel_matrix) f -= x.Ma * f;
-    const AttitudeStep st = attitude_step(x.q, w, dt, alpha_prev, AttitudeUpdate::ConingCorrected);
-    const Mat3 R_mid = st.q_mid.toRotationMatrix();
+    const Mat3 R_mid = q_mid_block[j_block].toRotationMatrix();
     const Vec3 f_world = R_mid * f;
+    x.q = q_end_block[j_block];
     if (dt > 0.0) {
       const Vec3 a_world = f_world - Vec3(0.0, 0.0, gravity_of(x));
       x.p += x.v * dt + 0.5 * dt * dt * a_world;
       x.v += a_world * dt;
-      x.q = st.q_end;
-      alpha_prev = st.alpha;
       eskf::SampleNoise sn;
       sn.accel_vel_var_m2ps2 = (sa2 + ka * ka * f.squaredNorm()) * dt * Mat3::Identity();
       sn.gyro_att_var_rad2 = (sg2 + kg * kg * w.squaredNorm()) * dt * Mat3::Identity();
