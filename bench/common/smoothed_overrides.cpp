@@ -49,6 +49,7 @@ void apply_smoothed_overrides(SmoothedSettings& settings, const std::vector<std:
   static const TopField top_fields[] = {
       {"covariance_step_s", &SmoothedSettings::covariance_step_s},
       {"transition_substep_s", &SmoothedSettings::transition_substep_s},
+      {"still_covariance_step_s", &SmoothedSettings::still_covariance_step_s},
       {"smoothing_rest_s", &SmoothedSettings::smoothing_rest_s},
       {"max_window_s", &SmoothedSettings::max_window_s},
   };

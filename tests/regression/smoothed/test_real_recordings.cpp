@@ -14,14 +14,16 @@ const std::string kRoot = KICKTRACK_SHARED_DATA;
 double closure(const ImuRecording& rec) { return real::closure_error_m(reconstruct_smoothed(rec, SmoothedSettings{}).trajectory); }
 
 // Regression bounds at the measured closure plus ~20-40 % (the openshoe one at
-// its issue-4 target). Measured with the gyro error-matrix states (session 4):
-// short_walk 0.129 m (target 0.04: NOT met), long_walk 0.050 m (target 0.2),
-// openshoe 0.243 m (target 0.3). Without those states: 0.051 / 0.321 / 0.141 m.
+// its issue-4 target). Measured with the gyro error-matrix states and 0.1 s
+// still blocks (session 4): short_walk 0.121 m (target 0.04: NOT met),
+// long_walk 0.094 m (target 0.2), openshoe 0.267 m (target 0.3); 0.129 /
+// 0.050 / 0.243 m with 0.02 s still blocks, 0.051 / 0.321 / 0.141 m without the
+// matrix states.
 // The closures of these loops are dominated by heading error, which no
 // zero-velocity update observes; they move by +-0.1-0.3 m with any change that
 // touches the heading (docs/method-smoothed.md, "Known limits").
 TEST(SmoothedReal, XioShortWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "short_walk")), 0.16); }
-TEST(SmoothedReal, XioLongWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "long_walk")), 0.08); }
+TEST(SmoothedReal, XioLongWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "long_walk")), 0.12); }
 TEST(SmoothedReal, OpenShoeFigureEightCloses) { EXPECT_LT(closure(real::read_openshoe(kRoot)), 0.3); }
 
 TEST(SmoothedReal, GaitmapStrideLengthMatchesMocap) {

@@ -291,6 +291,10 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
   if (n == 0) return out;
 
   const std::size_t block_samples = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(settings.covariance_step_s * rate_hz)));
+  const std::size_t still_block_samples =
+      std::max<std::size_t>(block_samples, static_cast<std::size_t>(std::lround(settings.still_covariance_step_s * rate_hz)));
+  // Blocks in a still phase are longer; block_start + 1 is the block's first sample.
+  auto block_len = [&](std::size_t start) { return start + 1 < n && stationary[start + 1] ? still_block_samples : block_samples; };
   // Gravity as the first rest measured it, consistent with the accelerometer
   // parameters: g = g_m - u . b_a - g_m u^T M_a u (error_state.hpp). u = world
   // up in the sensor frame there.
@@ -384,7 +388,8 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
   for (std::size_t k = 1; k < n; ++k) {
     if (k == block_start + 1) {
       std::size_t k1 = k;  // this block's node, by the test below
-      while (!(k1 - block_start >= block_samples || k1 + 1 == n || stationary[k1 + 1] != stationary[k1])) ++k1;
+      const std::size_t len = block_len(block_start);
+      while (!(k1 - block_start >= len || k1 + 1 == n || stationary[k1 + 1] != stationary[k1])) ++k1;
       const std::size_t m = k1 - block_start;
       w_block.resize(m);
       q_end_block.resize(m);
@@ -444,7 +449,7 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
     if (!still) still_since_t = -1.0;
     const bool last = k + 1 == n;
     const bool boundary = !last && stationary[k + 1] != stationary[k];
-    if (!(k - block_start >= block_samples || last || boundary)) continue;
+    if (!(k - block_start >= block_len(block_start) || last || boundary)) continue;
 
     // Node: propagate the covariance over the block, then the still updates.
     flush_substep();
@@ -454,13 +459,17 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
     P = node.p_prior;
     if (still) {
       const Vec3 gyro_mean = block_gyro_sum / static_cast<double>(k - block_start);
-      const double zupt_sigma = std::hypot(nz.zupt_sigma_mps, nz.zupt_lever_arm_m * (gyro_mean - x.bg).norm());
+      // The pseudo-measurement sigmas are per block of covariance_step_s: a
+      // longer still block of L samples stands for L / block_samples
+      // independent updates, sigma / sqrt(L / block_samples).
+      const double per_step = 1.0 / std::sqrt(std::max(1.0, static_cast<double>(k - block_start) / static_cast<double>(block_samples)));
+      const double zupt_sigma = per_step * std::hypot(nz.zupt_sigma_mps, nz.zupt_lever_arm_m * (gyro_mean - x.bg).norm());
       node.dx = update_block<N>(P, kV, -x.v, zupt_sigma);
       ++out.zupt_updates;
       inject<NA, NG>(x, node.dx);
       if (rec.t_s[k] - still_since_t >= nz.zaru_min_still_s) {
         const Vec3 y = gyro_mean - x.bg;
-        const VecN<N> dx2 = update_block<N>(P, kG, y, nz.zaru_sigma_radps);
+        const VecN<N> dx2 = update_block<N>(P, kG, y, per_step * nz.zaru_sigma_radps);
         inject<NA, NG>(x, dx2);
         node.dx += dx2;
         ++out.zaru_updates;

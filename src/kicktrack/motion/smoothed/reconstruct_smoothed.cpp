@@ -57,6 +57,7 @@ void SmoothedSettings::validate() const {
     if (!(v > 0.0) || !std::isfinite(v)) throw InputError({}, std::string("smoothed method: ") + name + " must be > 0");
   };
   positive(covariance_step_s, "covariance_step_s");
+  positive(still_covariance_step_s, "still_covariance_step_s");
   positive(max_window_s, "max_window_s");
   auto non_negative = [](double v, const char* name) {
     if (!(v >= 0.0) || !std::isfinite(v)) throw InputError({}, std::string("smoothed method: ") + name + " must be >= 0");

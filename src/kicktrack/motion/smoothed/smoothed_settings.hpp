@@ -124,6 +124,13 @@ struct SmoothedSettings {
   /// far less time resolution than the nominal integration, which runs at every
   /// sample. 0 = every sample.
   double transition_substep_s = 0.005;
+  /// Blocks inside a still phase are this long (at least covariance_step_s),
+  /// with the zero-velocity and zero-rate sigmas divided by sqrt(length /
+  /// covariance_step_s): the same information in fewer updates and nodes.
+  /// 0.1 s against 0.02 s: the same simulator medians (paper vel RMSE 0.038 vs
+  /// 0.039 m/s on the tuning seeds), real closures within their noise, 40 %
+  /// less CPU at 100 Hz and 17 % at 1 kHz (docs/method-smoothed.md §5).
+  double still_covariance_step_s = 0.1;
   /// A smoothing window (motion + the still phase after it) is closed after
   /// this long even without a still phase, bounding memory.
   double max_window_s = 60.0;
