@@ -1,7 +1,9 @@
 // Whole-program speed of `kicktrack analyze`: wall time, CPU time and peak
 // memory (the child's ru_maxrss from wait4) on synthetic x-io CSV recordings
 // (synthetic.hpp: a simulated session tiled to length) of 10 s to 1 hour at
-// 100 Hz and 1 kHz, for each method; then several inputs in parallel.
+// 100 Hz and 1 kHz, for each method; then the same 1 h at 1 kHz in each input
+// format (x-io CSV, ICM-20649 hex, generic CSV: each reader), both methods;
+// then several inputs in parallel.
 // Prints a table and writes JSON. docs/speed.md has the results.
 //
 //   bench_speed_program [--quick] [--kicktrack PATH] [--work DIR] [--json FILE]
@@ -71,6 +73,25 @@ RunResult run_child(const std::vector<std::string>& args) {
   r.max_rss_kb = ru.ru_maxrss;
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r;
+}
+
+/// The 1 kHz recording of `length_s` in another input format ("hex" or "csv"),
+/// generated on first use from the same tiled session; `args` gets the
+/// reader options analyze needs for it.
+fs::path recording_in_format(const Options& o, const std::string& format, double length_s, std::vector<std::string>& args) {
+  const fs::path p = o.work / fmt::format("{}-session-1000hz-{:g}s.{}", format, length_s, format == "hex" ? "txt" : "csv");
+  if (format == "hex")
+    args = {"--format", "icm20649-hex", "--accel-range-g", "30", "--gyro-range-dps", "4000"};
+  else
+    args = {"--format", "csv", "--columns", "t,ax,ay,az,gx,gy,gz", "--accel-unit", "mps2", "--gyro-unit", "radps", "--time-unit", "s"};
+  if (!fs::exists(p)) {
+    const kt::ImuRecording rec = kt::bench::tiled_session(1000.0, length_s);
+    const std::string text = format == "hex" ? kt::bench::as_icm20649_hex(rec) : kt::bench::as_generic_csv(rec);
+    const fs::path tmp = p.string() + ".tmp";
+    std::ofstream(tmp, std::ios::binary) << text;
+    fs::rename(tmp, p);
+  }
+  return p;
 }
 
 /// The recording file for (rate, length), generated on first use.
@@ -190,6 +211,47 @@ int main(int argc, char** argv) {
                              {"growth_vs_previous", growth}});
         prev_cpu = best.cpu_s;
         prev_n = static_cast<double>(n);
+      }
+    }
+  }
+
+  // Each reader: the longest 1 kHz recording in the other input formats (the x-io rows are above).
+  const double reader_length = lengths.empty() ? 0.0 : lengths.back();
+  if (reader_length > 0.0) {
+    fmt::print("\neach reader: {:g} s at 1 kHz in each input format (x-io CSV above), least CPU of 2 runs\n", reader_length);
+    fmt::print("{:>6} {:>9} {:>8} {:>9} {:>8} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9}\n", "format", "samples", "input", "method", "cpu",
+               "user", "sys", "samples/s", "MB/s", "peak RSS", "B/sample");
+    j["readers"] = nlohmann::json::array();
+    for (const std::string format : {"hex", "csv"}) {
+      std::vector<std::string> reader_args;
+      const fs::path in = recording_in_format(o, format, reader_length, reader_args);
+      const std::size_t n = static_cast<std::size_t>(reader_length * 1000.0 + 0.5);
+      const double mb = static_cast<double>(fs::file_size(in)) / 1e6;
+      for (const std::string& method : o.methods) {
+        const fs::path out = o.work / "out";
+        RunResult best;
+        for (int rep = 0; rep < 2; ++rep) {
+          fs::remove_all(out);
+          std::vector<std::string> args = {o.kicktrack, "analyze", in.string(), "--out", out.string(), "--method", method, "-q"};
+          args.insert(args.end(), reader_args.begin(), reader_args.end());
+          const RunResult r = run_child(args);
+          if (r.status != 0) {
+            fmt::print(stderr, "kicktrack analyze {} --method {} failed (status {})\n", in.string(), method, r.status);
+            return 1;
+          }
+          if (rep == 0 || r.cpu_s < best.cpu_s) best = r;
+        }
+        fs::remove_all(out);
+        const double sps = static_cast<double>(n) / best.cpu_s;
+        const double bps = 1024.0 * static_cast<double>(best.max_rss_kb) / static_cast<double>(n);
+        fmt::print("{:>6} {:>9} {:>6.1f}MB {:>9} {:>7.3f}s {:>6.3f}s {:>6.3f}s {:>11.0f} {:>8.1f} {:>7.1f}MB {:>9.0f}\n", format, n, mb,
+                   method, best.cpu_s, best.user_s, best.sys_s, sps, mb / best.cpu_s, best.max_rss_kb / 1024.0, bps);
+        std::fflush(stdout);
+        j["readers"].push_back({{"format", format}, {"method", method}, {"rate_hz", 1000.0}, {"length_s", reader_length},
+                                {"samples", n}, {"input_bytes", fs::file_size(in)}, {"cpu_s", best.cpu_s},
+                                {"user_s", best.user_s}, {"sys_s", best.sys_s}, {"samples_per_cpu_s", sps},
+                                {"input_mb_per_cpu_s", mb / best.cpu_s}, {"peak_rss_bytes", 1024 * best.max_rss_kb},
+                                {"peak_rss_bytes_per_sample", bps}});
       }
     }
   }
