@@ -75,6 +75,27 @@ RunResult run_child(const std::vector<std::string>& args) {
   return r;
 }
 
+/// `kicktrack analyze IN --out OUT --method M -q EXTRA...` run `repeats` times; the
+/// run with the least CPU time (status != 0 if any run failed; the output folder removed).
+RunResult best_of(const Options& o, int repeats, const fs::path& in, const std::string& method, const std::vector<std::string>& extra) {
+  const fs::path out = o.work / "out";
+  RunResult best;
+  for (int rep = 0; rep < repeats; ++rep) {
+    fs::remove_all(out);
+    std::vector<std::string> args = {o.kicktrack, "analyze", in.string(), "--out", out.string(), "--method", method, "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult r = run_child(args);
+    if (r.status != 0) {
+      fmt::print(stderr, "kicktrack analyze {} --method {} failed (status {})\n", in.string(), method, r.status);
+      fs::remove_all(out);
+      return r;
+    }
+    if (rep == 0 || r.cpu_s < best.cpu_s) best = r;
+  }
+  fs::remove_all(out);
+  return best;
+}
+
 /// The 1 kHz recording of `length_s` in another input format ("hex" or "csv"),
 /// generated on first use from the same tiled session; `args` gets the
 /// reader options analyze needs for it.
@@ -175,23 +196,11 @@ int main(int argc, char** argv) {
         std::size_t n = 0;
         const fs::path in = recording(o, rate, length, n);
         const double mb = static_cast<double>(fs::file_size(in)) / 1e6;
-        const fs::path out = o.work / "out";
-        RunResult best;
         // Runs are repeated, the least CPU time kept: short ones 3 times (start-up noise), long ones
         // twice (on this virtual machine the first run after a while often pays for fresh memory pages
         // in the kernel: sys time moved by 2x between two runs of the same 1 h file).
-        const int repeats = n <= 100000 ? 3 : 2;
-        for (int rep = 0; rep < repeats; ++rep) {
-          fs::remove_all(out);
-          const RunResult r =
-              run_child({o.kicktrack, "analyze", in.string(), "--out", out.string(), "--method", method, "-q"});
-          if (r.status != 0) {
-            fmt::print(stderr, "kicktrack analyze {} --method {} failed (status {})\n", in.string(), method, r.status);
-            return 1;
-          }
-          if (rep == 0 || r.cpu_s < best.cpu_s) best = r;
-        }
-        fs::remove_all(out);
+        const RunResult best = best_of(o, n <= 100000 ? 3 : 2, in, method, {});
+        if (best.status != 0) return 1;
         const double rate_sps = static_cast<double>(n) / best.cpu_s;
         const double bps = 1024.0 * static_cast<double>(best.max_rss_kb) / static_cast<double>(n);
         // growth: (time ratio) / (length ratio) against the previous length; 1 = linear.
@@ -228,20 +237,8 @@ int main(int argc, char** argv) {
       const std::size_t n = static_cast<std::size_t>(reader_length * 1000.0 + 0.5);
       const double mb = static_cast<double>(fs::file_size(in)) / 1e6;
       for (const std::string& method : o.methods) {
-        const fs::path out = o.work / "out";
-        RunResult best;
-        for (int rep = 0; rep < 2; ++rep) {
-          fs::remove_all(out);
-          std::vector<std::string> args = {o.kicktrack, "analyze", in.string(), "--out", out.string(), "--method", method, "-q"};
-          args.insert(args.end(), reader_args.begin(), reader_args.end());
-          const RunResult r = run_child(args);
-          if (r.status != 0) {
-            fmt::print(stderr, "kicktrack analyze {} --method {} failed (status {})\n", in.string(), method, r.status);
-            return 1;
-          }
-          if (rep == 0 || r.cpu_s < best.cpu_s) best = r;
-        }
-        fs::remove_all(out);
+        const RunResult best = best_of(o, 2, in, method, reader_args);
+        if (best.status != 0) return 1;
         const double sps = static_cast<double>(n) / best.cpu_s;
         const double bps = 1024.0 * static_cast<double>(best.max_rss_kb) / static_cast<double>(n);
         fmt::print("{:>6} {:>9} {:>6.1f}MB {:>9} {:>7.3f}s {:>6.3f}s {:>6.3f}s {:>11.0f} {:>8.1f} {:>7.1f}MB {:>9.0f}\n", format, n, mb,

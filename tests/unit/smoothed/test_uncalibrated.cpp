@@ -54,6 +54,18 @@ double dead_reckoning_error_m(const AnalyticMotion& m, const Vec3& b) {
   return dp.norm();
 }
 
+/// The alignment the first rest would give with exact knowledge: the true
+/// attitude and gravity, the gyro bias as given with its 1-sigma.
+InitialAlignment true_alignment(const AnalyticMotion& m, const Vec3& gyro_bias_radps, double gyro_bias_sigma_radps) {
+  InitialAlignment al;
+  al.q_world_sensor = m.q(0.0);
+  al.gravity_mps2 = m.g_mps2;
+  al.from_still_period = true;
+  al.gyro_bias_radps = gyro_bias_radps;
+  al.gyro_bias_sigma_radps = gyro_bias_sigma_radps;
+  return al;
+}
+
 std::vector<std::uint8_t> true_stationary(const AnalyticMotion& m, const ImuRecording& rec) {
   std::vector<std::uint8_t> still(rec.size());
   const double dt = 1.0 / m.rate_hz;
@@ -113,12 +125,7 @@ TEST(SmoothedUncalibrated, GyroBiasIsRefinedByTheRestAfterTheMotion) {
   m.gyro_bias_radps = Vec3(0.02, -0.01, 0.015);
   const ImuRecording rec = m.record();
   const std::vector<std::uint8_t> still = true_stationary(m, rec);
-  InitialAlignment al;
-  al.q_world_sensor = m.q(0.0);
-  al.gravity_mps2 = m.g_mps2;
-  al.from_still_period = true;
-  al.gyro_bias_radps = m.gyro_bias_radps + Vec3(0.03, -0.03, 0.03);
-  al.gyro_bias_sigma_radps = 0.05;
+  const InitialAlignment al = true_alignment(m, m.gyro_bias_radps + Vec3(0.03, -0.03, 0.03), 0.05);
 
   // The bias alone: without the error-matrix states, which would otherwise
   // explain part of a bias in a one-axis turn as a cross-axis error (E w with
@@ -172,11 +179,7 @@ TEST(SmoothedUncalibrated, GyroCrossAxisErrorIsLearntFromTheTiltAfterTheMotion) 
   m.gyro_error_matrix = 0.015 * across * n.transpose();
   const ImuRecording rec = m.record();
   const std::vector<std::uint8_t> still = true_stationary(m, rec);
-  InitialAlignment al;
-  al.q_world_sensor = m.q(0.0);
-  al.gravity_mps2 = m.g_mps2;
-  al.from_still_period = true;
-  al.gyro_bias_sigma_radps = 1e-3;
+  const InitialAlignment al = true_alignment(m, Vec3::Zero(), 1e-3);
 
   const SmoothedSettings with_matrix;
   ASSERT_GT(with_matrix.noise.gyro_cross_axis_sigma_fraction, 0.0);  // on by default
