@@ -6,18 +6,21 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <unistd.h>
 
 #include "kicktrack/core/error.hpp"
 
 namespace kt::io::test {
 
 /// A file in a fresh temporary folder, removed with the folder at scope exit.
+/// The folder is named by the process id and a counter: ctest runs every test
+/// in its own process, two at a time, so a name that two processes can share
+/// (gtest's random seed, from the clock, was one) lets one remove the other's file.
 class TempFile {
  public:
   TempFile(const std::string& name, const std::string& content) {
     dir_ = std::filesystem::temp_directory_path() /
-           ("kicktrack-io-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-            std::to_string(counter()++));
+           ("kicktrack-io-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
     std::filesystem::create_directories(dir_);
     path_ = (dir_ / name).string();
     std::ofstream(path_, std::ios::binary) << content;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 
 #include "kicktrack/io/atomic_dir.hpp"
 
@@ -15,7 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("kicktrack-atomic-" + name + "-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const fs::path d = fs::temp_directory_path() / ("kicktrack-atomic-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }

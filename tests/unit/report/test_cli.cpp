@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "unit/report/analytic_kick.hpp"
 #include "unit/report/xml_check.hpp"
@@ -21,7 +22,7 @@ CliRun run(const std::string& args) {
   // one log per test: ctest runs the tests of this file in parallel processes
   const fs::path log = fs::temp_directory_path() /
                        (std::string("kicktrack-report-cli-") +
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".log");
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" + std::to_string(::getpid()) + ".log");
   const std::string cmd = std::string(KICKTRACK_CLI) + " " + args + " > " + log.string() + " 2>&1";
   CliRun r;
   const int raw = std::system(cmd.c_str());
@@ -30,11 +31,14 @@ CliRun run(const std::string& args) {
   std::ostringstream s;
   s << in.rdbuf();
   r.output = s.str();
+  in.close();
+  std::error_code ec;
+  fs::remove(log, ec);
   return r;
 }
 
 fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("kicktrack-report-cli-" + name);
+  const fs::path d = fs::temp_directory_path() / ("kicktrack-report-cli-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/report/comparison_figures.hpp"
@@ -33,7 +34,7 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("kicktrack-report-test-" + name);
+  const fs::path d = fs::temp_directory_path() / ("kicktrack-report-test-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
