@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace kt::test {
 
@@ -36,11 +37,26 @@ inline std::string slurp(const std::filesystem::path& f) {
   return ss.str();
 }
 
-/// A fresh empty temporary folder for one test.
+/// Folders made by fresh_dir(), removed when the test process ends.
+struct RemovedAtExit {
+  std::vector<std::filesystem::path> dirs;
+  ~RemovedAtExit() {
+    std::error_code ec;
+    for (const auto& d : dirs) std::filesystem::remove_all(d, ec);
+  }
+};
+inline RemovedAtExit& made_dirs() {
+  static RemovedAtExit r;
+  return r;
+}
+
+/// A fresh empty temporary folder for one test (per process: ctest runs each
+/// test in its own), removed at the end of the process.
 inline std::filesystem::path fresh_dir(const std::string& name) {
   const auto d = std::filesystem::temp_directory_path() / ("kicktrack-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
+  made_dirs().dirs.push_back(d);
   return d;
 }
 

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
+#include <vector>
 
 #include "unit/report/analytic_kick.hpp"
 #include "unit/report/xml_check.hpp"
@@ -37,9 +38,20 @@ CliRun run(const std::string& args) {
   return r;
 }
 
+/// Folders made by fresh(), removed when the test process ends (they are per
+/// process: ctest runs each test in its own, two at a time).
+struct RemovedAtExit {
+  std::vector<fs::path> dirs;
+  ~RemovedAtExit() {
+    std::error_code ec;
+    for (const fs::path& d : dirs) fs::remove_all(d, ec);
+  }
+} made_dirs;
+
 fs::path fresh(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("kicktrack-report-cli-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
+  made_dirs.dirs.push_back(d);
   return d;
 }
 

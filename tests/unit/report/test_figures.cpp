@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
+#include <vector>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/report/comparison_figures.hpp"
@@ -33,9 +34,20 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+/// Folders made by fresh_dir(), removed when the test process ends (they are per
+/// process: ctest runs each test in its own, two at a time).
+struct RemovedAtExit {
+  std::vector<fs::path> dirs;
+  ~RemovedAtExit() {
+    std::error_code ec;
+    for (const fs::path& d : dirs) fs::remove_all(d, ec);
+  }
+} made_dirs;
+
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("kicktrack-report-test-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
+  made_dirs.dirs.push_back(d);
   fs::create_directories(d);
   return d;
 }
