@@ -29,6 +29,8 @@ struct AnalyticMotion {
   Vec3 gyro_bias_radps = Vec3::Zero();
   /// Gyro scale-factor / cross-axis error E: gyro = (I + E) w + b.
   Mat3 gyro_error_matrix = Mat3::Zero();
+  /// Accelerometer scale-factor / cross-axis error E: accel = (I + E) f + b.
+  Mat3 accel_error_matrix = Mat3::Zero();
   /// Extra accelerometer bias (sensor frame) present only during the motion.
   Vec3 motion_accel_bias_mps2 = Vec3::Zero();
   /// Extra acceleration error in the WORLD frame, +this in the first half of the
@@ -95,7 +97,7 @@ struct AnalyticMotion {
       const double minus = std::max(0.0, std::min(ub, 1.0) - std::max(ua, 0.5));
       if (plus > 0.0 || minus > 0.0)
         f += q(t).inverse() * (motion_accel_doublet_world_mps2 * ((plus - minus) * motion_s / dt));
-      rec.accel_mps2.push_back(f + accel_bias_mps2);
+      rec.accel_mps2.push_back(f + accel_error_matrix * f + accel_bias_mps2);
       const Vec3 w = axis_sensor * rotation_rad * (s(tau(ta + dt)) - s(tau(ta))) / dt;
       rec.gyro_radps.push_back(w + gyro_error_matrix * w + gyro_bias_radps);
     }

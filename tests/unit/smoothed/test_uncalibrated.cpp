@@ -209,5 +209,39 @@ TEST(SmoothedUncalibrated, GyroCrossAxisErrorIsLearntFromTheTiltAfterTheMotion) 
   EXPECT_NEAR((learnt.final_gyro_matrix * n).dot(across), 0.015, 0.005);
 }
 
+// Known answer for the optional accelerometer error-matrix states (off by
+// default, docs/method-smoothed.md §5): a 2 % cross-axis error that couples
+// the specific force along the rest's up into a horizontal axis is, at the
+// first rest, only a tilt (the level absorbs it); once the foot turns it is a
+// position error of a centimetre. With the states on, the smoother, knowing
+// both rests, must remove more than half of it, and learn the entry.
+TEST(SmoothedUncalibrated, AccelCrossAxisErrorIsLearntWithTheOptionalStates) {
+  AnalyticMotion m;
+  const Vec3 u = m.q(0.0).inverse() * Vec3::UnitZ();  // up at the first rest, sensor frame
+  const Vec3 across = u.cross(m.axis_sensor).normalized();
+  m.accel_error_matrix = 0.02 * across * u.transpose();
+  const ImuRecording rec = m.record();
+  const std::vector<std::uint8_t> still = true_stationary(m, rec);
+  const InitialAlignment al = initial_alignment(rec, still, 25, 25);
+  ASSERT_TRUE(al.from_still_period);
+  SmoothedSettings plain;
+  plain.noise.gyro_scale_sigma_fraction = plain.noise.gyro_cross_axis_sigma_fraction = 0.0;
+  SmoothedSettings with_accel = plain;
+  with_accel.noise.accel_scale_sigma_fraction = 0.0025;
+  with_accel.noise.accel_cross_axis_sigma_fraction = 0.01;
+  const Reconstruction r_plain = reconstruct_smoothed(rec, plain), r_accel = reconstruct_smoothed(rec, with_accel);
+  const double e_plain = max_position_error(m, r_plain), e_accel = max_position_error(m, r_accel);
+  std::printf("accel cross-axis 2 %%: max position error %.4f m without the accel matrix states, %.4f m with\n", e_plain, e_accel);
+  EXPECT_GT(e_plain, 0.01);
+  EXPECT_LT(e_accel, 0.5 * e_plain);
+  const SmoothedTrack tr = eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, with_accel);
+  EXPECT_EQ(tr.final_gyro_matrix, Mat3::Zero());
+  // One half turn between two rests shows about half of it against the 1 %
+  // prior (0.0095 when written); the sign and the size must be right.
+  const double learnt = across.dot(tr.final_accel_matrix * u);
+  EXPECT_GT(learnt, 0.005);
+  EXPECT_LT(learnt, 0.025);
+}
+
 }  // namespace
 }  // namespace kt
