@@ -40,6 +40,7 @@ void apply_smoothed_overrides(SmoothedSettings& settings, const std::vector<std:
       {"zupt_lever_arm_m", &SmoothedNoise::zupt_lever_arm_m},
       {"zaru_sigma_radps", &SmoothedNoise::zaru_sigma_radps},
       {"zaru_min_still_s", &SmoothedNoise::zaru_min_still_s},
+      {"zaru_gate_chi2", &SmoothedNoise::zaru_gate_chi2},
       {"level_ground_sigma_m", &SmoothedNoise::level_ground_sigma_m},
   };
   struct TopField {

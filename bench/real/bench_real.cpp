@@ -74,10 +74,27 @@ int run(const std::string& root, const std::string& json_path, const SmoothedSet
       out[to_string(m)][l.name] = {{"closure_m", closure}, {"path_m", path}, {"samples", l.rec.size()}, {"time_s", secs}};
     }
     real::StrideErrors e;
+    real::TrackErrors track[2];
     for (int foot = 0; foot < 2; ++foot) {
       const Reconstruction r = reconstruct(gait[foot], ms);
       real::compare_strides(r.trajectory, mocap, strides, foot == 0, e);
+      track[foot] = real::compare_track(r.trajectory, mocap, foot == 0);
     }
+    std::printf("%-10s gaitmap whole walk vs mocap (best horizontal rigid fit; left / right foot): horizontal RMSE %.3f / %.3f m "
+                "(max %.3f / %.3f), vertical RMSE %.3f / %.3f m; heading error rms %.1f / %.1f deg (max %.1f / %.1f)\n",
+                to_string(m).c_str(), track[0].horizontal_rmse_m, track[1].horizontal_rmse_m, track[0].horizontal_max_m,
+                track[1].horizontal_max_m, track[0].vertical_rmse_m, track[1].vertical_rmse_m, track[0].heading_rms_rad * 57.29577951308232,
+                track[1].heading_rms_rad * 57.29577951308232, track[0].heading_max_rad * 57.29577951308232,
+                track[1].heading_max_rad * 57.29577951308232);
+    for (int foot = 0; foot < 2; ++foot)
+      out[to_string(m)][foot == 0 ? "gaitmap_track_left" : "gaitmap_track_right"] = {
+          {"rows", track[foot].rows},
+          {"horizontal_rmse_m", track[foot].horizontal_rmse_m},
+          {"horizontal_max_m", track[foot].horizontal_max_m},
+          {"vertical_rmse_m", track[foot].vertical_rmse_m},
+          {"heading_fit_rad", track[foot].heading_fit_rad},
+          {"heading_rms_rad", track[foot].heading_rms_rad},
+          {"heading_max_rad", track[foot].heading_max_rad}};
     std::printf("%-10s gaitmap %zu strides (truth %.3f m): length error %+.3f +- %.3f m, clearance error (sensor point) %+.3f +- %.3f m, "
                 "(toe) %+.3f +- %.3f m\n",
                 to_string(m).c_str(), e.length_error_m.size(), real::mean(e.length_truth_m), real::mean(e.length_error_m),

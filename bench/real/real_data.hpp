@@ -144,6 +144,78 @@ inline void compare_strides(const Trajectory& tr, const Mocap& mocap, const std:
   }
 }
 
+/// The whole walk of one foot against motion capture: the IMU track (sensor
+/// point) at the mocap rows against the mid point of the heel and 5th-metatarsal
+/// markers, after the best horizontal rigid fit (a rotation about the vertical,
+/// which the IMU cannot know, and a translation; 2-D Procrustes in closed form:
+/// psi = atan2(sum a x b, sum a . b) over the centred horizontal positions).
+/// Unlike stride length, this sees heading drift: a drifting heading bends the
+/// track, which no single rotation undoes. The lever arm between the sensor and
+/// the mid point (a few cm on a lateral mid-foot sensor) is left in.
+struct TrackErrors {
+  double horizontal_rmse_m = 0.0, horizontal_max_m = 0.0, vertical_rmse_m = 0.0;
+  double heading_fit_rad = 0.0;
+  /// Heading of the sensor's x axis against the foot's (heel -> toe marker),
+  /// both relative to the first row (the rest): rms and largest |error| over
+  /// the walk. The sensor frame here is gaitmap's foot frame (x to the toe).
+  double heading_rms_rad = 0.0, heading_max_rad = 0.0;
+  std::size_t rows = 0;
+};
+
+inline TrackErrors compare_track(const Trajectory& tr, const Mocap& mocap, bool left) {
+  const int heel = left ? Mocap::LHeel : Mocap::RHeel, fm5 = left ? Mocap::LFm5 : Mocap::RFm5, toe = left ? Mocap::LToe : Mocap::RToe;
+  std::vector<Vec3> a, b;  // IMU, mocap
+  std::vector<double> dpsi;  // heading IMU - mocap
+  auto wrap = [](double x) { return std::atan2(std::sin(x), std::cos(x)); };
+  for (std::size_t r = 0; r < mocap.rows.size(); ++r) {
+    const std::size_t i = static_cast<std::size_t>(std::lround(static_cast<double>(r) / kGaitmapMocapRateHz * kGaitmapRateHz));
+    if (i >= tr.size()) break;
+    const Vec3 m = 0.5 * (mocap.rows[r][heel] + mocap.rows[r][fm5]);
+    if (!m.allFinite()) continue;  // a marker lost for a frame
+    a.push_back(tr.p_world_m[i]);
+    b.push_back(m);
+    if (i < tr.q_world_sensor.size()) {
+      const Vec3 x = tr.q_world_sensor[i] * Vec3::UnitX(), f = mocap.rows[r][toe] - mocap.rows[r][heel];
+      if (f.allFinite()) dpsi.push_back(std::atan2(x.y(), x.x()) - std::atan2(f.y(), f.x()));
+    }
+  }
+  TrackErrors e;
+  e.rows = a.size();
+  if (a.empty()) return e;
+  if (!dpsi.empty()) {
+    double h2 = 0.0;
+    for (double d : dpsi) {
+      const double err = wrap(d - dpsi.front());
+      h2 += err * err;
+      e.heading_max_rad = std::max(e.heading_max_rad, std::abs(err));
+    }
+    e.heading_rms_rad = std::sqrt(h2 / static_cast<double>(dpsi.size()));
+  }
+  Vec3 ca = Vec3::Zero(), cb = Vec3::Zero();
+  for (std::size_t k = 0; k < a.size(); ++k) ca += a[k], cb += b[k];
+  ca /= static_cast<double>(a.size());
+  cb /= static_cast<double>(b.size());
+  double sn = 0.0, cs = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const Vec3 p = a[k] - ca, q = b[k] - cb;
+    sn += p.x() * q.y() - p.y() * q.x();
+    cs += p.x() * q.x() + p.y() * q.y();
+  }
+  e.heading_fit_rad = std::atan2(sn, cs);
+  const double c = std::cos(e.heading_fit_rad), s = std::sin(e.heading_fit_rad);
+  double h2 = 0.0, v2 = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const Vec3 p = a[k] - ca, q = b[k] - cb;
+    const double dx = c * p.x() - s * p.y() - q.x(), dy = s * p.x() + c * p.y() - q.y(), dz = p.z() - q.z();
+    h2 += dx * dx + dy * dy;
+    v2 += dz * dz;
+    e.horizontal_max_m = std::max(e.horizontal_max_m, std::hypot(dx, dy));
+  }
+  e.horizontal_rmse_m = std::sqrt(h2 / static_cast<double>(a.size()));
+  e.vertical_rmse_m = std::sqrt(v2 / static_cast<double>(a.size()));
+  return e;
+}
+
 inline double mean(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x;

@@ -243,5 +243,36 @@ TEST(SmoothedUncalibrated, AccelCrossAxisErrorIsLearntWithTheOptionalStates) {
   EXPECT_LT(learnt, 0.025);
 }
 
+// Known answer for the ZARU gate (zaru_gate_chi2): a foot that pivots slowly
+// (0.1 rad/s about the sensor's up) through the rest after the motion, which
+// the stationary mask calls still. A zero-rate update there would take the
+// real turn for gyro bias, and the attitude would lose part of the 0.15 rad
+// it turned in 1.5 s; gated, the update is refused and the turn kept.
+TEST(SmoothedUncalibrated, ZaruGateKeepsATurnDuringARest) {
+  AnalyticMotion m;
+  m.still_after_s = 2.0;
+  ImuRecording rec = m.record();
+  const Vec3 up_sensor_end = m.q(m.duration()).inverse() * Vec3::UnitZ();
+  const double pivot_start_s = m.t0() + m.motion_s + 0.5, pivot_radps = 0.1;
+  for (std::size_t k = 0; k < rec.size(); ++k)
+    if (rec.t_s[k] > pivot_start_s) rec.gyro_radps[k] += pivot_radps * up_sensor_end;
+  const std::vector<std::uint8_t> still = true_stationary(m, rec);
+  const InitialAlignment al = true_alignment(m, Vec3::Zero(), 1e-3);
+  SmoothedSettings plain, gated;
+  gated.noise.zaru_gate_chi2 = 16.3;  // 3 degrees of freedom, 99.9 %
+  auto heading_turned = [&](const SmoothedSettings& s) {  // about the vertical, from the pivot's start to the end
+    const SmoothedTrack t = eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, s);
+    std::size_t k0 = 0;
+    while (rec.t_s[k0] <= pivot_start_s) ++k0;
+    const Vec3 x0 = t.trajectory.q_world_sensor[k0] * Vec3::UnitX(), x1 = t.trajectory.q_world_sensor.back() * Vec3::UnitX();
+    return std::atan2(x0.x() * x1.y() - x0.y() * x1.x(), x0.x() * x1.x() + x0.y() * x1.y());
+  };
+  const double truth = pivot_radps * (rec.t_s.back() - pivot_start_s);
+  const double e_plain = std::abs(heading_turned(plain) - truth), e_gated = std::abs(heading_turned(gated) - truth);
+  std::printf("pivot of %.3f rad in a rest: heading error %.4f rad without the ZARU gate, %.4f rad with it\n", truth, e_plain, e_gated);
+  EXPECT_GT(e_plain, 0.02);  // the ungated ZARU takes the turn for bias
+  EXPECT_LT(e_gated, 0.25 * e_plain);
+}
+
 }  // namespace
 }  // namespace kt

@@ -467,9 +467,16 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
       node.dx = update_block<N>(P, kV, -x.v, zupt_sigma);
       ++out.zupt_updates;
       inject<NA, NG>(x, node.dx);
-      if (rec.t_s[k] - still_since_t >= nz.zaru_min_still_s) {
-        const Vec3 y = gyro_mean - x.bg;
-        const VecN<N> dx2 = update_block<N>(P, kG, y, per_step * nz.zaru_sigma_radps);
+      const Vec3 y_zaru = gyro_mean - x.bg;
+      const double s_zaru = per_step * nz.zaru_sigma_radps;
+      // Gate: a rest whose mean rate is not zero to within the bias and the
+      // ZARU noise is a foot that turns while it looks still (a pivot, the
+      // roll onto the toes): no zero-rate update there.
+      const Mat3 S_zaru = P.template block<3, 3>(kG, kG) + s_zaru * s_zaru * Mat3::Identity();
+      const bool zaru_consistent = !(nz.zaru_gate_chi2 > 0.0) || y_zaru.dot(S_zaru.ldlt().solve(y_zaru)) <= nz.zaru_gate_chi2;
+      if (rec.t_s[k] - still_since_t >= nz.zaru_min_still_s && zaru_consistent) {
+        const Vec3& y = y_zaru;
+        const VecN<N> dx2 = update_block<N>(P, kG, y, s_zaru);
         inject<NA, NG>(x, dx2);
         node.dx += dx2;
         ++out.zaru_updates;

@@ -40,6 +40,7 @@ void SmoothedNoise::validate() const {
   non_negative(zupt_lever_arm_m, "zupt_lever_arm_m");
   positive(zaru_sigma_radps, "zaru_sigma_radps");
   non_negative(zaru_min_still_s, "zaru_min_still_s");
+  non_negative(zaru_gate_chi2, "zaru_gate_chi2");
   non_negative(saturation_excess_fraction, "saturation_excess_fraction");
   non_negative(saturation_bridged_excess_fraction, "saturation_bridged_excess_fraction");
   non_negative(saturation_bridged_relative, "saturation_bridged_relative");

@@ -68,6 +68,16 @@ struct SmoothedNoise {
   /// A zero-angular-rate update is used only once a still phase has lasted
   /// this long (a planted foot in walking still rolls a little).
   double zaru_min_still_s = 0.5;
+  /// ... and only when its innovation is consistent with a zero rate:
+  /// y^T S^-1 y <= this (chi-square, 3 degrees of freedom; 0 = no gate).
+  /// An ungated ZARU takes a foot that turns while the detector calls it still
+  /// (a pivot) for gyro bias and removes most of that turn from the heading
+  /// (test SmoothedUncalibrated.ZaruGateKeepsATurnDuringARest: 0.10 of 0.15 rad
+  /// lost, 0.001 with a gate of 16.3). Off by default for now: on gaitmap the
+  /// gate takes the heading error against mocap from 24 / 31 to 10 / 4.5 deg
+  /// rms, but the openshoe and long_walk closures get worse (0.27 -> 0.44 m,
+  /// 0.09 -> 0.22 m); see docs/method-smoothed.md, Known limits.
+  double zaru_gate_chi2 = 0.0;
   /// 1-sigma of the unmeasured part of a saturated sample, as a fraction of the
   /// full scale: the saturated axis gets this much extra noise (velocity or
   /// attitude) along its own direction, so the smoother, constrained by the
