@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "temp_dir.hpp"
+
 namespace kt::test {
 
 struct CliResult {
@@ -37,27 +39,8 @@ inline std::string slurp(const std::filesystem::path& f) {
   return ss.str();
 }
 
-/// Folders made by fresh_dir(), removed when the test process ends.
-struct RemovedAtExit {
-  std::vector<std::filesystem::path> dirs;
-  ~RemovedAtExit() {
-    std::error_code ec;
-    for (const auto& d : dirs) std::filesystem::remove_all(d, ec);
-  }
-};
-inline RemovedAtExit& made_dirs() {
-  static RemovedAtExit r;
-  return r;
-}
-
-/// A fresh empty temporary folder for one test (per process: ctest runs each
-/// test in its own), removed at the end of the process.
-inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("kicktrack-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  made_dirs().dirs.push_back(d);
-  return d;
-}
+/// A fresh empty temporary folder for one test (per process), removed at the
+/// end of the process.
+inline std::filesystem::path fresh_dir(const std::string& name) { return fresh_temp_dir("kicktrack-test-", name, true); }
 
 }  // namespace kt::test

@@ -9,6 +9,7 @@
 
 #include "unit/report/analytic_kick.hpp"
 #include "unit/report/xml_check.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -38,22 +39,7 @@ CliRun run(const std::string& args) {
   return r;
 }
 
-/// Folders made by fresh(), removed when the test process ends (they are per
-/// process: ctest runs each test in its own, two at a time).
-struct RemovedAtExit {
-  std::vector<fs::path> dirs;
-  ~RemovedAtExit() {
-    std::error_code ec;
-    for (const fs::path& d : dirs) fs::remove_all(d, ec);
-  }
-} made_dirs;
-
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("kicktrack-report-cli-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  made_dirs.dirs.push_back(d);
-  return d;
-}
+fs::path fresh(const std::string& name) { return kt::test::fresh_temp_dir("kicktrack-report-cli-", name, false); }
 
 TEST(ReportCli, WritesPageAndFiguresFromAnAnalysisFolder) {
   const fs::path in = fresh("in"), out = fresh("out");

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 #include <vector>
 
 #include "kicktrack/core/error.hpp"
@@ -14,6 +13,7 @@
 #include "kicktrack/report/report.hpp"
 #include "unit/report/analytic_kick.hpp"
 #include "unit/report/xml_check.hpp"
+#include "temp_dir.hpp"
 
 namespace kt::report {
 namespace {
@@ -34,23 +34,7 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-/// Folders made by fresh_dir(), removed when the test process ends (they are per
-/// process: ctest runs each test in its own, two at a time).
-struct RemovedAtExit {
-  std::vector<fs::path> dirs;
-  ~RemovedAtExit() {
-    std::error_code ec;
-    for (const fs::path& d : dirs) fs::remove_all(d, ec);
-  }
-} made_dirs;
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("kicktrack-report-test-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  made_dirs.dirs.push_back(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return kt::test::fresh_temp_dir("kicktrack-report-test-", name, true); }
 
 /// Validation samples: video = IMU + a known bias and alternating noise on each axis.
 ValidationData synthetic_validation(const io::AnalysisDir& a) {
