@@ -64,7 +64,7 @@ void check_structured_propagation(unsigned seed) {
     sn.gyro_att_var_rad2 = 1e-7 * Mat3::Identity();
     sn.accel_bias_var = 1e-9;
     sn.gyro_bias_var = 1e-11;
-    block.add_sample(R, A, G, R * f, 1e-3, sn);
+    block.add_sample(A, G, R * f, 1e-3, sn);
   }
   Eigen::Matrix<double, N, N> L = Eigen::Matrix<double, N, N>::Zero();
   for (int r = 0; r < N; ++r)

@@ -83,21 +83,15 @@ class BlockTransitionT {
   using MatA = Eigen::Matrix<double, 3, NA>;
   using MatG = Eigen::Matrix<double, 3, NG>;
 
-  /// Appends one sample interval: R = R_world_sensor at mid-interval,
-  /// f_world = R f, dt its length; A = d(world acceleration)/d(-alpha) and
-  /// G = d(world rate)/d(-gamma) as above.
-  void add_sample(const Mat3& R, const MatA& A, const MatG& G, const Vec3& f_world_mps2, double dt_s, const SampleNoise& noise);
-  /// The 15-state model: G = R.
-  void add_sample(const Mat3& R, const MatA& A, const Vec3& f_world_mps2, double dt_s, const SampleNoise& noise)
-    requires(NG == kBiasOnly)
-  {
-    add_sample(R, A, R, f_world_mps2, dt_s, noise);
-  }
+  /// Appends one (sub-)interval of length dt: A = d(world acceleration)/d(-alpha)
+  /// and G = d(world rate)/d(-gamma) as above (R = R_world_sensor at its
+  /// middle is in both), f_world = R f.
+  void add_sample(const MatA& A, const MatG& G, const Vec3& f_world_mps2, double dt_s, const SampleNoise& noise);
   /// The plain 15-state model: A = G = R.
   void add_sample(const Mat3& R, const Vec3& f_world_mps2, double dt_s, const SampleNoise& noise)
     requires(NA == kBiasOnly && NG == kBiasOnly)
   {
-    add_sample(R, R, R, f_world_mps2, dt_s, noise);
+    add_sample(R, R, f_world_mps2, dt_s, noise);
   }
   /// Phi of the whole block (N x N).
   MatN phi() const;

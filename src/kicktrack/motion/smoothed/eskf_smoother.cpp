@@ -377,7 +377,7 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
         if constexpr (accel_matrix) A.col(3 + 3 * i + j) = R.col(i) * f(j) - Vec3::UnitZ() * (g_m * vec_uuT(3 * i + j));
         if constexpr (gyro_matrix) G.col(3 + 3 * i + j) = R.col(i) * w(j);
       }
-    block.add_sample(R, A, G, sub.f_world_dt * inv, sub.dt_s, sub.noise);
+    block.add_sample(A, G, sub.f_world_dt * inv, sub.dt_s, sub.noise);
     sub = SubStep();
   };
 
