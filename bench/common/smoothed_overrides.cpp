@@ -42,6 +42,14 @@ void apply_smoothed_overrides(SmoothedSettings& settings, const std::vector<std:
       {"zaru_min_still_s", &SmoothedNoise::zaru_min_still_s},
       {"zaru_gate_chi2", &SmoothedNoise::zaru_gate_chi2},
       {"level_ground_sigma_m", &SmoothedNoise::level_ground_sigma_m},
+      {"velocity_noise_max_scale", &SmoothedNoise::velocity_noise_max_scale},
+  };
+  struct IntField {
+    const char* name;
+    int SmoothedNoise::* member;
+  };
+  static const IntField int_fields[] = {
+      {"velocity_noise_batch", &SmoothedNoise::velocity_noise_batch},
   };
   struct TopField {
     const char* name;
@@ -60,17 +68,23 @@ void apply_smoothed_overrides(SmoothedSettings& settings, const std::vector<std:
     const bool parsed = split_name_number(o, name, value);
     const Field* f = nullptr;
     const TopField* top = nullptr;
+    const IntField* integer = nullptr;
+    for (const IntField& c : int_fields)
+      if (name == c.name && value == std::round(value)) integer = &c;
     for (const Field& c : fields)
       if (name == c.name) f = &c;
     for (const TopField& c : top_fields)
       if (name == c.name) top = &c;
-    if (!parsed || (f == nullptr && top == nullptr)) {
+    if (!parsed || (f == nullptr && top == nullptr && integer == nullptr)) {
       std::string names;
       for (const Field& c : fields) names += std::string(names.empty() ? "" : ", ") + c.name;
+      for (const IntField& c : int_fields) names += std::string(", ") + c.name + " (integer)";
       for (const TopField& c : top_fields) names += std::string(", ") + c.name;
       throw InputError({}, "--smoothed '" + o + "': expected NAME=NUMBER with NAME one of: " + names);
     }
-    if (f != nullptr)
+    if (integer != nullptr)
+      settings.noise.*(integer->member) = static_cast<int>(value);
+    else if (f != nullptr)
       settings.noise.*(f->member) = value;
     else
       settings.*(top->member) = value;

@@ -15,24 +15,27 @@
 using namespace kt;
 
 namespace {
-int run(const std::string& root, const std::string& json_path, const SmoothedSettings& smoothed);
+int run(const std::string& root, const std::string& json_path, const std::string& heading_csv, const SmoothedSettings& smoothed);
 }
 
 int main(int argc, char** argv) {
-  std::string root = KICKTRACK_SHARED_DATA, json_path = "bench_real.json";
+  std::string root = KICKTRACK_SHARED_DATA, json_path = "bench_real.json", heading_csv;
   std::vector<std::string> overrides;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--json" && i + 1 < argc) {
       json_path = argv[++i];
+    } else if (a == "--heading-csv" && i + 1 < argc) {
+      heading_csv = argv[++i];
     } else if (a == "--smoothed" && i + 1 < argc) {
       overrides.push_back(argv[++i]);
     } else if (a == "-h" || a == "--help" || (!a.empty() && a[0] == '-')) {
-      std::printf("usage: bench_real [DATA_DIR] [--json FILE] [--smoothed NAME=VALUE]...\n"
+      std::printf("usage: bench_real [DATA_DIR] [--json FILE] [--heading-csv FILE] [--smoothed NAME=VALUE]...\n"
                   "  every method on the shared real recordings (DATA_DIR, default %s): closed-loop closure\n"
                   "  errors and gaitmap stride length / clearance against motion capture; writes FILE\n"
                   "  (default bench_real.json). --smoothed overrides a field of the smoothed method's\n"
-                  "  noise settings (SmoothedNoise) by name, for experiments.\n",
+                  "  noise settings (SmoothedNoise) by name, for experiments. --heading-csv writes gaitmap's\n"
+                  "  heading error against mocap per mocap row (method, foot, t_s, heading_error_deg).\n",
                   KICKTRACK_SHARED_DATA);
       return a == "-h" || a == "--help" ? 0 : 2;
     } else {
@@ -42,7 +45,7 @@ int main(int argc, char** argv) {
   try {
     SmoothedSettings smoothed;
     bench::apply_smoothed_overrides(smoothed, overrides);
-    return run(root, json_path, smoothed);
+    return run(root, json_path, heading_csv, smoothed);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_real: error: %s\n", e.what());
     return 1;
@@ -50,8 +53,13 @@ int main(int argc, char** argv) {
 }
 
 namespace {
-int run(const std::string& root, const std::string& json_path, const SmoothedSettings& smoothed) {
+int run(const std::string& root, const std::string& json_path, const std::string& heading_csv, const SmoothedSettings& smoothed) {
   nlohmann::json out;
+  std::ofstream heading_out;
+  if (!heading_csv.empty()) {
+    heading_out.open(heading_csv);
+    heading_out << "method,foot,t_s,heading_error_deg\n";
+  }
   std::printf("%-10s %-22s %10s %10s %12s %9s\n", "method", "recording", "samples", "path_m", "closure_m", "time_s");
   struct Loop { std::string name; ImuRecording rec; };
   std::vector<Loop> loops;
@@ -79,6 +87,10 @@ int run(const std::string& root, const std::string& json_path, const SmoothedSet
       const Reconstruction r = reconstruct(gait[foot], ms);
       real::compare_strides(r.trajectory, mocap, strides, foot == 0, e);
       track[foot] = real::compare_track(r.trajectory, mocap, foot == 0);
+      if (heading_out.is_open())
+        for (std::size_t k = 0; k < track[foot].heading_t_s.size(); ++k)
+          heading_out << to_string(m) << ',' << (foot == 0 ? "left" : "right") << ',' << track[foot].heading_t_s[k] << ','
+                      << track[foot].heading_error_rad[k] * 57.29577951308232 << '\n';
     }
     std::printf("%-10s gaitmap whole walk vs mocap (best horizontal rigid fit; left / right foot): horizontal RMSE %.3f / %.3f m "
                 "(max %.3f / %.3f), vertical RMSE %.3f / %.3f m; heading error rms %.1f / %.1f deg (max %.1f / %.1f)\n",

@@ -160,12 +160,14 @@ struct TrackErrors {
   /// the walk. The sensor frame here is gaitmap's foot frame (x to the toe).
   double heading_rms_rad = 0.0, heading_max_rad = 0.0;
   std::size_t rows = 0;
+  /// Per mocap row with a heading: time (s) and heading error (rad).
+  std::vector<double> heading_t_s, heading_error_rad;
 };
 
 inline TrackErrors compare_track(const Trajectory& tr, const Mocap& mocap, bool left) {
   const int heel = left ? Mocap::LHeel : Mocap::RHeel, fm5 = left ? Mocap::LFm5 : Mocap::RFm5, toe = left ? Mocap::LToe : Mocap::RToe;
   std::vector<Vec3> a, b;  // IMU, mocap
-  std::vector<double> dpsi;  // heading IMU - mocap
+  std::vector<double> dpsi, tpsi;  // heading IMU - mocap, time
   auto wrap = [](double x) { return std::atan2(std::sin(x), std::cos(x)); };
   for (std::size_t r = 0; r < mocap.rows.size(); ++r) {
     const std::size_t i = static_cast<std::size_t>(std::lround(static_cast<double>(r) / kGaitmapMocapRateHz * kGaitmapRateHz));
@@ -176,7 +178,10 @@ inline TrackErrors compare_track(const Trajectory& tr, const Mocap& mocap, bool 
     b.push_back(m);
     if (i < tr.q_world_sensor.size()) {
       const Vec3 x = tr.q_world_sensor[i] * Vec3::UnitX(), f = mocap.rows[r][toe] - mocap.rows[r][heel];
-      if (f.allFinite()) dpsi.push_back(std::atan2(x.y(), x.x()) - std::atan2(f.y(), f.x()));
+      if (f.allFinite()) {
+        dpsi.push_back(std::atan2(x.y(), x.x()) - std::atan2(f.y(), f.x()));
+        tpsi.push_back(static_cast<double>(r) / kGaitmapMocapRateHz);
+      }
     }
   }
   TrackErrors e;
@@ -184,8 +189,10 @@ inline TrackErrors compare_track(const Trajectory& tr, const Mocap& mocap, bool 
   if (a.empty()) return e;
   if (!dpsi.empty()) {
     double h2 = 0.0;
-    for (double d : dpsi) {
-      const double err = wrap(d - dpsi.front());
+    for (std::size_t k = 0; k < dpsi.size(); ++k) {
+      const double err = wrap(dpsi[k] - dpsi.front());
+      e.heading_t_s.push_back(tpsi[k]);
+      e.heading_error_rad.push_back(err);
       h2 += err * err;
       e.heading_max_rad = std::max(e.heading_max_rad, std::abs(err));
     }

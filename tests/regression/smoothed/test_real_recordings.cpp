@@ -13,18 +13,36 @@ const std::string kRoot = KICKTRACK_SHARED_DATA;
 
 double closure(const ImuRecording& rec) { return real::closure_error_m(reconstruct_smoothed(rec, SmoothedSettings{}).trajectory); }
 
-// Regression bounds at the measured closure plus ~20-40 % (the openshoe one at
-// its issue-4 target). Measured with the gyro error-matrix states and 0.1 s
-// still blocks (session 4): short_walk 0.121 m (target 0.04: NOT met),
-// long_walk 0.094 m (target 0.2), openshoe 0.267 m (target 0.3); 0.129 /
-// 0.050 / 0.243 m with 0.02 s still blocks, 0.051 / 0.321 / 0.141 m without the
-// matrix states.
+// Regression bounds at the measured closure plus ~20-40 %. Measured in
+// session 5, with the ZARU gate, the gated initial alignment and the adaptive
+// velocity noise: short_walk 0.082 m (target 0.04: NOT met), long_walk
+// 0.237 m (target 0.2: NOT met), openshoe 0.419 m (target 0.3: NOT met);
+// before (ungated ZARU) 0.121 / 0.094 / 0.267 m, with a heading that drifted
+// ~1 deg/s on gaitmap's walk (test below). x-io's own method: 0.082 / 0.421 m,
+// OpenShoe's: 0.64 m.
 // The closures of these loops are dominated by heading error, which no
 // zero-velocity update observes; they move by +-0.1-0.3 m with any change that
-// touches the heading (docs/method-smoothed.md, "Known limits").
-TEST(SmoothedReal, XioShortWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "short_walk")), 0.16); }
-TEST(SmoothedReal, XioLongWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "long_walk")), 0.12); }
-TEST(SmoothedReal, OpenShoeFigureEightCloses) { EXPECT_LT(closure(real::read_openshoe(kRoot)), 0.3); }
+// touches the heading (docs/method-smoothed.md, "Known limits"), so gaitmap's
+// motion capture, not the closures, judges the heading.
+TEST(SmoothedReal, XioShortWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "short_walk")), 0.11); }
+TEST(SmoothedReal, XioLongWalkCloses) { EXPECT_LT(closure(real::read_xio(kRoot, "long_walk")), 0.3); }
+TEST(SmoothedReal, OpenShoeFigureEightCloses) { EXPECT_LT(closure(real::read_openshoe(kRoot)), 0.5); }
+
+// gaitmap's whole walk against motion capture (real::compare_track): the
+// heading of the sensor against the foot's heel -> toe, and the track after
+// the best horizontal rigid fit. Measured 4.4 / 4.0 deg rms and 0.18 / 0.22 m
+// (left / right); --method paper's plain gyro integration 3.6 / 5.0 deg; the
+// method before the ZARU gate 24 / 31 deg and 2.3 / 2.2 m.
+TEST(SmoothedReal, GaitmapHeadingFollowsMocap) {
+  const auto mocap = real::read_gaitmap_mocap(kRoot);
+  for (bool left : {true, false}) {
+    const Reconstruction r = reconstruct_smoothed(real::read_gaitmap(kRoot, left), SmoothedSettings{});
+    const real::TrackErrors e = real::compare_track(r.trajectory, mocap, left);
+    ASSERT_GT(e.rows, 3000u);
+    EXPECT_LT(e.heading_rms_rad, 7.0 * M_PI / 180.0) << (left ? "left" : "right");
+    EXPECT_LT(e.horizontal_rmse_m, 0.4) << (left ? "left" : "right");
+  }
+}
 
 TEST(SmoothedReal, GaitmapStrideLengthMatchesMocap) {
   const auto mocap = real::read_gaitmap_mocap(kRoot);

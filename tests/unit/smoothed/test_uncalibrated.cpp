@@ -258,8 +258,9 @@ TEST(SmoothedUncalibrated, ZaruGateKeepsATurnDuringARest) {
     if (rec.t_s[k] > pivot_start_s) rec.gyro_radps[k] += pivot_radps * up_sensor_end;
   const std::vector<std::uint8_t> still = true_stationary(m, rec);
   const InitialAlignment al = true_alignment(m, Vec3::Zero(), 1e-3);
-  SmoothedSettings plain, gated;
-  gated.noise.zaru_gate_chi2 = 16.3;  // 3 degrees of freedom, 99.9 %
+  SmoothedSettings plain, gated;  // the default is gated (16.27: 3 degrees of freedom, 99.9 %)
+  plain.noise.zaru_gate_chi2 = 0.0;
+  ASSERT_GT(gated.noise.zaru_gate_chi2, 0.0);
   auto heading_turned = [&](const SmoothedSettings& s) {  // about the vertical, from the pivot's start to the end
     const SmoothedTrack t = eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, s);
     std::size_t k0 = 0;
@@ -272,6 +273,75 @@ TEST(SmoothedUncalibrated, ZaruGateKeepsATurnDuringARest) {
   std::printf("pivot of %.3f rad in a rest: heading error %.4f rad without the ZARU gate, %.4f rad with it\n", truth, e_plain, e_gated);
   EXPECT_GT(e_plain, 0.02);  // the ungated ZARU takes the turn for bias
   EXPECT_LT(e_gated, 0.25 * e_plain);
+}
+
+// Known answer for the robust initial alignment (initial_alignment.hpp): the
+// stationary mask calls the last 0.06 s of the first rest still although the
+// foot already turns at 0.25 rad/s there (as gaitmap's first rest, where the
+// detector's window smears the onset of the first step into it). The plain
+// mean takes 0.015 rad/s of that for gyro bias; with the blocks gated as the
+// zero-rate update is, the bias is right to its noise and the level too.
+TEST(SmoothedUncalibrated, InitialAlignmentLeavesOutAMotionOnsetInTheRest) {
+  AnalyticMotion m;
+  m.gyro_bias_radps = Vec3(0.002, -0.001, 0.0015);
+  ImuRecording rec = m.record();
+  std::vector<std::uint8_t> still = true_stationary(m, rec);
+  const double onset_s = m.t0() - 0.06;
+  std::size_t end = 0;
+  while (end < rec.size() && rec.t_s[end] < m.t0()) ++end;
+  for (std::size_t k = 0; k < end; ++k) {
+    still[k] = 1;
+    if (rec.t_s[k] >= onset_s) rec.gyro_radps[k] += 0.25 * m.axis_sensor;
+  }
+  const SmoothedSettings s;
+  StillConsistency c;
+  c.block_samples = 10;  // 0.1 s at 100 Hz, the default still block
+  c.block_rate_sigma_radps = s.noise.zaru_sigma_radps / std::sqrt(5.0);
+  c.gate_chi2 = s.noise.zaru_gate_chi2;
+  const InitialAlignment plain = initial_alignment(rec, still, 25, 25), robust = initial_alignment(rec, still, 25, 25, c);
+  ASSERT_TRUE(plain.from_still_period);
+  ASSERT_TRUE(robust.from_still_period);
+  const double e_plain = (plain.gyro_bias_radps - m.gyro_bias_radps).norm(), e_robust = (robust.gyro_bias_radps - m.gyro_bias_radps).norm();
+  std::printf("motion onset in the first rest: gyro bias error %.5f rad/s plain, %.5f rad/s gated (%zu samples left out)\n", e_plain,
+              e_robust, robust.rejected_samples);
+  EXPECT_GT(e_plain, 0.01);
+  EXPECT_LT(e_robust, 1e-4);  // noise-free record: only the kept samples' exact bias
+  EXPECT_GE(robust.rejected_samples, 6u);
+  EXPECT_LE(robust.rejected_samples, 20u);  // the onset's block (and a short tail), not the rest
+  // Level: the kept blocks are truly still, so up is exact.
+  const Vec3 up_true = m.q(0.0).inverse() * Vec3::UnitZ(), up = robust.q_world_sensor.inverse() * Vec3::UnitZ();
+  EXPECT_LT(std::acos(std::clamp(up_true.dot(up), -1.0, 1.0)), 1e-6);
+}
+
+// Known answer for the adaptive velocity noise (SmoothedNoise::velocity_noise_batch):
+// ten identical motions with an unmodelled acceleration error (a sensor-frame
+// bias of 1.4 m/s^2 present only while the foot moves, which no bias state
+// can hold: the rests contradict it) leave velocity errors at each rest far
+// larger than the filter predicts. The scale must grow; on the same motions
+// without the error it must stay 1.
+TEST(SmoothedUncalibrated, VelocityNoiseScaleGrowsOnlyWhenTheInnovationsSaySo) {
+  auto run = [](const Vec3& motion_bias) {
+    AnalyticMotion m;
+    m.rotation_rad = 0.0;  // each copy ends in the attitude the next starts in
+    m.motion_accel_bias_mps2 = motion_bias;
+    const ImuRecording one = m.record();
+    ImuRecording rec = one;  // ten copies, back to back, each starting and ending still
+    for (int r = 1; r < 10; ++r)
+      for (std::size_t k = 0; k < one.size(); ++k) {
+        rec.t_s.push_back(one.t_s[k] + r * (one.t_s.back() + 1.0 / m.rate_hz));
+        rec.accel_mps2.push_back(one.accel_mps2[k]);
+        rec.gyro_radps.push_back(one.gyro_radps[k]);
+      }
+    std::vector<std::uint8_t> still;
+    const std::vector<std::uint8_t> still_one = true_stationary(m, one);
+    for (int r = 0; r < 10; ++r) still.insert(still.end(), still_one.begin(), still_one.end());
+    const InitialAlignment al = true_alignment(m, Vec3::Zero(), 1e-3);
+    return eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, SmoothedSettings{}).velocity_noise_scale;
+  };
+  const double clean = run(Vec3::Zero()), biased = run(Vec3(1.0, -0.8, 0.5));
+  std::printf("velocity noise scale: %.2f on clean motions, %.2f with a 1.4 m/s^2 unmodelled error\n", clean, biased);
+  EXPECT_EQ(clean, 1.0);
+  EXPECT_GT(biased, 3.0);
 }
 
 }  // namespace

@@ -337,6 +337,13 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
   double still_since_t = stationary[0] ? rec.t_s[0] : -1.0;
   Vec3 alpha_prev = Vec3::Zero();
   std::size_t next_bridged = 0;  ///< first entry of `bridged` at or after the current sample
+  // Velocity process-noise scale from the zero-velocity innovations at the
+  // start of each still phase (SmoothedNoise::velocity_noise_batch): the
+  // normalised innovation y^T S^-1 y / 3 should average 1; every
+  // `batch` still phases the scale is multiplied by their mean, within
+  // [1, velocity_noise_max_scale].
+  double velocity_noise_scale = 1.0, nis_sum = 0.0;
+  int nis_count = 0;
   bool seen_motion = false;  ///< the level-ground update needs a motion before the still phase
   const double ka = nz.accel_relative_noise_per_sqrthz, kg = nz.gyro_relative_noise_per_sqrthz;
   const double sa2 = nz.accel_noise_density_mps2_per_sqrthz * nz.accel_noise_density_mps2_per_sqrthz;
@@ -413,7 +420,7 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
       x.p += x.v * dt + 0.5 * dt * dt * a_world;
       x.v += a_world * dt;
       eskf::SampleNoise sn;
-      sn.accel_vel_var_m2ps2 = (sa2 + ka * ka * f.squaredNorm()) * dt * Mat3::Identity();
+      sn.accel_vel_var_m2ps2 = velocity_noise_scale * (sa2 + ka * ka * f.squaredNorm()) * dt * Mat3::Identity();
       sn.gyro_att_var_rad2 = (sg2 + kg * kg * w.squaredNorm()) * dt * Mat3::Identity();
       const std::uint8_t sat = saturated.empty() ? 0 : saturated[k];
       while (next_bridged < bridged.size() && bridged[next_bridged].sample < k) ++next_bridged;
@@ -464,6 +471,15 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
       // independent updates, sigma / sqrt(L / block_samples).
       const double per_step = 1.0 / std::sqrt(std::max(1.0, static_cast<double>(k - block_start) / static_cast<double>(block_samples)));
       const double zupt_sigma = per_step * std::hypot(nz.zupt_sigma_mps, nz.zupt_lever_arm_m * (gyro_mean - x.bg).norm());
+      if (nz.velocity_noise_batch > 0 && !stationary[block_start] && seen_motion) {  // the first block of a still phase after a motion
+        const Mat3 S = P.template block<3, 3>(kV, kV) + zupt_sigma * zupt_sigma * Mat3::Identity();
+        nis_sum += x.v.dot(S.ldlt().solve(x.v)) / 3.0;
+        if (++nis_count == nz.velocity_noise_batch) {
+          velocity_noise_scale = std::clamp(velocity_noise_scale * nis_sum / nis_count, 1.0, nz.velocity_noise_max_scale);
+          nis_sum = 0.0;
+          nis_count = 0;
+        }
+      }
       node.dx = update_block<N>(P, kV, -x.v, zupt_sigma);
       ++out.zupt_updates;
       inject<NA, NG>(x, node.dx);
@@ -531,6 +547,7 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
   out.final_gyro_bias_radps = x.bg;
   out.final_accel_matrix = x.Ma;
   out.final_gyro_matrix = x.Mg;
+  out.velocity_noise_scale = velocity_noise_scale;
   return out;
 }
 

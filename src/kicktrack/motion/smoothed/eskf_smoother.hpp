@@ -60,6 +60,7 @@ struct SmoothedTrack {
   std::size_t windows = 0;     ///< smoothing windows
   std::size_t zupt_updates = 0;
   std::size_t zaru_updates = 0;
+  double velocity_noise_scale = 1.0;  ///< the adapted velocity process-noise scale at the end (SmoothedNoise::velocity_noise_batch)
 };
 
 struct FullScale {

@@ -45,6 +45,9 @@ void SmoothedNoise::validate() const {
   non_negative(saturation_bridged_excess_fraction, "saturation_bridged_excess_fraction");
   non_negative(saturation_bridged_relative, "saturation_bridged_relative");
   non_negative(level_ground_sigma_m, "level_ground_sigma_m");
+  if (velocity_noise_batch < 0) throw InputError({}, "smoothed method: velocity_noise_batch must be >= 0");
+  if (!(velocity_noise_max_scale >= 1.0) || !std::isfinite(velocity_noise_max_scale))
+    throw InputError({}, "smoothed method: velocity_noise_max_scale must be >= 1");
   positive(gravity_mps2, "gravity_mps2");
   non_negative(gravity_sigma_mps2, "gravity_sigma_mps2");
 }
@@ -153,7 +156,17 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   const ShoeResult shoe = detect_stationary(imu, rate_hz, out.saturated, settings.stationary);
   const auto min_still = static_cast<std::size_t>(std::lround(settings.min_initial_still_s * rate_hz));
   const auto fallback = static_cast<std::size_t>(std::lround(settings.fallback_initial_s * rate_hz));
-  const InitialAlignment alignment = initial_alignment(imu, shoe.stationary, min_still, fallback);
+  // Only the part of the first rest whose rate is consistent with zero (to the
+  // zero-rate update's sigma for a still block, gated as the filter gates it)
+  // gives the gyro bias and the level (initial_alignment.hpp).
+  StillConsistency consistency;
+  if (settings.noise.zaru_gate_chi2 > 0.0) {
+    const double step_samples = std::max(1.0, std::round(settings.covariance_step_s * rate_hz));
+    consistency.block_samples = static_cast<std::size_t>(std::max(step_samples, std::round(settings.still_covariance_step_s * rate_hz)));
+    consistency.block_rate_sigma_radps = settings.noise.zaru_sigma_radps / std::sqrt(static_cast<double>(consistency.block_samples) / step_samples);
+    consistency.gate_chi2 = settings.noise.zaru_gate_chi2;
+  }
+  const InitialAlignment alignment = initial_alignment(imu, shoe.stationary, min_still, fallback, consistency);
   const GravityCheckResult still = gravity_check(imu, shoe.stationary, alignment.q_world_sensor, alignment.gyro_bias_radps, alignment.gravity_mps2,
                                                  shoe.accel_sigma_mps2, settings.stationary.false_alarm_z, settings.gravity_check);
   SmoothedTrack track = eskf_smooth(imu, still.stationary, out.saturated, full_scale, alignment, rate_hz, settings,

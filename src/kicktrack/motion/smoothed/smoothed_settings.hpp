@@ -69,15 +69,17 @@ struct SmoothedNoise {
   /// this long (a planted foot in walking still rolls a little).
   double zaru_min_still_s = 0.5;
   /// ... and only when its innovation is consistent with a zero rate:
-  /// y^T S^-1 y <= this (chi-square, 3 degrees of freedom; 0 = no gate).
-  /// An ungated ZARU takes a foot that turns while the detector calls it still
-  /// (a pivot) for gyro bias and removes most of that turn from the heading
-  /// (test SmoothedUncalibrated.ZaruGateKeepsATurnDuringARest: 0.10 of 0.15 rad
-  /// lost, 0.001 with a gate of 16.3). Off by default for now: on gaitmap the
-  /// gate takes the heading error against mocap from 24 / 31 to 10 / 4.5 deg
-  /// rms, but the openshoe and long_walk closures get worse (0.27 -> 0.44 m,
-  /// 0.09 -> 0.22 m); see docs/method-smoothed.md, Known limits.
-  double zaru_gate_chi2 = 0.0;
+  /// y^T S^-1 y <= this (chi-square, 3 degrees of freedom, 16.27 = 0.1 %
+  /// false rejection; 0 = no gate). The detector's "still" is zero velocity to
+  /// within a planted foot's roll (up to ~0.3 rad/s), not zero rate: an
+  /// ungated ZARU takes a foot that turns while the detector calls it still
+  /// (a pivot, the onset of the next motion) for gyro bias and removes that
+  /// turn from the heading (test SmoothedUncalibrated.ZaruGateKeepsATurnDuringARest:
+  /// 0.10 of 0.15 rad lost, 0.001 with the gate). On gaitmap the ungated ZARU
+  /// on the last block of the first rest (0.126 rad/s) made a 0.03 rad/s bias
+  /// and ~1 deg/s of heading drift. The same gate picks the blocks of the
+  /// first rest that give the initial gyro bias and level (initial_alignment.hpp).
+  double zaru_gate_chi2 = 16.27;
   /// 1-sigma of the unmeasured part of a saturated sample, as a fraction of the
   /// full scale: the saturated axis gets this much extra noise (velocity or
   /// attitude) along its own direction, so the smoother, constrained by the
@@ -100,6 +102,22 @@ struct SmoothedNoise {
   /// on it again puts the sensor back at the same height to within the turf and
   /// the foot placement, ~1 cm. See docs/method-smoothed.md §5.
   double level_ground_sigma_m = 0.01;
+  /// Adaptive velocity process noise. At the first block of each still phase
+  /// after a motion the zero-velocity innovation y = -v is checked against
+  /// its predicted covariance S: NIS = y^T S^-1 y / 3 averages 1 when the
+  /// noise model is right. Every `velocity_noise_batch` still phases the
+  /// accelerometer's noise variance (white and relative) is multiplied by
+  /// their mean NIS, kept within [1, velocity_noise_max_scale]: never below
+  /// the model, so a recording the model fits is unchanged (the simulator's
+  /// kicks: NIS ~0.5; the x-io and OpenShoe walks: 0.2-0.6). gaitmap's
+  /// NilsPods give NIS 11-14 at the model (0.36 m/s rms at the end of each
+  /// stride against a predicted 0.1): an over-confident filter whose
+  /// corrections then turned the heading by ~1 deg/s. Only the velocity
+  /// noise is scaled: it is what the innovation measures, and a larger
+  /// attitude noise would let the same innovations move the heading more.
+  /// 0 = off.
+  int velocity_noise_batch = 5;
+  double velocity_noise_max_scale = 100.0;
 
   void validate() const;
 };
