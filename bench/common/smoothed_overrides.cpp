@@ -43,6 +43,7 @@ void apply_smoothed_overrides(SmoothedSettings& settings, const std::vector<std:
       {"zaru_gate_chi2", &SmoothedNoise::zaru_gate_chi2},
       {"level_ground_sigma_m", &SmoothedNoise::level_ground_sigma_m},
       {"velocity_noise_max_scale", &SmoothedNoise::velocity_noise_max_scale},
+      {"velocity_noise_min_scale", &SmoothedNoise::velocity_noise_min_scale},
   };
   struct IntField {
     const char* name;

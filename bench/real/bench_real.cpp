@@ -2,6 +2,8 @@
 // closure errors (closed-loop walks) and gaitmap stride errors against motion
 // capture. Usage: bench_real [DATA_DIR] [--json FILE]
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -60,7 +62,7 @@ int run(const std::string& root, const std::string& json_path, const std::string
     heading_out.open(heading_csv);
     heading_out << "method,foot,t_s,heading_error_deg\n";
   }
-  std::printf("%-10s %-22s %10s %10s %12s %9s\n", "method", "recording", "samples", "path_m", "closure_m", "time_s");
+  std::printf("%-10s %-22s %10s %10s %12s %9s %9s\n", "method", "recording", "samples", "path_m", "closure_m", "time_s", "turn_deg");
   struct Loop { std::string name; ImuRecording rec; };
   std::vector<Loop> loops;
   loops.push_back({"xio short_walk", real::read_xio(root, "short_walk")});
@@ -78,8 +80,9 @@ int run(const std::string& root, const std::string& json_path, const std::string
       const Reconstruction r = reconstruct(l.rec, ms);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double closure = real::closure_error_m(r.trajectory), path = real::path_length_m(r.trajectory);
-      std::printf("%-10s %-22s %10zu %10.2f %12.4f %9.3f\n", to_string(m).c_str(), l.name.c_str(), l.rec.size(), path, closure, secs);
-      out[to_string(m)][l.name] = {{"closure_m", closure}, {"path_m", path}, {"samples", l.rec.size()}, {"time_s", secs}};
+      const double turn = real::total_turn_rad(r.trajectory) * 57.29577951308232;
+      std::printf("%-10s %-22s %10zu %10.2f %12.4f %9.3f %9.1f\n", to_string(m).c_str(), l.name.c_str(), l.rec.size(), path, closure, secs, turn);
+      out[to_string(m)][l.name] = {{"closure_m", closure}, {"path_m", path}, {"samples", l.rec.size()}, {"time_s", secs}, {"turn_deg", turn}};
     }
     real::StrideErrors e;
     real::TrackErrors track[2];

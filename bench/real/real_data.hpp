@@ -238,6 +238,19 @@ inline double stddev(const std::vector<double>& v) {
 /// |p_end - p_start| of a closed-loop walk.
 inline double closure_error_m(const Trajectory& tr) { return (tr.p_world_m.back() - tr.p_world_m.front()).norm(); }
 
+/// Total turn of the sensor's x axis about the vertical (unwrapped), rad: for
+/// a loop walked back to its start and pose, a multiple of 2 pi.
+inline double total_turn_rad(const Trajectory& tr) {
+  double turn = 0.0, prev = 0.0;
+  for (std::size_t k = 0; k < tr.q_world_sensor.size(); ++k) {
+    const Vec3 x = tr.q_world_sensor[k] * Vec3::UnitX();
+    const double h = std::atan2(x.y(), x.x());
+    if (k > 0) turn += std::remainder(h - prev, 2.0 * M_PI);
+    prev = h;
+  }
+  return turn;
+}
+
 inline double path_length_m(const Trajectory& tr) {
   double s = 0.0;
   for (std::size_t i = 1; i < tr.size(); ++i) s += (tr.p_world_m[i] - tr.p_world_m[i - 1]).norm();

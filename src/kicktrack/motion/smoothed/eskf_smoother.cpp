@@ -341,7 +341,7 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
   // start of each still phase (SmoothedNoise::velocity_noise_batch): the
   // normalised innovation y^T S^-1 y / 3 should average 1; every
   // `batch` still phases the scale is multiplied by their mean, within
-  // [1, velocity_noise_max_scale].
+  // [velocity_noise_min_scale, velocity_noise_max_scale].
   double velocity_noise_scale = 1.0, nis_sum = 0.0;
   int nis_count = 0;
   bool seen_motion = false;  ///< the level-ground update needs a motion before the still phase
@@ -475,7 +475,7 @@ SmoothedTrack eskf_smooth_impl(const ImuRecording& rec, const std::vector<std::u
         const Mat3 S = P.template block<3, 3>(kV, kV) + zupt_sigma * zupt_sigma * Mat3::Identity();
         nis_sum += x.v.dot(S.ldlt().solve(x.v)) / 3.0;
         if (++nis_count == nz.velocity_noise_batch) {
-          velocity_noise_scale = std::clamp(velocity_noise_scale * nis_sum / nis_count, 1.0, nz.velocity_noise_max_scale);
+          velocity_noise_scale = std::clamp(velocity_noise_scale * nis_sum / nis_count, nz.velocity_noise_min_scale, nz.velocity_noise_max_scale);
           nis_sum = 0.0;
           nis_count = 0;
         }

@@ -46,8 +46,8 @@ void SmoothedNoise::validate() const {
   non_negative(saturation_bridged_relative, "saturation_bridged_relative");
   non_negative(level_ground_sigma_m, "level_ground_sigma_m");
   if (velocity_noise_batch < 0) throw InputError({}, "smoothed method: velocity_noise_batch must be >= 0");
-  if (!(velocity_noise_max_scale >= 1.0) || !std::isfinite(velocity_noise_max_scale))
-    throw InputError({}, "smoothed method: velocity_noise_max_scale must be >= 1");
+  if (!(velocity_noise_min_scale > 0.0) || !(velocity_noise_max_scale >= velocity_noise_min_scale) || !std::isfinite(velocity_noise_max_scale))
+    throw InputError({}, "smoothed method: velocity_noise_min_scale must be > 0 and <= velocity_noise_max_scale");
   positive(gravity_mps2, "gravity_mps2");
   non_negative(gravity_sigma_mps2, "gravity_sigma_mps2");
 }

@@ -107,8 +107,8 @@ struct SmoothedNoise {
   /// its predicted covariance S: NIS = y^T S^-1 y / 3 averages 1 when the
   /// noise model is right. Every `velocity_noise_batch` still phases the
   /// accelerometer's noise variance (white and relative) is multiplied by
-  /// their mean NIS, kept within [1, velocity_noise_max_scale]: never below
-  /// the model, so a recording the model fits is unchanged (the simulator's
+  /// their mean NIS, kept within [velocity_noise_min_scale, velocity_noise_max_scale]
+  /// = [1, 100]: never below the model, so a recording the model fits is unchanged (the simulator's
   /// kicks: NIS ~0.5; the x-io and OpenShoe walks: 0.2-0.6). gaitmap's
   /// NilsPods give NIS 11-14 at the model (0.36 m/s rms at the end of each
   /// stride against a predicted 0.1): an over-confident filter whose
@@ -118,6 +118,9 @@ struct SmoothedNoise {
   /// 0 = off.
   int velocity_noise_batch = 5;
   double velocity_noise_max_scale = 100.0;
+  /// Below 1 the noise would also shrink where the model is conservative (NIS
+  /// < 1): xio short_walk 0.082 -> 0.097 m with 0.1, the simulator no better.
+  double velocity_noise_min_scale = 1.0;
 
   void validate() const;
 };
