@@ -187,24 +187,36 @@ KickDraw draw_kick(const KickRanges& r, const LegGeometry& leg, Rng& rng) {
   return out;
 }
 
-StepDraw draw_step(const StepRanges& r, Rng& rng) {
+StepDraw draw_step(const StepRanges& r, const LegGeometry& leg, Rng& rng) {
   const double T = r.duration_s.draw(rng);
   const double D = r.advance_m.draw(rng);
   const double kn = rad(r.knee_flexion_deg.draw(rng));
   const double th = rad(r.thigh_flexion_deg.draw(rng));
   // Lift (knee flexes, thigh starts forward), swing (thigh forward, knee
-  // extends), land. The hip leads so the foot never moves backwards.
+  // extends), land with the leg back under the hip (the rest pose).
   const double T1 = 0.3 * T, T2 = 0.55 * T, T3 = 0.8 * T;
   StepDraw out;
   out.advance_m = D;
   LimbMotion& m = out.motion;
-  m.thigh_rad = catmull_rom({{0.0, 0.0}, {T1, 0.35 * th}, {T2, th}, {T3, 0.8 * th}, {T, 0.0}});
-  m.knee_rad = catmull_rom({{0.0, 0.0}, {T1, 0.8 * kn}, {T2, kn}, {T3, 0.3 * kn}, {T, 0.0}});
+  const double th_knot[5] = {0.0, 0.35 * th, th, 0.5 * th, 0.0}, kn_knot[5] = {0.0, 0.8 * kn, kn, 0.3 * kn, 0.0};
+  m.thigh_rad = catmull_rom({{0.0, th_knot[0]}, {T1, th_knot[1]}, {T2, th_knot[2]}, {T3, th_knot[3]}, {T, th_knot[4]}});
+  m.knee_rad = catmull_rom({{0.0, kn_knot[0]}, {T1, kn_knot[1]}, {T2, kn_knot[2]}, {T3, kn_knot[3]}, {T, kn_knot[4]}});
   m.ankle_rad = catmull_rom({{0.0, 0.0}, {T1, rad(15.0)}, {T2, rad(5.0)}, {T3, rad(-5.0)}, {T, 0.0}});
   m.abduction_rad = QuinticSpline({{0.0, 0.0, 0.0, 0.0}, {T, 0.0, 0.0, 0.0}});
   m.hip_yaw_rad = m.abduction_rad;
   m.foot_roll_rad = m.abduction_rad;
-  m.hip_x_m = catmull_rom({{0.0, 0.0}, {T1, 0.45 * D}, {T2, 0.7 * D}, {T3, 0.9 * D}, {T, D}});
+  // The hip is placed so that the foot (ankle) moves forward only: at the
+  // knots the ankle is at 15 / 55 / 92 % of the advance, the hip behind it
+  // by the leg's forward reach there, thigh sin(a_t) + shank sin(a_t - knee)
+  // (sensor_pose), and never moving back. (A hip that simply led the foot
+  // swept the foot ~0.1-0.2 m back before it landed.)
+  const double foot_share[3] = {0.15, 0.55, 0.92};
+  double hip_knot[5] = {0.0, 0.0, 0.0, 0.0, D};
+  for (int i = 1; i <= 3; ++i) {
+    const double reach = leg.thigh_m * std::sin(th_knot[i]) + leg.shank_m * std::sin(th_knot[i] - kn_knot[i]);
+    hip_knot[i] = std::clamp(foot_share[i - 1] * D - reach, hip_knot[i - 1], D);
+  }
+  m.hip_x_m = catmull_rom({{0.0, hip_knot[0]}, {T1, hip_knot[1]}, {T2, hip_knot[2]}, {T3, hip_knot[3]}, {T, hip_knot[4]}});
   m.hip_y_m = m.abduction_rad;
   m.hip_z_m = m.abduction_rad;
   m.duration_s = T;

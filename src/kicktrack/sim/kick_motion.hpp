@@ -74,7 +74,7 @@ struct StepDraw {
   LimbMotion motion;
   double advance_m = 0.0;
 };
-StepDraw draw_step(const StepRanges& ranges, Rng& rng);
+StepDraw draw_step(const StepRanges& ranges, const LegGeometry& leg, Rng& rng);
 
 /// Peak |v| of the sensor over a motion, sampled every `dt_s` from local time 0,
 /// counting the samples in [from_s, to_s].

@@ -86,7 +86,7 @@ MotionPlan draw_motion_plan(const MotionSettings& settings, Rng& rng) {
       t += settings.pause_after_kick_s.draw(rng);
       const int steps = rng.uniform_int(settings.steps_between_min, settings.steps_between_max);
       for (int s = 0; s < steps; ++s) {
-        const StepDraw step = draw_step(settings.step, rng);
+        const StepDraw step = draw_step(settings.step, plan.leg, rng);
         Segment seg;
         seg.kind = SegmentKind::Step;
         seg.motion = step.motion;

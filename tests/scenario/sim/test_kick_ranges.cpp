@@ -123,14 +123,31 @@ TEST(KickRanges, SessionHasKicksStepsAndStillPlants) {
     EXPECT_GE(still, 0.2 - 1e-9);
     EXPECT_LE(still, 1.2 + 1e-9);
   }
-  // steps never move the foot backwards (so they are not mistaken for a backswing)
-  const Vec3 dir(std::cos(sim.plan.heading_rad), std::sin(sim.plan.heading_rad), 0.0);
-  for (const Segment& s : sim.plan.segments) {
-    if (s.kind != SegmentKind::Step) continue;
-    const double x0 = sim.plan.at(s.t0_s).p_world_m.v.dot(dir);
-    for (double t = s.t0_s; t < s.end_s(); t += 0.005)
-      EXPECT_GT(sim.plan.at(t).p_world_m.v.dot(dir) - x0, -0.03);
+}
+
+// Steps move the foot forward only (so they are not mistaken for a backswing,
+// and walking looks like walking): the sensor's position along the heading is
+// non-decreasing through every step, to 1 cm (the sensor sits on the instep,
+// so the ankle's rotation moves it a little), over many sessions.
+TEST(KickRanges, StepsMoveTheFootForwardOnly) {
+  int steps = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Simulation sim = simulate(seed, scenario_settings("session"));
+    const Vec3 dir(std::cos(sim.plan.heading_rad), std::sin(sim.plan.heading_rad), 0.0);
+    for (const Segment& s : sim.plan.segments) {
+      if (s.kind != SegmentKind::Step) continue;
+      ++steps;
+      double x_max = sim.plan.at(s.t0_s).p_world_m.v.dot(dir);
+      const double x0 = x_max;
+      for (double t = s.t0_s; t < s.end_s(); t += 0.005) {
+        const double x = sim.plan.at(t).p_world_m.v.dot(dir);
+        EXPECT_GT(x - x_max, -0.01) << "seed " << seed << " t " << t;
+        x_max = std::max(x_max, x);
+      }
+      EXPECT_GT(sim.plan.at(s.end_s()).p_world_m.v.dot(dir) - x0, 0.4);  // it advanced
+    }
   }
+  EXPECT_GT(steps, 20);
 }
 
 TEST(Reproducibility, SameSeedSameRecordingOtherSeedOther) {
