@@ -3,6 +3,8 @@
 // motion capture (bench/real/real_data.hpp), with asserted bounds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "kicktrack/motion/method.hpp"
 #include "real_data.hpp"
 
@@ -42,6 +44,17 @@ TEST(SmoothedReal, GaitmapHeadingFollowsMocap) {
     EXPECT_LT(e.heading_rms_rad, 7.0 * M_PI / 180.0) << (left ? "left" : "right");
     EXPECT_LT(e.horizontal_rmse_m, 0.4) << (left ? "left" : "right");
   }
+}
+
+// The adaptive velocity noise warns when it had to raise the noise by more
+// than 2x in sigma: gaitmap's left NilsPod (3.5x), not the x-io walk (1x).
+TEST(SmoothedReal, NoiseModelWarningOnlyWhereTheModelIsWrong) {
+  auto warned = [](const ImuRecording& rec) {
+    const Reconstruction r = reconstruct_smoothed(rec, SmoothedSettings{});
+    return std::any_of(r.warnings.begin(), r.warnings.end(), [](const Warning& w) { return w.code == "noise_model_inflated"; });
+  };
+  EXPECT_TRUE(warned(real::read_gaitmap(kRoot, true)));
+  EXPECT_FALSE(warned(real::read_xio(kRoot, "short_walk")));
 }
 
 TEST(SmoothedReal, GaitmapStrideLengthMatchesMocap) {

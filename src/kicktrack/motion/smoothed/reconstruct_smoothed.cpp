@@ -3,6 +3,7 @@
 // docs/method-smoothed.md and eskf_smoother.hpp for the maths.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "kicktrack/core/error.hpp"
@@ -16,6 +17,11 @@
 #include "kicktrack/motion/stationary/shoe_detector.hpp"
 
 namespace kt {
+
+namespace {
+/// velocity_noise_scale (a variance factor) above which the user is warned: 2x in sigma.
+constexpr double kVelocityNoiseWarnScale = 4.0;
+}  // namespace
 
 void SmoothedNoise::validate() const {
   auto non_negative = [](double v, const char* name) {
@@ -183,6 +189,20 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
                             "the recording does not start with a still period of " + std::to_string(settings.min_initial_still_s) +
                                 " s; gyro bias assumed zero and level taken from the first samples, accuracy is reduced",
                             rec.t_s[0]});
+  // The adaptive velocity noise (SmoothedNoise::velocity_noise_batch) raised
+  // the accelerometer's noise by more than 2x in sigma: the recording
+  // integrates far worse than the model of the sensor says (gaitmap's
+  // NilsPods: 3.5x / 1.9x). The results stand with widened sigmas, but the
+  // user should know.
+  if (track.velocity_noise_scale > kVelocityNoiseWarnScale) {
+    char msg[320];
+    std::snprintf(msg, sizeof msg,
+                  "the velocity at the start of the still phases was off by %.1fx (in sigma) what the sensor noise model "
+                  "predicts; the velocity process noise was raised to match, so the trajectory and its sigmas are less "
+                  "certain than for a sensor the model fits",
+                  std::sqrt(track.velocity_noise_scale));
+    out.warnings.push_back({"noise_model_inflated", msg, {}});
+  }
   if (std::none_of(out.stationary.begin(), out.stationary.end(), [](std::uint8_t s) { return s != 0; }))
     out.warnings.push_back({"no_still_phase", "no still phase found: no zero-velocity update possible, the trajectory drifts", {}});
   if (std::any_of(out.saturated.begin(), out.saturated.end(), [](std::uint8_t s) { return s != 0; }))
