@@ -11,6 +11,25 @@ namespace {
 
 double angle_between(const Quat& a, const Quat& b) { return quat_log(a.inverse() * b).norm(); }
 
+/// A random gyro record: time steps of dt_s with a repeated stamp every
+/// `repeat_every` samples, and a rate that follows w <- decay w + scale N(0, I).
+struct RandomRates {
+  std::vector<double> t;
+  std::vector<Vec3> g;
+};
+RandomRates random_rates(unsigned seed, std::size_t n, double dt_s, std::size_t repeat_every, double decay, double scale) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  RandomRates r{std::vector<double>(n), std::vector<Vec3>(n)};
+  Vec3 w = Vec3::Zero();
+  for (std::size_t k = 0; k < n; ++k) {
+    r.t[k] = k == 0 ? 0.0 : r.t[k - 1] + (k % repeat_every == 0 ? 0.0 : dt_s);
+    w = decay * w + Vec3(n01(rng), n01(rng), n01(rng)) * scale;
+    r.g[k] = w;
+  }
+  return r;
+}
+
 TEST(RotationVector, ConstantRateIsExactAboutEachAxis) {
   for (int axis = 0; axis < 4; ++axis) {
     const Vec3 w = axis < 3 ? Vec3(Vec3::Unit(axis) * 20.0) : Vec3(Vec3(1, -2, 0.5).normalized() * 20.0);  // 20 rad/s: 11.5 deg per sample
@@ -176,18 +195,10 @@ TEST(RotationVector, ClassicConingAgainstItsClosedForm) {
 // path): fast rotation at 100 Hz with steps beyond 2 rad, a bias and repeated
 // time stamps, over 20 000 samples (157 blocks).
 TEST(RotationVector, BatchEqualsPreviousFormulaAndAttitudeStep) {
-  std::mt19937 rng(11);
-  std::normal_distribution<double> n01(0.0, 1.0);
   const std::size_t n = 20000;
-  std::vector<double> t(n);
-  std::vector<Vec3> g(n);
-  Vec3 w = Vec3::Zero();
-  for (std::size_t k = 0; k < n; ++k) {
-    t[k] = k == 0 ? 0.0 : t[k - 1] + (k % 997 == 0 ? 0.0 : 0.01);  // a repeated time stamp now and then
-    w = 0.98 * w + Vec3(n01(rng), n01(rng), n01(rng)) * 6.0;           // |w| up to ~100 rad/s
-    g[k] = w;
-    if (k % 1500 == 0) g[k] = Vec3(250.0, -80.0, 30.0);                // 2.7 rad in one sample
-  }
+  // a repeated time stamp now and then, |w| up to ~100 rad/s
+  auto [t, g] = random_rates(11, n, 0.01, 997, 0.98, 6.0);
+  for (std::size_t k = 0; k < n; k += 1500) g[k] = Vec3(250.0, -80.0, 30.0);  // 2.7 rad in one sample
   const Vec3 bias(0.05, -0.02, 0.01);
   const Quat q0(Eigen::AngleAxisd(2.0, Vec3(1, -1, 2).normalized()));
   for (auto u : {AttitudeUpdate::RotationVector, AttitudeUpdate::ConingCorrected}) {
@@ -225,17 +236,8 @@ TEST(RotationVector, BatchEqualsPreviousFormulaAndAttitudeStep) {
 // whole-recording batch's values to rounding, across repeated time stamps and
 // stretches of 1 to 300 samples (shorter and longer than the batch's 128).
 TEST(RotationVector, ChainedStretchesEqualTheWholeBatch) {
-  std::mt19937 rng(5);
-  std::normal_distribution<double> n01(0.0, 1.0);
   const std::size_t n = 5000;
-  std::vector<double> t(n);
-  std::vector<Vec3> g(n);
-  Vec3 w = Vec3::Zero();
-  for (std::size_t k = 0; k < n; ++k) {
-    t[k] = k == 0 ? 0.0 : t[k - 1] + (k % 331 == 0 ? 0.0 : 0.004);
-    w = 0.95 * w + Vec3(n01(rng), n01(rng), n01(rng)) * 3.0;
-    g[k] = w;
-  }
+  const auto [t, g] = random_rates(5, n, 0.004, 331, 0.95, 3.0);
   const Vec3 bias(0.02, 0.01, -0.03);
   const Quat q0(Eigen::AngleAxisd(0.7, Vec3(1, 2, -1).normalized()));
   const AttitudeTrack whole = integrate_attitude(t, g, bias, q0);
