@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <type_traits>
 
 #include "kicktrack/core/error.hpp"
 
@@ -17,78 +18,73 @@ bool split_name_number(const std::string& option, std::string& name, double& val
   return end == option.c_str() + option.size() && std::isfinite(value);
 }
 
+namespace {
+
+/// A settable field: its name, whether it takes integers only, and how to set it.
+struct Field {
+  const char* name;
+  bool integer;
+  void (*set)(SmoothedSettings&, double);
+};
+template <auto Member>
+void set_noise(SmoothedSettings& s, double v) {
+  s.noise.*Member = static_cast<std::remove_reference_t<decltype(s.noise.*Member)>>(v);
+}
+template <auto Member>
+void set_top(SmoothedSettings& s, double v) {
+  s.*Member = v;
+}
+// The name is the member's own (no second spelling to drift apart).
+#define KT_NOISE_FIELD(f) Field{#f, std::is_integral_v<decltype(SmoothedNoise::f)>, &set_noise<&SmoothedNoise::f>}
+#define KT_TOP_FIELD(f) Field{#f, false, &set_top<&SmoothedSettings::f>}
+const Field kFields[] = {
+    KT_NOISE_FIELD(accel_noise_density_mps2_per_sqrthz),
+    KT_NOISE_FIELD(gyro_noise_density_radps_per_sqrthz),
+    KT_NOISE_FIELD(accel_relative_noise_per_sqrthz),
+    KT_NOISE_FIELD(gyro_relative_noise_per_sqrthz),
+    KT_NOISE_FIELD(accel_bias_walk_mps3_per_sqrthz),
+    KT_NOISE_FIELD(gyro_bias_walk_radps2_per_sqrthz),
+    KT_NOISE_FIELD(accel_bias_sigma_mps2),
+    KT_NOISE_FIELD(accel_scale_sigma_fraction),
+    KT_NOISE_FIELD(accel_cross_axis_sigma_fraction),
+    KT_NOISE_FIELD(gyro_scale_sigma_fraction),
+    KT_NOISE_FIELD(gyro_cross_axis_sigma_fraction),
+    KT_NOISE_FIELD(gravity_sigma_mps2),
+    KT_NOISE_FIELD(gyro_bias_sigma_floor_radps),
+    KT_NOISE_FIELD(zupt_sigma_mps),
+    KT_NOISE_FIELD(zupt_lever_arm_m),
+    KT_NOISE_FIELD(zaru_sigma_radps),
+    KT_NOISE_FIELD(zaru_min_still_s),
+    KT_NOISE_FIELD(zaru_gate_chi2),
+    KT_NOISE_FIELD(level_ground_sigma_m),
+    KT_NOISE_FIELD(velocity_noise_batch),
+    KT_NOISE_FIELD(velocity_noise_max_scale),
+    KT_NOISE_FIELD(velocity_noise_min_scale),
+    KT_TOP_FIELD(covariance_step_s),
+    KT_TOP_FIELD(transition_substep_s),
+    KT_TOP_FIELD(still_covariance_step_s),
+    KT_TOP_FIELD(smoothing_rest_s),
+    KT_TOP_FIELD(max_window_s),
+};
+#undef KT_NOISE_FIELD
+#undef KT_TOP_FIELD
+
+}  // namespace
+
 void apply_smoothed_overrides(SmoothedSettings& settings, const std::vector<std::string>& overrides) {
-  struct Field {
-    const char* name;
-    double SmoothedNoise::* member;
-  };
-  static const Field fields[] = {
-      {"accel_noise_density_mps2_per_sqrthz", &SmoothedNoise::accel_noise_density_mps2_per_sqrthz},
-      {"gyro_noise_density_radps_per_sqrthz", &SmoothedNoise::gyro_noise_density_radps_per_sqrthz},
-      {"accel_relative_noise_per_sqrthz", &SmoothedNoise::accel_relative_noise_per_sqrthz},
-      {"gyro_relative_noise_per_sqrthz", &SmoothedNoise::gyro_relative_noise_per_sqrthz},
-      {"accel_bias_walk_mps3_per_sqrthz", &SmoothedNoise::accel_bias_walk_mps3_per_sqrthz},
-      {"gyro_bias_walk_radps2_per_sqrthz", &SmoothedNoise::gyro_bias_walk_radps2_per_sqrthz},
-      {"accel_bias_sigma_mps2", &SmoothedNoise::accel_bias_sigma_mps2},
-      {"accel_scale_sigma_fraction", &SmoothedNoise::accel_scale_sigma_fraction},
-      {"accel_cross_axis_sigma_fraction", &SmoothedNoise::accel_cross_axis_sigma_fraction},
-      {"gyro_scale_sigma_fraction", &SmoothedNoise::gyro_scale_sigma_fraction},
-      {"gyro_cross_axis_sigma_fraction", &SmoothedNoise::gyro_cross_axis_sigma_fraction},
-      {"gravity_sigma_mps2", &SmoothedNoise::gravity_sigma_mps2},
-      {"gyro_bias_sigma_floor_radps", &SmoothedNoise::gyro_bias_sigma_floor_radps},
-      {"zupt_sigma_mps", &SmoothedNoise::zupt_sigma_mps},
-      {"zupt_lever_arm_m", &SmoothedNoise::zupt_lever_arm_m},
-      {"zaru_sigma_radps", &SmoothedNoise::zaru_sigma_radps},
-      {"zaru_min_still_s", &SmoothedNoise::zaru_min_still_s},
-      {"zaru_gate_chi2", &SmoothedNoise::zaru_gate_chi2},
-      {"level_ground_sigma_m", &SmoothedNoise::level_ground_sigma_m},
-      {"velocity_noise_max_scale", &SmoothedNoise::velocity_noise_max_scale},
-      {"velocity_noise_min_scale", &SmoothedNoise::velocity_noise_min_scale},
-  };
-  struct IntField {
-    const char* name;
-    int SmoothedNoise::* member;
-  };
-  static const IntField int_fields[] = {
-      {"velocity_noise_batch", &SmoothedNoise::velocity_noise_batch},
-  };
-  struct TopField {
-    const char* name;
-    double SmoothedSettings::* member;
-  };
-  static const TopField top_fields[] = {
-      {"covariance_step_s", &SmoothedSettings::covariance_step_s},
-      {"transition_substep_s", &SmoothedSettings::transition_substep_s},
-      {"still_covariance_step_s", &SmoothedSettings::still_covariance_step_s},
-      {"smoothing_rest_s", &SmoothedSettings::smoothing_rest_s},
-      {"max_window_s", &SmoothedSettings::max_window_s},
-  };
   for (const std::string& o : overrides) {
     std::string name;
     double value = 0.0;
     const bool parsed = split_name_number(o, name, value);
-    const Field* f = nullptr;
-    const TopField* top = nullptr;
-    const IntField* integer = nullptr;
-    for (const IntField& c : int_fields)
-      if (name == c.name && value == std::round(value)) integer = &c;
-    for (const Field& c : fields)
-      if (name == c.name) f = &c;
-    for (const TopField& c : top_fields)
-      if (name == c.name) top = &c;
-    if (!parsed || (f == nullptr && top == nullptr && integer == nullptr)) {
+    const Field* field = nullptr;
+    for (const Field& c : kFields)
+      if (name == c.name && (!c.integer || value == std::round(value))) field = &c;
+    if (!parsed || field == nullptr) {
       std::string names;
-      for (const Field& c : fields) names += std::string(names.empty() ? "" : ", ") + c.name;
-      for (const IntField& c : int_fields) names += std::string(", ") + c.name + " (integer)";
-      for (const TopField& c : top_fields) names += std::string(", ") + c.name;
+      for (const Field& c : kFields) names += std::string(names.empty() ? "" : ", ") + c.name + (c.integer ? " (integer)" : "");
       throw InputError({}, "--smoothed '" + o + "': expected NAME=NUMBER with NAME one of: " + names);
     }
-    if (integer != nullptr)
-      settings.noise.*(integer->member) = static_cast<int>(value);
-    else if (f != nullptr)
-      settings.noise.*(f->member) = value;
-    else
-      settings.*(top->member) = value;
+    field->set(settings, value);
   }
   settings.validate();
 }
