@@ -40,6 +40,11 @@
 // Position is never measured, so its covariance is reset to a floor at the
 // start of each window: p_sigma is the 1-sigma of the position relative to the
 // rest position before the motion (what backswing height needs).
+//
+// The parts: filter_state.hpp (nominal state, covariance, nodes, Kalman
+// updates), propagation.hpp (nominal integration and the block transition),
+// still_updates.hpp (ZUPT, gated ZARU, level ground, noise adaptation),
+// rts_smoother.hpp (the backward pass) and eskf_smoother.cpp (the driver).
 #include <cstdint>
 #include <vector>
 

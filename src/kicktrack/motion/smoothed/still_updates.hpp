@@ -1,0 +1,97 @@
+#pragma once
+// The updates of the filter of eskf_smoother.hpp at the end of a still block:
+//   ZUPT  y = -v_nom,                H on dv,   R = zupt_sigma^2 I
+//   ZARU  y = mean(gyro) - b_g,nom,  H on db_g, R = zaru_sigma^2 I
+//         (rests of at least zaru_min_still_s, when y passes the chi-square gate)
+//   level ground  y = -p_nom,z,      H on dp_z, R = level_ground_sigma^2
+//         (once per still phase after a motion)
+// each injected into the nominal state (reset). The pseudo-measurement sigmas
+// are per block of covariance_step_s: a longer still block of L samples stands
+// for L / block_samples independent updates, sigma / sqrt(L / block_samples).
+// The velocity process-noise scale adapts to the normalised innovations of
+// the ZUPTs at the start of each still phase (VelocityNoiseAdaptation).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "kicktrack/motion/smoothed/filter_state.hpp"
+
+namespace kt::eskf {
+
+/// Velocity process-noise scale from the zero-velocity innovations at the
+/// start of each still phase (SmoothedNoise::velocity_noise_batch): the
+/// normalised innovation y^T S^-1 y / 3 should average 1; every `batch`
+/// still phases the scale is multiplied by their mean, within
+/// [velocity_noise_min_scale, velocity_noise_max_scale].
+struct VelocityNoiseAdaptation {
+  double scale = 1.0;
+  double nis_sum = 0.0;
+  int nis_count = 0;
+
+  void add(double nis, const SmoothedNoise& nz) {
+    nis_sum += nis;
+    if (++nis_count == nz.velocity_noise_batch) {
+      scale = std::clamp(scale * nis_sum / nis_count, nz.velocity_noise_min_scale, nz.velocity_noise_max_scale);
+      nis_sum = 0.0;
+      nis_count = 0;
+    }
+  }
+};
+
+/// Where a still block sits in its still phase.
+struct StillBlock {
+  Vec3 gyro_mean_radps = Vec3::Zero();  ///< mean raw gyro over the block
+  double length_samples = 0.0;          ///< L
+  double block_samples = 1.0;           ///< samples of a covariance_step_s block
+  double still_for_s = 0.0;             ///< time since the still phase began
+  bool first_of_still = false;          ///< the sample before the block moved
+  bool after_motion = false;            ///< a motion came before this still phase
+};
+
+/// The correction of one still block and which updates made it.
+template <int N>
+struct StillCorrection {
+  VecN<N> dx = VecN<N>::Zero();
+  bool zaru = false;          ///< the zero-rate update was applied
+  bool level_ground = false;  ///< the level-ground update was applied
+};
+
+/// Applies the still-phase updates to (x, P) and returns their sum.
+template <int NA, int NG>
+StillCorrection<state_size(NA, NG)> still_update(Nominal& x, MatN<state_size(NA, NG)>& P, const StillBlock& b, const SmoothedNoise& nz,
+                                                  VelocityNoiseAdaptation& adaptation) {
+  constexpr int N = state_size(NA, NG), kG = gyro_index(NA);
+  StillCorrection<N> c;
+  const double per_step = 1.0 / std::sqrt(std::max(1.0, b.length_samples / b.block_samples));
+  const double zupt_sigma = per_step * std::hypot(nz.zupt_sigma_mps, nz.zupt_lever_arm_m * (b.gyro_mean_radps - x.bg).norm());
+  if (nz.velocity_noise_batch > 0 && b.first_of_still && b.after_motion) {
+    const Mat3 S = P.template block<3, 3>(kV, kV) + zupt_sigma * zupt_sigma * Mat3::Identity();
+    adaptation.add(x.v.dot(S.ldlt().solve(x.v)) / 3.0, nz);
+  }
+  c.dx = update_block<N>(P, kV, -x.v, zupt_sigma);
+  inject<NA, NG>(x, c.dx);
+  const Vec3 y_zaru = b.gyro_mean_radps - x.bg;
+  const double s_zaru = per_step * nz.zaru_sigma_radps;
+  // Gate: a rest whose mean rate is not zero to within the bias and the
+  // ZARU noise is a foot that turns while it looks still (a pivot, the
+  // roll onto the toes): no zero-rate update there.
+  const Mat3 S_zaru = P.template block<3, 3>(kG, kG) + s_zaru * s_zaru * Mat3::Identity();
+  const bool zaru_consistent = !(nz.zaru_gate_chi2 > 0.0) || y_zaru.dot(S_zaru.ldlt().solve(y_zaru)) <= nz.zaru_gate_chi2;
+  if (b.still_for_s >= nz.zaru_min_still_s && zaru_consistent) {
+    const VecN<N> dx2 = update_block<N>(P, kG, y_zaru, s_zaru);
+    inject<NA, NG>(x, dx2);
+    c.dx += dx2;
+    c.zaru = true;
+  }
+  // Level ground: once per still phase, at its first block, the height is
+  // measured to be the first rest's (z = 0 in the nominal frame).
+  if (nz.level_ground_sigma_m > 0.0 && b.first_of_still && b.after_motion) {
+    const VecN<N> dx3 = update_scalar<N>(P, kP + 2, -x.p.z(), nz.level_ground_sigma_m);
+    inject<NA, NG>(x, dx3);
+    c.dx += dx3;
+    c.level_ground = true;
+  }
+  return c;
+}
+
+}  // namespace kt::eskf
