@@ -1,7 +1,7 @@
 # One GoogleTest executable per module; each module's tests are declared in
 # tests/<module>.cmake (owned by that module's work) with kicktrack_test().
 include(GoogleTest)
-set(KICKTRACK_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "The shared real recordings")
+set(KICKTRACK_SHARED_DATA "${PROJECT_SOURCE_DIR}/data/real" CACHE PATH "The real recordings (data/real)")
 
 function(kicktrack_test name)
   cmake_parse_arguments(KT "" "" "SOURCES;DEPS" ${ARGN})

@@ -1,5 +1,5 @@
 #pragma once
-// The shared real recordings (../shared/data) and their known truths, for the
+// The real recordings (data/real) and their known truths, for the
 // real-recording benchmark and the regression tests of the smoothed method.
 //  * closed loops (x-io gait tracking, OpenShoe): the walk ends where it started,
 //    so the closure error is |p_end - p_start|;

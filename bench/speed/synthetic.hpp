@@ -19,7 +19,7 @@ namespace kt::bench {
 /// A session recording at `rate_hz`, tiled to at least `duration_s` (then cut to it).
 ImuRecording tiled_session(double rate_hz, double duration_s, std::uint64_t seed = 1);
 
-/// x-io CSV as x-io's own software writes it (the real files in /work/shared/data/xio-*):
+/// x-io CSV as x-io's own software writes it (the real files in data/real/xio-*):
 /// the sensor values with 7 significant digits (as "%.7g": what a float32 sample
 /// carries), the time in s with 6 decimals (x-io's time stamps count microseconds).
 /// About 70 bytes per sample (the real long_walk.csv: 72), 250 MB for 1 h at 1 kHz.

@@ -1,4 +1,4 @@
-// Each reader on the real recordings in ../shared/data (SOURCE.md of each
+// Each reader on the real recordings in data/real (SOURCE.md of each
 // folder gives the counts, rates and units checked here).
 #include <gtest/gtest.h>
 
@@ -26,13 +26,13 @@ double still_gravity_mps2(const ImuRecording& rec, double seconds) {
   return sum / static_cast<double>(n);
 }
 
-// GTEST_SKIP() returns from the function it is in: a macro, so that it ends the test itself.
-#define SKIP_WITHOUT_DATA(path) \
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data missing: " << (path)
+// The recordings are part of the repository: a missing one is a failure.
+// ASSERT returns from the function it is in: a macro, so that it ends the test itself.
+#define REQUIRE_DATA(path) ASSERT_TRUE(std::filesystem::exists(path)) << "real recording missing: " << (path)
 
 TEST(RealFiles, XioGaitTrackingShortWalk) {
   const std::string path = kData + "/xio-gait-tracking/short_walk.csv";
-  SKIP_WITHOUT_DATA(path);
+  REQUIRE_DATA(path);
   const ImuRecording rec = read_recording(path, {});
   EXPECT_EQ(rec.format, "xio-csv");
   EXPECT_EQ(rec.size(), 16539u);
@@ -46,7 +46,7 @@ TEST(RealFiles, XioGaitTrackingShortWalk) {
 
 TEST(RealFiles, XioGaitTrackingLongWalk) {
   const std::string path = kData + "/xio-gait-tracking/long_walk.csv";
-  SKIP_WITHOUT_DATA(path);
+  REQUIRE_DATA(path);
   const ImuRecording rec = read_recording(path, {});
   EXPECT_EQ(rec.size(), 28132u);
   EXPECT_NEAR(rec.t_s.back(), 70.7, 0.05);
@@ -59,7 +59,7 @@ TEST(RealFiles, XioGaitTrackingLongWalk) {
 
 TEST(RealFiles, XioFusionWithMagnetometerColumns) {
   const std::string path = kData + "/xio-fusion/sensor_data.csv";
-  SKIP_WITHOUT_DATA(path);
+  REQUIRE_DATA(path);
   const ImuRecording rec = read_recording(path, {});
   EXPECT_EQ(rec.format, "xio-csv");
   EXPECT_EQ(rec.size(), 13514u);
@@ -70,7 +70,7 @@ TEST(RealFiles, XioFusionWithMagnetometerColumns) {
 
 TEST(RealFiles, OpenShoeHeaderlessSi) {
   const std::string path = kData + "/openshoe/OpenShoeDataSet.txt";
-  SKIP_WITHOUT_DATA(path);
+  REQUIRE_DATA(path);
   ReadSettings s;
   s.rate_hz = 820.0;
   const ImuRecording rec = read_recording(path, s);
@@ -90,7 +90,7 @@ TEST(RealFiles, OpenShoeHeaderlessSi) {
 
 TEST(RealFiles, GaitmapLeftFootWithTwoHeaderRows) {
   const std::string path = kData + "/gaitmap/example_data/imu_sample.csv";
-  SKIP_WITHOUT_DATA(path);
+  REQUIRE_DATA(path);
   ReadSettings s;
   s.rate_hz = 204.8;
   s.columns = "-,ax,-,ay,-,az,-,gx,-,gy,-,gz,-";
@@ -116,7 +116,7 @@ TEST(RealFiles, GaitmapLeftFootWithTwoHeaderRows) {
 
 TEST(RealFiles, GaitmapDefaultColumnsWarnAboutTheIndexColumn) {
   const std::string path = kData + "/gaitmap/example_data/imu_sample.csv";
-  SKIP_WITHOUT_DATA(path);
+  REQUIRE_DATA(path);
   // Without --columns, 13 columns read as t,ax,...: the sample index is taken
   // for a time in s, and the 1 Hz rate is flagged.
   const ImuRecording rec = read_recording(path, {});
