@@ -1,6 +1,7 @@
 // Runs every reconstruction method on the shared real recordings and prints
 // closure errors (closed-loop walks) and gaitmap stride errors against motion
 // capture. Usage: bench_real [DATA_DIR] [--json FILE]
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 
 #include "kicktrack/motion/method.hpp"
 #include "../common/smoothed_overrides.hpp"
+#include "pyshoe_vicon.hpp"
 #include "real_data.hpp"
 
 using namespace kt;
@@ -55,6 +57,39 @@ int main(int argc, char** argv) {
 }
 
 namespace {
+/// pyshoe-vicon: each trial's mean horizontal error after the best 2D rigid
+/// fit (pyshoe_vicon.hpp), beside PyShoe's per-trial tuned estimate.
+void run_pyshoe(const std::string& root, const MethodSettings& ms, nlohmann::json& out) {
+  const std::string m = to_string(ms.method);
+  std::printf("%-10s %-22s %-10s %8s %10s %12s %12s %8s\n", "method", "pyshoe-vicon trial", "motion", "samples", "stances",
+              "error_m", "pyshoe_m", "time_s");
+  double sum = 0.0, worst = 0.0, sum_pyshoe = 0.0;
+  for (const real::PyshoeTrial& t : real::pyshoe_trials()) {
+    const ImuRecording rec = real::read_pyshoe(root, t.name);
+    const real::PyshoeTruth truth = real::read_pyshoe_truth(root, t.name);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Reconstruction r = reconstruct(rec, ms);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::size_t stances = 0;
+    for (std::size_t i = 1; i < r.stationary.size(); ++i) stances += r.stationary[i] && !r.stationary[i - 1];
+    const double err = real::aligned_mean_horizontal_error_m(r.trajectory.p_world_m, truth.vicon_m);
+    const double err_pyshoe = real::aligned_mean_horizontal_error_m(truth.pyshoe_m, truth.vicon_m);
+    std::printf("%-10s %-22s %-10s %8zu %10zu %12.3f %12.3f %8.3f\n", m.c_str(), t.name, t.motion, rec.size(), stances, err, err_pyshoe,
+                secs);
+    out[m]["pyshoe_vicon"][t.name] = {{"motion", t.motion}, {"samples", rec.size()}, {"stances", stances},
+                                      {"mean_horizontal_error_m", err}, {"pyshoe_mean_horizontal_error_m", err_pyshoe}, {"time_s", secs}};
+    sum += err;
+    sum_pyshoe += err_pyshoe;
+    worst = std::max(worst, err);
+  }
+  const double n = static_cast<double>(real::pyshoe_trials().size());
+  std::printf("%-10s pyshoe-vicon mean over the trials %.3f m (worst %.3f m); PyShoe tuned per trial %.3f m\n", m.c_str(), sum / n, worst,
+              sum_pyshoe / n);
+  out[m]["pyshoe_vicon_mean_m"] = sum / n;
+  out[m]["pyshoe_vicon_worst_m"] = worst;
+  out[m]["pyshoe_vicon_pyshoe_mean_m"] = sum_pyshoe / n;
+}
+
 int run(const std::string& root, const std::string& json_path, const std::string& heading_csv, const SmoothedSettings& smoothed) {
   nlohmann::json out;
   std::ofstream heading_out;
@@ -123,6 +158,7 @@ int run(const std::string& root, const std::string& json_path, const std::string
                                     {"clearance_error_sd_m", real::stddev(e.clearance_error_m)},
                                     {"toe_clearance_error_mean_m", real::mean(e.toe_clearance_error_m)},
                                     {"toe_clearance_error_sd_m", real::stddev(e.toe_clearance_error_m)}};
+    run_pyshoe(root, ms, out);
   }
   std::ofstream(json_path) << out.dump(2) << "\n";
   std::printf("wrote %s\n", json_path.c_str());

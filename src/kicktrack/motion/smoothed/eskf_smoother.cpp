@@ -13,6 +13,7 @@
 #include "kicktrack/motion/smoothed/propagation.hpp"
 #include "kicktrack/motion/smoothed/rts_smoother.hpp"
 #include "kicktrack/motion/smoothed/still_updates.hpp"
+#include "kicktrack/motion/stationary/shoe_detector.hpp"
 
 namespace kt {
 namespace {
@@ -54,19 +55,20 @@ class EskfRun {
     tr.q_world_sensor.assign(n_, alignment_.q_world_sensor);
     out_.speed_sigma_mps.assign(n_, 0.0);
     out_.p_sigma_m.assign(n_, Vec3::Zero());
+    out_.stationary.assign(n_, 0);
     if (n_ == 0) return std::move(out_);
+    out_.stationary[0] = stationary_[0] == kStill;
     start();
     for (std::size_t k = 1; k < n_; ++k) {
       if (k == block_start_ + 1) begin_block();
       propagation_.step(k, f_.x, adaptation_.scale);
       record(k);
       block_gyro_sum_ += rec_.gyro_radps[k];
-      const bool still = stationary_[k] != 0;
-      if (still && still_since_t_ < 0.0) still_since_t_ = rec_.t_s[k];
-      if (!still) still_since_t_ = -1.0;
+      const bool still_phase = stationary_[k] != kMoving;
+      if (still_phase && still_since_t_ < 0.0) still_since_t_ = rec_.t_s[k];
+      if (!still_phase) still_since_t_ = -1.0;
       if (!(k - block_start_ >= block_len(block_start_) || ends_block(k))) continue;
-      close_block(k, still);
-      close_window_if_due(k, still);
+      close_window_if_due(k, close_block(k));
     }
     out_.final_accel_bias_mps2 = f_.x.ba;
     out_.final_gyro_bias_radps = f_.x.bg;
@@ -118,13 +120,20 @@ class EskfRun {
   }
 
   /// Node at sample k: the covariance propagated over the block, then the
-  /// still updates. (Blocks never cross a still/motion boundary: a block is
-  /// a still phase's first when the sample before it moved.)
-  void close_block(std::size_t k, bool still) {
+  /// still updates; returns whether the block was still. (Blocks never cross
+  /// a still/motion boundary: a block is a still phase's first when the
+  /// sample before it moved.) A candidate stance is decided at its first block.
+  bool close_block(std::size_t k) {
     Node<N>& node = nodes_.emplace_back();
     node.sample = k;
     node.p_prior = propagation_.propagate(f_.P, node.phi_p_post_prev);
     f_.P = node.p_prior;
+    const std::uint8_t kind = stationary_[k];
+    if (kind == kCandidateStance && stationary_[block_start_] == kMoving) {
+      stance_accepted_ = eskf::stance_on_ground<N>(f_.x, f_.P, settings_, seen_motion_, stance_rejections_);
+      stance_rejections_ = stance_accepted_ ? 0 : stance_rejections_ + 1;
+    }
+    const bool still = kind == kStill || (kind == kCandidateStance && stance_accepted_);
     if (still) {
       eskf::StillBlock b;
       b.gyro_mean_radps = block_gyro_sum_ / static_cast<double>(k - block_start_);
@@ -133,6 +142,7 @@ class EskfRun {
       b.still_for_s = rec_.t_s[k] - still_since_t_;
       b.first_of_still = !stationary_[block_start_];
       b.after_motion = seen_motion_;
+      b.candidate_stance = kind == kCandidateStance;
       const auto c = eskf::still_update<NA, NG>(f_.x, f_.P, b, settings_.noise, adaptation_);
       node.dx = c.dx;
       ++out_.zupt_updates;
@@ -140,9 +150,12 @@ class EskfRun {
       record(k);
     }
     if (!still) seen_motion_ = true;
+    for (std::size_t i = block_start_ + 1; i <= k; ++i) out_.stationary[i] = still;
+    if (kind == kStill) stance_rejections_ = 0;
     node.p_post = f_.P;
     block_start_ = k;
     block_gyro_sum_.setZero();
+    return still;
   }
 
   /// A window ends at the last block of a still phase, at the end, or after
@@ -197,6 +210,8 @@ class EskfRun {
   double window_start_t_ = 0.0;
   double still_since_t_ = -1.0;
   bool seen_motion_ = false;  ///< the level-ground update needs a motion before the still phase
+  bool stance_accepted_ = false;
+  int stance_rejections_ = 0;  ///< candidate stances rejected since the last still phase  ///< the current candidate stance was taken as a stance
 };
 
 }  // namespace

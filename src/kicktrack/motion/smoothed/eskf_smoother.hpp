@@ -58,6 +58,9 @@ struct SmoothedTrack {
   Trajectory trajectory;  ///< world frame of the alignment, origin at sample 0
   std::vector<double> speed_sigma_mps;
   std::vector<Vec3> p_sigma_m;
+  /// Per sample: 1 where the filter applied the still-phase updates (the
+  /// still samples, and the candidate stances it accepted), else 0.
+  std::vector<std::uint8_t> stationary;
   Vec3 final_accel_bias_mps2 = Vec3::Zero();
   Vec3 final_gyro_bias_radps = Vec3::Zero();
   Mat3 final_accel_matrix = Mat3::Zero();  ///< error matrices at the end (zero without their states): f = (I - M)(a - b)
@@ -82,6 +85,7 @@ struct BridgedNoise {
   double sigma = 0.0;
 };
 
+/// `stationary`: StillKind per sample (stationary/shoe_detector.hpp);
 /// `bridged`: sorted by sample (may be empty).
 SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary, const std::vector<std::uint8_t>& saturated,
                           const FullScale& full_scale, const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings,

@@ -73,6 +73,8 @@ void SmoothedSettings::validate() const {
     if (!(v >= 0.0) || !std::isfinite(v)) throw InputError({}, std::string("smoothed method: ") + name + " must be >= 0");
   };
   non_negative(smoothing_rest_s, "smoothing_rest_s");
+  positive(stance_gate_speed_mps, "stance_gate_speed_mps");
+  non_negative(stance_gate_height_m, "stance_gate_height_m");
   non_negative(transition_substep_s, "transition_substep_s");
   positive(min_initial_still_s, "min_initial_still_s");
   positive(fallback_initial_s, "fallback_initial_s");
@@ -172,9 +174,13 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
     consistency.block_rate_sigma_radps = settings.noise.zaru_sigma_radps / std::sqrt(static_cast<double>(consistency.block_samples) / step_samples);
     consistency.gate_chi2 = settings.noise.zaru_gate_chi2;
   }
-  const InitialAlignment alignment = initial_alignment(imu, shoe.stationary, min_still, fallback, consistency);
+  // The first rest is a still phase, never a candidate stance.
+  std::vector<std::uint8_t> strict = shoe.stationary;
+  for (std::uint8_t& s : strict) s = s == kStill;
+  const InitialAlignment alignment = initial_alignment(imu, strict, min_still, fallback, consistency);
   const GravityCheckResult still = gravity_check(imu, shoe.stationary, alignment.q_world_sensor, alignment.gyro_bias_radps, alignment.gravity_mps2,
-                                                 shoe.accel_sigma_mps2, settings.stationary.false_alarm_z, settings.gravity_check);
+                                                 shoe.accel_sigma_mps2, shoe.stance_accel_sigma_mps2, settings.stationary.false_alarm_z,
+                                                 settings.gravity_check);
   SmoothedTrack track = eskf_smooth(imu, still.stationary, out.saturated, full_scale, alignment, rate_hz, settings,
                                     bridged_noise(rec, bridge, full_scale, settings.noise));
   if (settings.sample_interval == SampleInterval::Centred) to_sample_instants(track.trajectory);
@@ -183,7 +189,7 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   out.trajectory = std::move(track.trajectory);
   out.speed_sigma_mps = std::move(track.speed_sigma_mps);
   out.p_sigma_m = std::move(track.p_sigma_m);
-  out.stationary = still.stationary;
+  out.stationary = std::move(track.stationary);
   if (!alignment.from_still_period)
     out.warnings.push_back({"no_initial_still",
                             "the recording does not start with a still period of " + std::to_string(settings.min_initial_still_s) +

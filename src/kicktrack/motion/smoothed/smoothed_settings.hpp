@@ -138,6 +138,15 @@ struct SmoothedSettings {
   ShoeSettings stationary;
   /// World-frame check of each candidate still phase (stationary/gravity_check.hpp).
   GravityCheckSettings gravity_check;
+  /// A candidate stance (a running foot's, stationary/shoe_detector.hpp) is
+  /// taken as a stance when, at its first block, the filtered foot is back on
+  /// the ground: its speed below stance_gate_speed_mps (m/s) and, with the
+  /// level-ground prior, its height within stance_gate_height_m (m) plus 3
+  /// sigma of the first rest's (docs/method-smoothed.md, "Running stances").
+  double stance_gate_speed_mps = 1.5;
+  double stance_gate_speed_sigmas = 5.0;
+  double stance_gate_height_m = 0.04;
+  double stance_gate_height_sigmas = 1.0;
   SmoothedNoise noise;
   /// Clipped runs are reconstructed from their neighbours before the filter
   /// (saturation_bridge.hpp); max_run_samples = 0 bridges nothing.

@@ -46,7 +46,24 @@ struct StillBlock {
   double still_for_s = 0.0;             ///< time since the still phase began
   bool first_of_still = false;          ///< the sample before the block moved
   bool after_motion = false;            ///< a motion came before this still phase
+  bool candidate_stance = false;        ///< a running stance (no zero-rate update, no noise adaptation)
 };
+
+/// Whether a candidate stance is a stance: at its first block the filtered
+/// foot is back on the ground (SmoothedSettings::stance_gate_*), not slow in
+/// the air (the top of a follow-through looks still to the sensor alone).
+/// After `rejected` candidates in a row without a still phase between them
+/// the gate is (1 + rejected) times wider, so that one missed stance, whose
+/// drift the next candidate inherits, does not lose every later one.
+template <int N>
+bool stance_on_ground(const Nominal& x, const MatN<N>& P, const SmoothedSettings& s, bool after_motion, int rejected) {
+  const double widen = 1.0 + rejected;
+  const double sigma_v = std::sqrt(std::max(0.0, P.template block<3, 3>(kV, kV).trace()));
+  if (!(x.v.norm() <= widen * std::min(s.stance_gate_speed_mps, s.stance_gate_speed_sigmas * sigma_v))) return false;
+  if (s.noise.level_ground_sigma_m > 0.0 && after_motion)
+    return x.p.z() <= widen * (s.stance_gate_height_m + s.stance_gate_height_sigmas * std::sqrt(std::max(0.0, P(kP + 2, kP + 2))));
+  return true;
+}
 
 /// The correction of one still block and which updates made it.
 template <int N>
@@ -64,7 +81,7 @@ StillCorrection<state_size(NA, NG)> still_update(Nominal& x, MatN<state_size(NA,
   StillCorrection<N> c;
   const double per_step = 1.0 / std::sqrt(std::max(1.0, b.length_samples / b.block_samples));
   const double zupt_sigma = per_step * std::hypot(nz.zupt_sigma_mps, nz.zupt_lever_arm_m * (b.gyro_mean_radps - x.bg).norm());
-  if (nz.velocity_noise_batch > 0 && b.first_of_still && b.after_motion) {
+  if (nz.velocity_noise_batch > 0 && b.first_of_still && b.after_motion && !b.candidate_stance) {
     const Mat3 S = P.template block<3, 3>(kV, kV) + zupt_sigma * zupt_sigma * Mat3::Identity();
     adaptation.add(x.v.dot(S.ldlt().solve(x.v)) / 3.0, nz);
   }
@@ -77,7 +94,7 @@ StillCorrection<state_size(NA, NG)> still_update(Nominal& x, MatN<state_size(NA,
   // roll onto the toes): no zero-rate update there.
   const Mat3 S_zaru = P.template block<3, 3>(kG, kG) + s_zaru * s_zaru * Mat3::Identity();
   const bool zaru_consistent = !(nz.zaru_gate_chi2 > 0.0) || y_zaru.dot(S_zaru.ldlt().solve(y_zaru)) <= nz.zaru_gate_chi2;
-  if (b.still_for_s >= nz.zaru_min_still_s && zaru_consistent) {
+  if (b.still_for_s >= nz.zaru_min_still_s && zaru_consistent && !b.candidate_stance) {
     const VecN<N> dx2 = update_block<N>(P, kG, y_zaru, s_zaru);
     inject<NA, NG>(x, dx2);
     c.dx += dx2;

@@ -31,8 +31,8 @@ Quat relevel(const Quat& q, const Vec3& f_sensor_mean, double gain) {
 }  // namespace
 
 GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std::uint8_t>& candidates, const Quat& q0,
-                                 const Vec3& gyro_bias_radps, double gravity_mps2, double accel_sigma_mps2, double false_alarm_z,
-                                 const GravityCheckSettings& settings) {
+                                 const Vec3& gyro_bias_radps, double gravity_mps2, double accel_sigma_mps2, double stance_accel_sigma_mps2,
+                                 double false_alarm_z, const GravityCheckSettings& settings) {
   settings.validate();
   const std::size_t n = rec.size();
   GravityCheckResult out;
@@ -67,7 +67,7 @@ GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std:
     Quat qr = q;
     Vec3 alpha_r = alpha_prev;
     double turned_r = 0.0;
-    while (e < n && candidates[e]) {
+    while (e < n && candidates[e] == candidates[k]) {
       Quat q_mid = qr;
       if (e > 0) {
         const double dt = rec.t_s[e] - rec.t_s[e - 1];
@@ -86,7 +86,8 @@ GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std:
     const double m = static_cast<double>(e - k);
     const Vec3 a_mean = a_sum / m;
     const double s_th2 = tilt_var0 + std::pow(settings.gyro_relative_sigma * turned_rad, 2) + std::pow(settings.gyro_bias_sigma_radps * elapsed_s, 2);
-    const double g2 = gravity_mps2 * gravity_mps2, sa2 = accel_sigma_mps2 * accel_sigma_mps2;
+    const double sigma_a = candidates[k] == kCandidateStance ? stance_accel_sigma_mps2 : accel_sigma_mps2;
+    const double g2 = gravity_mps2 * gravity_mps2, sa2 = sigma_a * sigma_a;
     const double var = sa2 + g2 * s_th2;
     if (a_mean.squaredNorm() / var < gate) {
       // Still: the attitude at the end of the run, re-levelled on its mean specific force.

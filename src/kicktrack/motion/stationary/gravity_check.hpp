@@ -46,10 +46,13 @@ struct GravityCheckResult {
   std::size_t rejected_runs = 0;
 };
 
-/// `candidates`: the SHOE mask; `q0`: initial attitude; `gyro_bias_radps`; `gravity_mps2`;
-/// `accel_sigma_mps2`: the detector's per-sample sigma; `false_alarm_z` as in ShoeSettings.
+/// `candidates`: the SHOE mask (StillKind per sample, shoe_detector.hpp; a run
+/// keeps its kind or becomes 0); `q0`: initial attitude; `gyro_bias_radps`;
+/// `gravity_mps2`; `accel_sigma_mps2` / `stance_accel_sigma_mps2`: the
+/// detector's per-sample sigma of still samples / of candidate stances;
+/// `false_alarm_z` as in ShoeSettings.
 GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std::uint8_t>& candidates, const Quat& q0,
-                                 const Vec3& gyro_bias_radps, double gravity_mps2, double accel_sigma_mps2, double false_alarm_z,
-                                 const GravityCheckSettings& settings);
+                                 const Vec3& gyro_bias_radps, double gravity_mps2, double accel_sigma_mps2, double stance_accel_sigma_mps2,
+                                 double false_alarm_z, const GravityCheckSettings& settings);
 
 }  // namespace kt

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <string>
 
 #include "kicktrack/core/error.hpp"
@@ -18,6 +19,15 @@ void ShoeSettings::validate() const {
   positive(plant_accel_tolerance_mps2, "plant_accel_tolerance_mps2");
   positive(plant_gyro_tolerance_radps, "plant_gyro_tolerance_radps");
   positive(noise_estimate_s, "noise_estimate_s");
+  if (!(stance_accel_tolerance_mps2 >= 0.0) || !std::isfinite(stance_accel_tolerance_mps2) || !(stance_gyro_tolerance_radps >= 0.0) ||
+      !std::isfinite(stance_gyro_tolerance_radps))
+    throw InputError({}, "stationary detector: stance_accel_tolerance_mps2 and stance_gyro_tolerance_radps must be >= 0");
+  positive(stance_half_stride_s, "stance_half_stride_s");
+  if (!(stance_exclusion_s >= 0.0) || !std::isfinite(stance_exclusion_s)) throw InputError({}, "stationary detector: stance_exclusion_s must be >= 0");
+  if (!(stance_relative_threshold >= 1.0) || !std::isfinite(stance_relative_threshold))
+    throw InputError({}, "stationary detector: stance_relative_threshold must be >= 1");
+  if (!(stance_max_threshold >= 1.0) || !std::isfinite(stance_max_threshold))
+    throw InputError({}, "stationary detector: stance_max_threshold must be >= 1");
   if (min_window_samples < 1) throw InputError({}, "stationary detector: min_window_samples must be >= 1");
   if (!std::isfinite(false_alarm_z)) throw InputError({}, "stationary detector: false_alarm_z must be finite");
 }
@@ -53,6 +63,55 @@ InitialStats initial_stats(const ImuRecording& rec, std::size_t n) {
   s.gravity = ma.norm();
   s.gyro_mean = mg;
   return s;
+}
+
+/// Marks the candidate stances: maximal runs of T'_k below the stride's own
+/// threshold (not saturated) that hold no still sample. The threshold of
+/// sample k is c m_k within [gamma, gamma_max], m_k the smallest T' within
+/// +-half_stride samples: each stride's stillest window and what is nearly as
+/// still around it.
+void mark_candidate_stances(ShoeResult& out, const std::vector<std::uint8_t>& saturated, std::size_t half_stride, double c,
+                            double gamma_max, std::size_t exclusion) {
+  const std::size_t n = out.stationary.size();
+  // Distance (samples) to the nearest still sample, capped at exclusion + 1.
+  std::vector<std::size_t> to_still(n, exclusion + 1);
+  for (std::size_t k = 0, d = exclusion + 1; k < n; ++k) {
+    d = out.stationary[k] == kStill ? 0 : std::min(d + 1, exclusion + 1);
+    to_still[k] = d;
+  }
+  for (std::size_t k = n, d = exclusion + 1; k-- > 0;) {
+    d = out.stationary[k] == kStill ? 0 : std::min(d + 1, exclusion + 1);
+    to_still[k] = std::min(to_still[k], d);
+  }
+  std::vector<float> local_min(n);
+  std::deque<std::size_t> q;  // indices of increasing T' over the sliding window (monotone queue)
+  std::size_t next = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t hi = std::min(n - 1, k + half_stride);
+    for (; next <= hi; ++next) {
+      while (!q.empty() && out.stance_statistic[q.back()] >= out.stance_statistic[next]) q.pop_back();
+      q.push_back(next);
+    }
+    while (q.front() + half_stride < k) q.pop_front();
+    local_min[k] = out.stance_statistic[q.front()];
+  }
+  auto loose = [&](std::size_t i) {
+    const double thr = std::clamp(c * local_min[i], out.threshold, gamma_max);
+    return out.stance_statistic[i] < thr && (saturated.empty() || saturated[i] == 0);
+  };
+  std::size_t k = 0;
+  while (k < n) {
+    if (!loose(k)) {
+      ++k;
+      continue;
+    }
+    std::size_t e = k;
+    bool near_still = false;
+    while (e < n && loose(e)) near_still |= to_still[e++] <= exclusion;
+    if (!near_still)
+      for (std::size_t i = k; i < e; ++i) out.stationary[i] = kCandidateStance;
+    k = e;
+  }
 }
 
 }  // namespace
@@ -91,6 +150,11 @@ ShoeResult detect_stationary(const ImuRecording& rec, double rate_hz, const std:
   out.gravity_mps2 = g;
   const double wd = static_cast<double>(w);
   out.threshold = chi_square_quantile(6.0 * wd - 2.0, settings.false_alarm_z) / wd;
+  const bool stances = settings.stance_accel_tolerance_mps2 > 0.0 && settings.stance_gyro_tolerance_radps > 0.0;
+  const double var_a_stance = s_a * s_a + settings.stance_accel_tolerance_mps2 * settings.stance_accel_tolerance_mps2;
+  const double var_w_stance = s_w * s_w + settings.stance_gyro_tolerance_radps * settings.stance_gyro_tolerance_radps;
+  out.stance_accel_sigma_mps2 = std::sqrt(var_a_stance);
+  if (stances) out.stance_statistic.assign(n, 0.0f);
 
   out.stationary.assign(n, 0);
   out.test_statistic.assign(n, 0.0f);
@@ -123,7 +187,14 @@ ShoeResult detect_stationary(const ImuRecording& rec, double rate_hz, const std:
     const double t = (acc_term / var_a + sum_w2 / var_w) / wd;
     out.test_statistic[k] = static_cast<float>(t);
     const bool sat = !saturated.empty() && saturated[k] != 0;
-    out.stationary[k] = (t < out.threshold && !sat) ? 1 : 0;
+    out.stationary[k] = (t < out.threshold && !sat) ? kStill : kMoving;
+    if (stances) out.stance_statistic[k] = static_cast<float>((acc_term / var_a_stance + sum_w2 / var_w_stance) / wd);
+  }
+  if (stances) {
+    const auto half_stride = static_cast<std::size_t>(std::lround(settings.stance_half_stride_s * rate_hz));
+    const auto exclusion = static_cast<std::size_t>(std::lround(settings.stance_exclusion_s * rate_hz));
+    mark_candidate_stances(out, saturated, half_stride, settings.stance_relative_threshold, settings.stance_max_threshold * out.threshold,
+                           exclusion);
   }
   return out;
 }

@@ -22,6 +22,19 @@
 //    approximation: chi2_q(k) ~ k (1 - 2/(9k) + z sqrt(2/(9k)))^3.
 //  * W = max(min_window_samples, round(window_s * rate)).
 // Saturated samples are never still. Linear time (running window sums).
+//
+// Stance of a running foot: a running stance lasts 0.1-0.2 s and the foot rolls
+// heel to toe through it; its stillest 30 ms still turns at 0.4-0.9 rad/s
+// with |f| off g by 1-4 m/s^2 (pyshoe-vicon's runs against Vicon), far outside
+// the planted-foot tolerances. A second statistic T'_k, the same sum with the
+// running-stance tolerances (stance_*_tolerance), judged against the stillest
+// window of the stride around it, marks a candidate stance: a maximal run of
+//   T'_k < clamp(c min_{|j-k| <= H} T'_j, gamma, gamma_max)
+// that comes no closer than stance_exclusion_s to a still sample (a walk's
+// stance is found by T_k and is not widened by T'_k). A candidate is
+// only what the sensor alone cannot tell from a slow foot in the air (the top
+// of a follow-through): the reconstruction accepts it as a stance only when
+// the foot is back on the ground (motion/smoothed/still_updates.hpp).
 #include <cstdint>
 #include <vector>
 
@@ -39,6 +52,20 @@ struct ShoeSettings {
   /// Residual motion of a planted / resting foot, 1-sigma per sample.
   double plant_accel_tolerance_mps2 = 0.6;
   double plant_gyro_tolerance_radps = 0.1;
+  /// Residual motion of a running foot's stance (1-sigma per sample) for the
+  /// candidate-stance statistic T'_k; 0 turns candidate stances off.
+  double stance_accel_tolerance_mps2 = 1.2;
+  double stance_gyro_tolerance_radps = 0.3;
+  /// A sample is a candidate when T'_k < c m_k, clamped to [gamma,
+  /// stance_max_threshold gamma], with m_k the smallest T' within
+  /// +-stance_half_stride_s (s) and c = stance_relative_threshold.
+  double stance_half_stride_s = 0.2;
+  double stance_relative_threshold = 3.0;
+  double stance_max_threshold = 6.0;
+  /// A candidate run within this (s) of a still sample is not a candidate:
+  /// that stride's stance was found (the slow foot just before heel strike
+  /// and just after toe-off of a walk is in the air).
+  double stance_exclusion_s = 0.25;
   /// One-sided normal quantile of the false-alarm rate of the test (2.33 = 1 %).
   double false_alarm_z = 2.33;
   /// Length of the start of the recording used to estimate noise, gravity and
@@ -48,13 +75,18 @@ struct ShoeSettings {
   void validate() const;
 };
 
+/// Values of ShoeResult::stationary.
+enum StillKind : std::uint8_t { kMoving = 0, kStill = 1, kCandidateStance = 2 };
+
 struct ShoeResult {
-  std::vector<std::uint8_t> stationary;  ///< 1 = still
+  std::vector<std::uint8_t> stationary;  ///< StillKind per sample
+  std::vector<float> stance_statistic;   ///< T'_k per sample (empty when candidate stances are off)
   std::vector<float> test_statistic;     ///< T_k per sample
   double threshold = 0.0;                ///< gamma
   int window_samples = 0;                ///< W
   double accel_sigma_mps2 = 0.0;         ///< sigma_a used (noise and tolerance)
   double gyro_sigma_radps = 0.0;         ///< sigma_w used
+  double stance_accel_sigma_mps2 = 0.0;  ///< sigma_a of T'_k
   double gravity_mps2 = 9.80665;         ///< g used
   bool noise_from_recording = false;     ///< s_a, s_w, g, b_g estimated from the initial still period
 };
