@@ -7,7 +7,8 @@ kicktrack_test(sim_tests
     scenario/sim/test_ideal_integration.cpp
     scenario/sim/test_kick_ranges.cpp
     scenario/sim/test_sim_files.cpp
-    scenario/sim/test_antialias.cpp)
+    scenario/sim/test_antialias.cpp
+    scenario/sim/test_run_scenarios.cpp)
 
 # The accuracy benchmark's scoring against known answers (the benchmark itself
 # is a program under bench/accuracy, never a test).

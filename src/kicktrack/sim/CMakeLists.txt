@@ -5,6 +5,8 @@ kicktrack_module(sim
     leg_model.cpp
     kick_motion.cpp
     motion_plan.cpp
+    run_motion.cpp
+    run_plan.cpp
     sensor_model.cpp
     simulate.cpp
     scenarios.cpp

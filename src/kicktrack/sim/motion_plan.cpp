@@ -11,8 +11,8 @@ namespace kt::sim {
 void MotionSettings::validate() const {
   kick.validate();
   step.validate();
-  if (!(lead_still_s.lo >= 0.5 && lead_still_s.lo <= lead_still_s.hi))
-    throw InputError({}, "simulator setting lead_still_s must be >= 0.5 s with lo <= hi");
+  if (!(lead_still_s.lo >= 0.2 && lead_still_s.lo <= lead_still_s.hi))
+    throw InputError({}, "simulator setting lead_still_s must be >= 0.2 s with lo <= hi");
   if (!(trail_still_s.lo >= 0.2 && trail_still_s.lo <= trail_still_s.hi))
     throw InputError({}, "simulator setting trail_still_s must be >= 0.2 s with lo <= hi");
   if (kicks_min < 1 || kicks_max < kicks_min || kicks_max > 50)
@@ -22,6 +22,18 @@ void MotionSettings::validate() const {
   if (!(plant_s.lo > 0.0 && plant_s.lo <= plant_s.hi && pause_after_kick_s.lo > 0.0 &&
         pause_after_kick_s.lo <= pause_after_kick_s.hi))
     throw InputError({}, "simulator settings plant_s and pause_after_kick_s must be positive ranges");
+  if (plan != PlanKind::Kicks) {
+    run.validate();
+    runup_kick.validate();
+    if (runup_strides_min < 1 || runup_strides_max < runup_strides_min || runup_strides_max > 30)
+      throw InputError({}, "simulator setting runup_strides_min/max must satisfy 1 <= min <= max <= 30");
+    if (bout_strides_min < 1 || bout_strides_max < bout_strides_min || bout_strides_max > 100)
+      throw InputError({}, "simulator setting bout_strides_min/max must satisfy 1 <= min <= max <= 100");
+    if (walk_steps_min < 1 || walk_steps_max < walk_steps_min)
+      throw InputError({}, "simulator setting walk_steps_min/max must satisfy 1 <= min <= max");
+    if (!(training_s.lo > 0.0 && training_s.lo <= training_s.hi && rest_s.lo > 0.0 && rest_s.lo <= rest_s.hi))
+      throw InputError({}, "simulator settings training_s and rest_s must be positive ranges");
+  }
 }
 
 const Segment* MotionPlan::moving_segment(double t_s) const {
@@ -32,13 +44,39 @@ const Segment* MotionPlan::moving_segment(double t_s) const {
   return t_s < s.end_s() ? &s : nullptr;
 }
 
+bool MotionPlan::moving(double t_s) const {
+  if (moving_segment(t_s) != nullptr) return true;
+  for (const FootRoll& r : rolls)
+    if (t_s >= r.start_s && t_s < r.end_s) return true;
+  return false;
+}
+
+bool MotionPlan::still_over(double a_s, double b_s) const {
+  for (const Segment& s : segments)
+    if (s.t0_s < b_s && s.end_s() > a_s) return false;
+  for (const FootRoll& r : rolls)
+    if (r.start_s < b_s && r.end_s > a_s) return false;
+  return true;
+}
+
 SensorJet MotionPlan::at(double t_s) const {
   auto it = std::upper_bound(segments.begin(), segments.end(), t_s,
                              [](double t, const Segment& s) { return t < s.t0_s; });
-  if (it == segments.begin()) return rest_pose(leg, heading_rad, Vec3(0.0, 0.0, leg.hip_height_m()));
-  const Segment& s = *(it - 1);
-  if (t_s < s.end_s()) return sensor_pose(leg, s.motion, heading_rad, s.hip_start_K_m, t_s - s.t0_s);
-  return rest_pose(leg, heading_rad, s.hip_end_K_m);
+  SensorJet pose;
+  if (it == segments.begin()) {
+    pose = rest_pose(leg, heading_rad, Vec3(0.0, 0.0, leg.hip_height_m()));
+  } else {
+    const Segment& s = *(it - 1);
+    if (t_s >= s.end_s())
+      pose = rest_pose(leg, heading_rad, s.hip_end_K_m);
+    else if (s.kind == SegmentKind::Run)
+      pose = run_pose(leg, *s.run, heading_rad, s.hip_start_K_m, t_s - s.t0_s);
+    else
+      pose = sensor_pose(leg, s.motion, heading_rad, s.hip_start_K_m, t_s - s.t0_s);
+  }
+  for (const FootRoll& r : rolls)
+    if (t_s >= r.start_s && t_s < r.end_s) pose = roll_foot(leg, r.run->rocker, pose, r.theta(t_s));
+  return pose;
 }
 
 namespace {
@@ -61,14 +99,21 @@ Mat3 draw_mount(const MotionSettings& s, Rng& rng) {
 
 }  // namespace
 
-MotionPlan draw_motion_plan(const MotionSettings& settings, Rng& rng) {
-  settings.validate();
+MotionPlan draw_leg(const MotionSettings& settings, Rng& rng) {
   MotionPlan plan;
   plan.leg.thigh_m = settings.thigh_m.draw(rng);
   plan.leg.shank_m = settings.shank_m.draw(rng);
   plan.leg.sensor_in_foot_m = Vec3(rng.uniform(0.04, 0.10), rng.uniform(-0.01, 0.01), rng.uniform(0.04, 0.06));
   plan.leg.R_foot_sensor = draw_mount(settings, rng);
   plan.heading_rad = rng.uniform(-std::numbers::pi, std::numbers::pi);
+  return plan;
+}
+
+MotionPlan draw_motion_plan(const MotionSettings& settings, Rng& rng) {
+  settings.validate();
+  if (settings.plan == PlanKind::Runup) return draw_runup_plan(settings, rng);
+  if (settings.plan == PlanKind::Training) return draw_training_plan(settings, rng);
+  MotionPlan plan = draw_leg(settings, rng);
 
   const int kicks = rng.uniform_int(settings.kicks_min, settings.kicks_max);
   double t = settings.lead_still_s.draw(rng);

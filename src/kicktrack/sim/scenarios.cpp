@@ -50,6 +50,36 @@ SimulationSettings session() {
   return s;
 }
 
+/// Kicks out of a run-up: shots, half of them at a ball.
+KickRanges runup_kick() {
+  KickRanges k;
+  k.peak_speed_mps = {10.0, 22.0};
+  k.backswing_s = {0.25, 0.40};
+  k.knee_flexion_deg = {90.0, 130.0};
+  k.hip_advance_m = {0.6, 1.4};
+  k.impact_probability = 0.5;
+  return k;
+}
+
+SimulationSettings runup() {
+  SimulationSettings s = paper();
+  s.scenario = "runup";
+  s.motion.plan = PlanKind::Runup;
+  s.motion.lead_still_s = {0.3, 1.0};
+  s.motion.runup_kick = runup_kick();
+  return s;
+}
+
+SimulationSettings training() {
+  SimulationSettings s = paper();
+  s.scenario = "training";
+  s.motion.plan = PlanKind::Training;
+  s.motion.lead_still_s = {2.0, 5.0};
+  s.motion.kick.peak_speed_mps = {6.0, 20.0};
+  s.motion.runup_kick = runup_kick();
+  return s;
+}
+
 }  // namespace
 
 const std::vector<Scenario>& scenarios() {
@@ -60,6 +90,10 @@ const std::vector<Scenario>& scenarios() {
       {"any-mount", "as paper with the sensor at a uniformly random orientation on the instep", any_mount()},
       {"session", "3-5 kicks (5-14 m/s) with walking steps and still plant phases between them, "
                   "time-stamp jitter and dropped samples", session()},
+      {"runup", "2-8 running strides at 3-7 m/s straight into a kick (10-22 m/s, half at a ball), no rest "
+                "before it", runup()},
+      {"training", "2-3 minutes of rests, walks, jogs, sprints and kicks (after a rest, a walk or a run-up)",
+       training()},
   };
   return table;
 }

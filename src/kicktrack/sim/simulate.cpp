@@ -15,13 +15,6 @@ const Vec3 kGravity_world_mps2(0.0, 0.0, -kStandardGravity_mps2);
 constexpr double kGaussNode = 0.7745966692414834;  // sqrt(3/5)
 constexpr double kGaussW0 = 8.0 / 9.0, kGaussW1 = 5.0 / 9.0;
 
-/// Is the foot still during the whole of [a, b]?
-bool still_over(const MotionPlan& plan, double a, double b) {
-  for (const Segment& s : plan.segments)
-    if (s.t0_s < b && s.end_s() > a) return false;
-  return true;
-}
-
 }  // namespace
 
 /// Average of the ideal signals over [a, b] (Gauss-Legendre on sub-steps).
@@ -71,7 +64,7 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
   signal.gyro_radps.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     t_true[k] = static_cast<double>(k) * dt;
-    if (settings.sensor.ideal || still_over(plan, t_true[k] - 0.5 * dt, t_true[k] + 0.5 * dt))
+    if (settings.sensor.ideal || plan.still_over(t_true[k] - 0.5 * dt, t_true[k] + 0.5 * dt))
       ideal_signals(plan, t_true[k], signal.accel_mps2[k], signal.gyro_radps[k]);
     else
       averaged_signals(plan, t_true[k] - 0.5 * dt, t_true[k] + 0.5 * dt, settings.sensor.antialias_substep_s,
@@ -110,7 +103,7 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
     traj.p_world_m[i] = R_out_world * (j.p_world_m.v - p0);
     traj.v_world_mps[i] = R_out_world * j.p_world_m.d;
     traj.q_world_sensor[i] = Quat(R_out_world * j.R_world_sensor.v).normalized();
-    truth.stationary[i] = plan.moving_segment(t) == nullptr ? 1 : 0;
+    truth.stationary[i] = plan.moving(t) ? 0 : 1;
     if (!settings.sensor.ideal)
       for (int a = 0; a < 3; ++a) {
         if (std::abs(sim.recording.accel_mps2[i][a]) >= fs_a * (1.0 - 1e-9)) truth.saturated[i] |= (1u << a);
@@ -122,9 +115,10 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
   for (const Segment& s : plan.segments) {
     if (s.kind != SegmentKind::Kick) continue;
     TrueKick k;
-    k.start_s = s.t0_s;
+    k.start_s = s.truth_start_s >= 0.0 ? s.truth_start_s : s.t0_s;
     k.end_s = s.end_s();
     k.target_peak_speed_mps = s.target_peak_speed_mps;
+    k.approach = s.approach;
     const auto first_after = std::upper_bound(sim.truth_t_s.begin(), sim.truth_t_s.end(), k.start_s);
     k.start_index = first_after == sim.truth_t_s.begin() ? 0 : static_cast<std::size_t>(first_after - sim.truth_t_s.begin()) - 1;
     const auto end_it = std::lower_bound(sim.truth_t_s.begin(), sim.truth_t_s.end(), k.end_s);

@@ -39,6 +39,7 @@ struct TrueKick {
   double start_s = 0.0, end_s = 0.0;           ///< motion start and end (true sample time line)
   std::size_t start_index = 0, end_index = 0;  ///< recorded samples: last still before, first still after
   double target_peak_speed_mps = 0.0;
+  Approach approach = Approach::Rest;  ///< what the kick comes out of
   KickMetrics metrics;  ///< kt::kick_metrics on the true trajectory over [start_index, end_index]
 };
 
@@ -65,7 +66,7 @@ void ideal_signals(const MotionPlan& plan, double t_s, Vec3& accel_mps2, Vec3& g
 /// average (3-point Gauss-Legendre on sub-steps of at most `substep_s`).
 void averaged_signals(const MotionPlan& plan, double a_s, double b_s, double substep_s, Vec3& accel_mps2, Vec3& gyro_radps);
 
-/// The named scenarios (docs/simulator.md): paper, hard, fast-rate, any-mount, session.
+/// The named scenarios (docs/simulator.md): paper, hard, fast-rate, any-mount, session, runup, training.
 struct Scenario {
   std::string name;
   std::string description;

@@ -27,6 +27,72 @@ std::string truth_csv(const Simulation& sim) {
   return out;
 }
 
+namespace {
+
+const char* approach_name(Approach a) {
+  switch (a) {
+    case Approach::Rest: return "rest";
+    case Approach::Walk: return "walk";
+    case Approach::Run: return "run";
+  }
+  return "rest";
+}
+
+const char* segment_name(SegmentKind k) {
+  switch (k) {
+    case SegmentKind::Kick: return "kick";
+    case SegmentKind::Step: return "walk_step";
+    case SegmentKind::Run: return "run";
+  }
+  return "kick";
+}
+
+/// The motions of a run-up or training plan: every segment, and the stances and strides of every run.
+void add_motions(const Simulation& sim, nlohmann::json& j) {
+  nlohmann::json segments = nlohmann::json::array(), stances = nlohmann::json::array(),
+                 strides = nlohmann::json::array();
+  int run_index = 0;
+  for (const Segment& s : sim.plan.segments) {
+    nlohmann::json seg = {{"kind", segment_name(s.kind)}, {"start_s", s.t0_s}, {"end_s", s.end_s()}};
+    if (s.kind == SegmentKind::Kick) {
+      seg["approach"] = approach_name(s.approach);
+      if (s.truth_start_s >= 0.0) seg["truth_start_s"] = s.truth_start_s;
+    }
+    if (s.kind == SegmentKind::Run) {
+      const RunMotion& run = *s.run;
+      seg["run"] = run_index;
+      seg["ends_in"] = run.end == RunEnd::Kick ? "kick" : "rest";
+      for (std::size_t i = 1; i < run.stances.size(); ++i) {
+        const Stance& st = run.stances[i];
+        const bool stays = i + 1 == run.stances.size() && run.end == RunEnd::Stop;
+        nlohmann::json js = {{"run", run_index},
+                             {"touchdown_s", s.t0_s + st.touchdown_s},
+                             {"flat_s", s.t0_s + st.flat_s},
+                             {"heel_off_s", stays ? nlohmann::json(nullptr) : nlohmann::json(s.t0_s + st.heel_off_s)},
+                             {"toe_off_s", stays ? nlohmann::json(nullptr) : nlohmann::json(s.t0_s + st.toe_off_s)}};
+        stances.push_back(js);
+      }
+      for (std::size_t i = 0; i < run.strides.size(); ++i) {
+        const Stride& sr = run.strides[i];
+        strides.push_back({{"run", run_index},
+                           {"start_s", s.t0_s + run.stances[i + 1].flat_s},
+                           {"end_s", s.t0_s + run.stances[i + 2].flat_s},
+                           {"speed_mps", sr.speed_mps},
+                           {"length_m", sr.length_m},
+                           {"stance_s", sr.stance_s},
+                           {"swing_s", sr.swing_s}});
+      }
+      ++run_index;
+    }
+    segments.push_back(seg);
+  }
+  j["truth_segments"] = segments;
+  j["truth_stances"] = stances;
+  j["truth_strides"] = strides;
+}
+
+}  // namespace
+
 std::string truth_json(const Simulation& sim) {
   io::AnalysisResult r;
   r.method = "truth";
@@ -39,11 +105,16 @@ std::string truth_json(const Simulation& sim) {
   j["scenario"] = sim.settings.scenario;
   j["ideal"] = sim.settings.sensor.ideal;
   nlohmann::json tk = nlohmann::json::array();
-  for (const TrueKick& k : sim.kicks)
-    tk.push_back({{"motion_start_s", k.start_s},
-                  {"motion_end_s", k.end_s},
-                  {"target_peak_speed_mps", k.target_peak_speed_mps}});
+  const bool motions = sim.settings.motion.plan != PlanKind::Kicks;
+  for (const TrueKick& k : sim.kicks) {
+    nlohmann::json e = {{"motion_start_s", k.start_s},
+                        {"motion_end_s", k.end_s},
+                        {"target_peak_speed_mps", k.target_peak_speed_mps}};
+    if (motions) e["approach"] = approach_name(k.approach);
+    tk.push_back(e);
+  }
   j["truth_kicks"] = tk;
+  if (motions) add_motions(sim, j);
   return j.dump(2) + "\n";
 }
 
