@@ -24,17 +24,11 @@ constexpr double kFlatShare = 0.40;
 /// (heel strikes when jogging, flatter mid- and forefoot strikes when sprinting).
 constexpr double kStrikeSpeedMps = 3.0;
 /// Pitch rate at toe off: this times the mean rate from heel off to toe off (still rising).
-constexpr double kToeOffRateFactor = 1.5;
+constexpr double kToeOffRateFactor = 1.2;
 /// The swing's deepest toe-down pitch comes this share of the swing after toe off.
-constexpr double kSwingPitchShare = 0.3;
+constexpr double kSwingPitchShare = 0.45;
 /// The swing's highest point comes within this share of the swing after toe off.
 constexpr Range kTopShare{0.35, 0.50};
-
-/// Early swing: at this share of the swing after toe off the toe clears the ground by kToeClearanceM.
-constexpr double kLiftShare = 0.12;
-constexpr double kToeClearanceM = 0.03;
-/// The toe (tip of a 0.19 m forefoot, 1 cm above the sole) below the ankle at pitch θ, with the sole h_a = 0.08 m below it.
-double toe_depth_m(double theta_rad) { return 0.19 * std::sin(theta_rad) + 0.07 * std::cos(theta_rad); }
 
 Vec3 rocker_centre(const Rocker& r, double ankle_height_m) { return Vec3(r.contact_m, 0.0, r.radius_m - ankle_height_m); }
 
@@ -214,14 +208,7 @@ RunMotion draw_run(const RunRanges& R, const LegGeometry& leg, int strides, RunE
     xk.push_back({prev.toe_off_s, a0.v.x(), a0.d.x(), a0.dd.x()});
     xk.push_back({t_pre, x_pre, v_fwd, 0.0});
     xk.push_back({st.touchdown_s, a1.v.x(), a1.d.x(), a1.dd.x()});
-    // Early in the swing the foot goes on turning toe down while it lifts: the ankle is kept high
-    // enough for the toe to clear the ground by kToeClearanceM.
-    const double t_lift = prev.toe_off_s + kLiftShare * sw;
-    const double rise_rate = (z_top - a0.v.z()) / (t_top - prev.toe_off_s);
-    const double z_lift = std::max(a0.v.z() + rise_rate * (t_lift - prev.toe_off_s),
-                                   toe_depth_m(run.pitch_rad.eval(t_lift).v) + kToeClearanceM);
     zk.push_back({prev.toe_off_s, a0.v.z(), a0.d.z(), a0.dd.z()});
-    zk.push_back({t_lift, z_lift, rise_rate, 0.0});
     zk.push_back({t_top, z_top, 0.0, -8.0 * (z_top - 0.5 * (a0.v.z() + z_pre)) / (sw * sw)});
     zk.push_back({t_pre, z_pre, -v_down, 0.0});
     zk.push_back({st.touchdown_s, a1.v.z(), a1.d.z(), a1.dd.z()});
