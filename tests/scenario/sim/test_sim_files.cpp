@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -16,6 +17,7 @@
 #include "kicktrack/io/read_results.hpp"
 #include "kicktrack/kick/metrics.hpp"
 #include "kicktrack/sim/simulate.hpp"
+#include "kicktrack/sim/write_simulation.hpp"
 
 namespace kt::sim {
 namespace {
@@ -127,6 +129,68 @@ TEST(SimulateFiles, TruthCsvUsesTheRecordedTimeStampsUnderJitter) {
     EXPECT_NEAR(j["kicks"][i]["peak_speed_mps"].get<double>(), m.peak_speed_mps, 1e-4);
   }
   fs::remove_all(dir);
+}
+
+
+// The runup and training files read back through the readers, and truth.json
+// lists every kick (with what it comes out of), every stance and every stride.
+TEST(SimulateFiles, RunupAndTrainingReadBackWithTheirMotions) {
+  for (const std::string scenario : {"runup", "training"}) {
+    const fs::path dir = temp_dir("e-" + scenario);
+    ASSERT_EQ(run("simulate --seed 5 --scenario " + scenario + " --quiet --out " + dir.string()), 0);
+    const Simulation sim = simulate(5, scenario_settings(scenario));
+    const fs::path k = dir / "kick-5";
+    io::ReadSettings rs;
+    for (const char* file : {"recording.hex.txt", "recording.xio.csv"}) {
+      const ImuRecording r = io::read_recording((k / file).string(), rs);
+      ASSERT_EQ(r.size(), sim.recording.size()) << scenario << " " << file;
+      double worst = 0.0;
+      for (std::size_t i = 0; i < r.size(); ++i)
+        worst = std::max({worst, (r.accel_mps2[i] - sim.recording.accel_mps2[i]).norm(),
+                          (r.gyro_radps[i] - sim.recording.gyro_radps[i]).norm()});
+      EXPECT_LT(worst, 1e-6) << scenario << " " << file;
+    }
+    Reconstruction truth;
+    truth.trajectory = io::read_trajectory_csv(k / "truth.csv");
+    ASSERT_EQ(truth.trajectory.size(), sim.recording.size());
+    const auto j = nlohmann::json::parse(slurp(k / "truth.json"));
+    ASSERT_EQ(j["kicks"].size(), sim.kicks.size());
+    ASSERT_EQ(j["truth_kicks"].size(), sim.kicks.size());
+    std::set<std::string> approaches;
+    for (std::size_t i = 0; i < sim.kicks.size(); ++i) {
+      const KickMetrics m = kick_metrics(truth, sim.kicks[i].start_index, sim.kicks[i].end_index);
+      EXPECT_NEAR(j["kicks"][i]["peak_speed_mps"].get<double>(), m.peak_speed_mps, 1e-4);
+      EXPECT_NEAR(j["kicks"][i]["backswing_height_m"].get<double>(), m.backswing_height_m, 1e-5);
+      approaches.insert(j["truth_kicks"][i]["approach"].get<std::string>());
+    }
+    std::size_t strides = 0, stances = 0;
+    for (const Segment& s : sim.plan.segments)
+      if (s.kind == SegmentKind::Run) {
+        strides += s.run->strides.size();
+        stances += s.run->stances.size() - 1;
+      }
+    EXPECT_EQ(j["truth_strides"].size(), strides);
+    EXPECT_EQ(j["truth_stances"].size(), stances);
+    EXPECT_EQ(j["truth_segments"].size(), sim.plan.segments.size());
+    for (const auto& st : j["truth_strides"]) {
+      EXPECT_GE(st["speed_mps"].get<double>(), 3.0 - 1e-9);
+      EXPECT_LE(st["stance_s"].get<double>(), 0.2 + 1e-9);
+    }
+    if (scenario == "runup") {
+      EXPECT_EQ(approaches, std::set<std::string>{"run"});
+    } else {
+      EXPECT_EQ(approaches, (std::set<std::string>{"rest", "walk", "run"}));
+    }
+    fs::remove_all(dir);
+  }
+}
+
+// The kick scenarios' truth.json keeps its layout: no motion lists.
+TEST(SimulateFiles, KickScenariosHaveNoMotionLists) {
+  const Simulation sim = simulate(104, scenario_settings("paper"));
+  const auto j = nlohmann::json::parse(truth_json(sim));
+  EXPECT_FALSE(j.contains("truth_strides"));
+  EXPECT_FALSE(j["truth_kicks"][0].contains("approach"));
 }
 
 }  // namespace
