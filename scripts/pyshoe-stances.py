@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Stances and strides of the pyshoe-vicon trials (docs/simulator.md, "Running foot").
 
-Usage: python3 scripts/pyshoe-stances.py ../shared/data/pyshoe-vicon/2017-12-15-18-01-18 [more trials]
+Usage: python3 scripts/pyshoe-stances.py data/real/pyshoe-vicon/2017-12-15-18-01-18 [more trials]
 A stance is a run of >= 8 samples (40 ms) with Vicon horizontal speed < 0.25 m/s (central difference over
 4 samples). Per stride (stance centre to stance centre): stance and swing time, length, speed, peak Vicon speed
 and its ratio to the stride speed; per stance: the stillest 30 ms mean |gyro| and the peak |accel| within
