@@ -90,55 +90,58 @@ void RunRanges::validate() const {
   check(kick_fade_s, "kick_fade_s", 0.05, 1.0);
 }
 
-RunMotion draw_run(const RunRanges& R, const LegGeometry& leg, int strides, RunEnd end, Rng& rng) {
-  R.validate();
-  RunMotion run;
-  run.end = end;
-  run.rocker.contact_m = R.rocker_contact_m.draw(rng);
-  run.rocker.radius_m = R.rocker_radius_m.draw(rng);
-  const double bout_speed = R.speed_mps.draw(rng);
-  const auto n = static_cast<std::size_t>(strides);
+namespace {
 
-  // Strides 1..n: speed, swing; stances 1..n+1: contact time and angles.
-  std::vector<double> speed(n), swing(n);
-  std::vector<StanceDraw> sd(n + 2);
+/// Speeds and stance draws of a run, kept for the swings.
+struct RunDraws {
+  std::vector<double> speed;    ///< per stride
+  std::vector<StanceDraw> stance;  ///< per stance, [0] the standing start
+  double stride_speed(std::size_t stance_index) const {
+    return speed[std::min(stance_index == 0 ? 0 : stance_index - 1, speed.size() - 1)];
+  }
+};
+
+/// Strides 1..n (speed, swing) and stances 0..n+1 (contact time, angles), laid on the run's time line.
+RunDraws draw_time_line(const RunRanges& R, std::size_t n, RunMotion& run, Rng& rng) {
+  RunDraws d;
+  const double bout_speed = R.speed_mps.draw(rng);
+  d.speed.resize(n);
+  std::vector<double> swing(n);
   for (std::size_t i = 0; i < n; ++i) {
-    speed[i] = std::clamp(bout_speed * (1.0 + rng.uniform(-R.speed_jitter, R.speed_jitter)), R.speed_mps.lo,
-                          R.speed_mps.hi);
+    d.speed[i] = std::clamp(bout_speed * (1.0 + rng.uniform(-R.speed_jitter, R.speed_jitter)), R.speed_mps.lo,
+                            R.speed_mps.hi);
     swing[i] = R.swing_s.draw(rng);
   }
+  d.stance.resize(n + 2);
   for (std::size_t s = 0; s < n + 2; ++s) {
-    const double v = speed[std::min(s == 0 ? 0 : s - 1, n - 1)];
-    sd[s].contact_s = std::clamp(R.contact_length_m.draw(rng) / v, R.stance_s.lo, R.stance_s.hi);
-    sd[s].strike_rad = deg(rng, R.strike_pitch_deg) * std::min(1.0, std::pow(kStrikeSpeedMps / v, 1.5));
-    sd[s].toe_off_rad = deg(rng, R.toe_off_pitch_deg);
-    sd[s].flat_rate_radps = R.flat_rate_radps.draw(rng);
-    sd[s].swing_pitch_rad = deg(rng, R.swing_pitch_deg);
+    const double v = d.stride_speed(s);
+    StanceDraw& sd = d.stance[s];
+    sd.contact_s = std::clamp(R.contact_length_m.draw(rng) / v, R.stance_s.lo, R.stance_s.hi);
+    sd.strike_rad = deg(rng, R.strike_pitch_deg) * std::min(1.0, std::pow(kStrikeSpeedMps / v, 1.5));
+    sd.toe_off_rad = deg(rng, R.toe_off_pitch_deg);
+    sd.flat_rate_radps = R.flat_rate_radps.draw(rng);
+    sd.swing_pitch_rad = deg(rng, R.swing_pitch_deg);
   }
   // Stride i runs from stance i's flat foot to stance i+1's: its time is the rest of stance i, the swing and
   // the start of stance i+1; its length the speed times that, kept in the stride bounds by the swing.
   std::vector<double> length(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double fixed = (1.0 - kSlapShare) * sd[i + 1].contact_s + kSlapShare * sd[i + 2].contact_s;
-    const double lo = std::max(R.swing_limit_s.lo, R.stride_m.lo / speed[i] - fixed);
-    const double hi = std::min(R.swing_limit_s.hi, R.stride_m.hi / speed[i] - fixed);
+    const double fixed = (1.0 - kSlapShare) * d.stance[i + 1].contact_s + kSlapShare * d.stance[i + 2].contact_s;
+    const double lo = std::max(R.swing_limit_s.lo, R.stride_m.lo / d.speed[i] - fixed);
+    const double hi = std::min(R.swing_limit_s.hi, R.stride_m.hi / d.speed[i] - fixed);
     swing[i] = std::clamp(swing[i], lo, std::max(lo, hi));
-    length[i] = speed[i] * (fixed + swing[i]);
+    length[i] = d.speed[i] * (fixed + swing[i]);
   }
   const double start_length = rng.uniform(0.4, 0.6) * length[0];
-  const double start_swing = swing[0];
 
-  // The time line of the stances.
   run.stances.resize(n + 2);
-  Stance& s0 = run.stances[0];
-  s0.toe_off_s = R.push_off_s.draw(rng);
-  s0.heel_off_s = 0.0;
-  double t = s0.toe_off_s, x = 0.0;
+  run.stances[0].toe_off_s = R.push_off_s.draw(rng);
+  double t = run.stances[0].toe_off_s, x = 0.0;
   for (std::size_t s = 1; s < n + 2; ++s) {
     Stance& st = run.stances[s];
-    t += s == 1 ? start_swing : swing[s - 2];
+    t += s == 1 ? swing[0] : swing[s - 2];
     x += s == 1 ? start_length : length[s - 2];
-    const double tc = sd[s].contact_s;
+    const double tc = d.stance[s].contact_s;
     st.touchdown_s = t;
     st.flat_s = t + kSlapShare * tc;
     st.heel_off_s = st.flat_s + kFlatShare * tc;
@@ -152,48 +155,51 @@ RunMotion draw_run(const RunRanges& R, const LegGeometry& leg, int strides, RunE
     run.strides.push_back({length[i] / (b.flat_s - a.flat_s), length[i], a.toe_off_s - a.touchdown_s,
                            b.touchdown_s - a.toe_off_s});
   }
+  return d;
+}
 
-  // Pitch knots: stances and the swings' deepest toe-down.
-  std::vector<Knot> pk;
-  auto toe_off_rate = [&](const Stance& st, const StanceDraw& d, double theta_heel_off) {
-    return kToeOffRateFactor * (d.toe_off_rad - theta_heel_off) / (st.toe_off_s - st.heel_off_s);
+/// Pitch knots: the stances and each swing's deepest toe down; into a kick, the last stance's roll.
+QuinticSpline pitch_spline(const RunRanges& R, const RunDraws& d, RunMotion& run, Rng& rng) {
+  const std::size_t last = run.stances.size() - 1;
+  auto toe_off_rate = [](const Stance& st, const StanceDraw& sd, double theta_heel_off) {
+    return kToeOffRateFactor * (sd.toe_off_rad - theta_heel_off) / (st.toe_off_s - st.heel_off_s);
   };
-  pk.push_back({0.0, 0.0, 0.0, 0.0});
-  pk.push_back({s0.toe_off_s, sd[0].toe_off_rad, toe_off_rate(s0, sd[0], 0.0), 0.0});
-  for (std::size_t s = 1; s < n + 2; ++s) {
+  const Stance& s0 = run.stances[0];
+  std::vector<Knot> pk = {{0.0, 0.0, 0.0, 0.0},
+                          {s0.toe_off_s, d.stance[0].toe_off_rad, toe_off_rate(s0, d.stance[0], 0.0), 0.0}};
+  for (std::size_t s = 1; s <= last; ++s) {
     const Stance& prev = run.stances[s - 1];
     const Stance& st = run.stances[s];
+    const StanceDraw& sd = d.stance[s];
     const double sw = st.touchdown_s - prev.toe_off_s;
-    const double prev_rate = pk.back().rate;
-    Knot deep{prev.toe_off_s + kSwingPitchShare * sw, sd[s - 1].swing_pitch_rad, 0.0, 0.0};
-    deep.accel = (0.0 - prev_rate) / sw;
-    pk.push_back(deep);
-    pk.push_back({st.touchdown_s, -sd[s].strike_rad, 0.0, 0.0});
-    const bool last = s == n + 1;
-    const double flat_rate = last && end == RunEnd::Stop ? 0.0 : sd[s].flat_rate_radps;
+    pk.push_back({prev.toe_off_s + kSwingPitchShare * sw, d.stance[s - 1].swing_pitch_rad, 0.0, -pk.back().rate / sw});
+    pk.push_back({st.touchdown_s, -sd.strike_rad, 0.0, 0.0});
+    const bool stops = s == last && run.end == RunEnd::Stop;
+    const double flat_rate = stops ? 0.0 : sd.flat_rate_radps;
     pk.push_back({st.flat_s, 0.0, flat_rate, 0.0});
-    if (last && end == RunEnd::Stop) break;
+    if (stops) break;
     const double theta_ho = flat_rate * (st.heel_off_s - st.flat_s);
     pk.push_back({st.heel_off_s, theta_ho, flat_rate, 0.0});
     // Into a kick the roll does not go on into a running swing: it ends at toe off at its mean rate.
-    const double rate_share = last ? 1.0 / kToeOffRateFactor : 1.0;
-    pk.push_back({st.toe_off_s, sd[s].toe_off_rad, rate_share * toe_off_rate(st, sd[s], theta_ho), 0.0});
-    if (last) {
+    const double rate_share = s == last ? 1.0 / kToeOffRateFactor : 1.0;
+    pk.push_back({st.toe_off_s, sd.toe_off_rad, rate_share * toe_off_rate(st, sd, theta_ho), 0.0});
+    if (s == last) {
       run.roll_end_s = st.toe_off_s + R.kick_fade_s.draw(rng);
       pk.push_back({run.roll_end_s, 0.0, 0.0, 0.0});
     }
   }
-  run.pitch_rad = QuinticSpline(pk);
-  run.duration_s = run.stances.back().flat_s;
+  return QuinticSpline(pk);
+}
 
-  // Ankle knots of the swings: rolling state at toe off, top, approach, rolling state at heel strike.
+/// Ankle knots of the swings: rolling state at toe off, top, approach, rolling state at heel strike.
+void set_swings(const RunRanges& R, const LegGeometry& leg, const RunDraws& d, RunMotion& run, Rng& rng) {
   std::vector<Knot> xk, zk;
   const Vec3 r = leg.sensor_in_foot_m;
   const double standing_sensor_z = leg.ankle_height_m + r.z();
-  for (std::size_t s = 1; s < n + 2; ++s) {
+  for (std::size_t s = 1; s < run.stances.size(); ++s) {
     const Stance& prev = run.stances[s - 1];
     const Stance& st = run.stances[s];
-    const double v = speed[std::min(s - 1, n - 1)];
+    const double v = d.speed[std::min(s - 1, d.speed.size() - 1)];
     const VecJet a0 = stance_ankle(leg, run, static_cast<int>(s - 1), prev.toe_off_s);
     const VecJet a1 = stance_ankle(leg, run, static_cast<int>(s), st.touchdown_s);
     const double tau = R.impact_s.draw(rng);
@@ -215,6 +221,20 @@ RunMotion draw_run(const RunRanges& R, const LegGeometry& leg, int strides, RunE
   }
   run.ankle_x_m = QuinticSpline(xk);
   run.ankle_z_m = QuinticSpline(zk);
+}
+
+}  // namespace
+
+RunMotion draw_run(const RunRanges& R, const LegGeometry& leg, int strides, RunEnd end, Rng& rng) {
+  R.validate();
+  RunMotion run;
+  run.end = end;
+  run.rocker.contact_m = R.rocker_contact_m.draw(rng);
+  run.rocker.radius_m = R.rocker_radius_m.draw(rng);
+  const RunDraws d = draw_time_line(R, static_cast<std::size_t>(strides), run, rng);
+  run.pitch_rad = pitch_spline(R, d, run, rng);
+  run.duration_s = run.stances.back().flat_s;
+  set_swings(R, leg, d, run, rng);
   return run;
 }
 
