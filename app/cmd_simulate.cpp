@@ -1,6 +1,8 @@
 // `kicktrack simulate --seed S [--count N] [--rate-hz R] [--ideal] [--scenario NAME] --out DIR`
 // writes DIR/kick-<seed>/ for seeds S, S+1, ... (recording.xio.csv,
 // recording.hex.txt, truth.csv, truth.json; sim/write_simulation.hpp).
+// --high-g-range-g G adds an ADXL375-class high-g accelerometer and its
+// recording.highg.csv; --lowpass-group-delay-s the output filter's group delay.
 // The same seed and options give the same bytes.
 // --video also writes Tracker-format exports of the truth, side.txt, front.txt
 // and video-truth.json (validate/tracker_export.hpp), for `kicktrack validate`.
@@ -34,6 +36,8 @@ struct SimulateOptions {
   std::optional<int> accel_range_g;
   std::optional<int> gyro_range_dps;
   std::optional<double> impact_probability;
+  std::optional<double> high_g_range_g;
+  std::optional<double> lowpass_group_delay_s;
   bool quiet = false;
   bool video = false;
   double video_margin_s = 0.0;
@@ -47,6 +51,12 @@ sim::SimulationSettings settings_from(const SimulateOptions& o) {
   if (o.accel_range_g) s.sensor.accel_range_g = *o.accel_range_g;
   if (o.gyro_range_dps) s.sensor.gyro_range_dps = *o.gyro_range_dps;
   if (o.impact_probability) s.motion.kick.impact_probability = *o.impact_probability;
+  if (o.lowpass_group_delay_s) s.sensor.lowpass_group_delay_s = *o.lowpass_group_delay_s;
+  if (o.high_g_range_g) {
+    s.high_g.enabled = true;
+    s.high_g.lsb_g *= *o.high_g_range_g / s.high_g.range_g;  // the ADXL375's resolution relative to its range
+    s.high_g.range_g = *o.high_g_range_g;
+  }
   s.sensor.ideal = o.ideal;
   s.validate();
   return s;
@@ -55,6 +65,8 @@ sim::SimulationSettings settings_from(const SimulateOptions& o) {
 void run(const SimulateOptions& o) {
   if (o.scenario == kCalibrationScenario) {  // calib/simulate_calibration.hpp
     if (o.impact_probability) throw InputError({}, "--impact does not apply to the calibration scenario");
+    if (o.high_g_range_g || o.lowpass_group_delay_s)
+      throw InputError({}, "--high-g-range-g and --lowpass-group-delay-s do not apply to the calibration scenario");
     return simulate_calibration_scenario(
         {o.seed, o.count, o.rate_hz, o.ideal, o.accel_range_g, o.gyro_range_dps, o.out_dir, o.quiet});
   }
@@ -108,6 +120,11 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--gyro-range-dps", opts->gyro_range_dps, "Gyroscope full scale: 500, 1000, 2000 or 4000 deg/s");
   cmd->add_option("--impact", opts->impact_probability,
                   "Share of kicks that hit a ball (about 10 ms of sharp deceleration), 0..1");
+  cmd->add_option("--high-g-range-g", opts->high_g_range_g,
+                  "Add a high-g accelerometer of this range (g; ADXL375-class, 200 g at 49 mg/LSB) and write "
+                  "recording.highg.csv (t,ax,ay,az,gx,gy,gz,hax,hay,haz in s, g, deg/s)");
+  cmd->add_option("--lowpass-group-delay-s", opts->lowpass_group_delay_s,
+                  "Group delay of the sensor's first-order output low-pass (s; default 0: the interval-end mean only)");
   cmd->add_flag("--quiet", opts->quiet, "Print nothing");
   cmd->add_flag("--video", opts->video, "Also write Tracker exports of the truth seen by a side and a front camera");
   cmd->add_option("--video-fps", opts->video_settings.fps, "Frame rate of the simulated cameras")->capture_default_str();

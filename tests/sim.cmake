@@ -7,7 +7,10 @@ kicktrack_test(sim_tests
     scenario/sim/test_ideal_integration.cpp
     scenario/sim/test_kick_ranges.cpp
     scenario/sim/test_sim_files.cpp
-    scenario/sim/test_antialias.cpp)
+    scenario/sim/test_sample_timing.cpp
+    scenario/sim/test_whip_kicks.cpp
+    scenario/sim/test_high_g.cpp
+    unit/sim/test_causal_sampling.cpp)
 
 # The accuracy benchmark's scoring against known answers (the benchmark itself
 # is a program under bench/accuracy, never a test).

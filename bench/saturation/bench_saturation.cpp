@@ -6,9 +6,9 @@
 //                    [--bridged-excess F] [--bridged-relative K] [--dump FILE] [--dump-windows FILE] [--json FILE]
 //
 // Recordings are simulated from the accuracy benchmark's seeds (hard: 2000 + K + i).
-// For every clipped sample the unclipped truth is the simulator's interval mean
-// of the ideal signal (3-point Gauss-Legendre on 0.25 ms sub-steps, as
-// sim/simulate.cpp) with the recording's deterministic sensor errors applied
+// For every clipped sample the unclipped truth is the simulator's causal sample
+// of the ideal signal without its analogue clip (sim::sampled_signals, the mean
+// over the interval ending at the stamp) with the recording's deterministic sensor errors applied
 // (no noise: 0.03 m/s² against a missing part of 100-1000 m/s²). Printed:
 //
 //   declip: over the clipped accel (gyro) samples, |x̂ − x| / |x − clip|, the part
@@ -111,13 +111,14 @@ RecordingResult run_recording(std::uint64_t seed, const sim::SimulationSettings&
   const ImuRecording bridged = apply_bridge(rec, bridge);
   ImuRecording oracle = rec;  // clipped samples replaced by the unclipped truth
   const double dt = 1.0 / settings.sensor.rate_hz;
+  const Vec3 no_clip = Vec3::Constant(1e30);
   if (!o.windows_path.empty())
     for (std::size_t k = 0; k < rec.size(); ++k) {
       bool near = false;  // within 15 samples of a saturated one
       for (std::size_t j = k >= 15 ? k - 15 : 0; j < std::min(rec.size(), k + 16); ++j) near = near || sat[j];
       if (!near) continue;
-      Vec3 f, w;
-      sim::averaged_signals(sim.plan, sim.truth_t_s[k] - 0.5 * dt, sim.truth_t_s[k] + 0.5 * dt, settings.sensor.antialias_substep_s, f, w);
+      const sim::SampledSignals sampled = sim::sampled_signals(sim.plan, sim.truth_t_s[k], settings.sensor.sampling(), no_clip);
+      const Vec3 &f = sampled.accel_unclipped_mps2, &w = sampled.gyro_radps;
       const Vec3 fa_true = sim::apply_accel_errors(sim.errors, f), wg_true = sim::apply_gyro_errors(sim.errors, w);
       const Vec3 &a = rec.accel_mps2[k], &g = rec.gyro_radps[k];
       r.windows += fmt::format("{},{},{:.6f},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", seed, k,
@@ -137,9 +138,8 @@ RecordingResult run_recording(std::uint64_t seed, const sim::SimulationSettings&
         r.context.push_back({seed, k, axis, rec.t_s[k], y, y, y});
       }
       if (clipped) {
-        Vec3 f, w;
-        const double t = sim.truth_t_s[k];
-        sim::averaged_signals(sim.plan, t - 0.5 * dt, t + 0.5 * dt, settings.sensor.antialias_substep_s, f, w);
+        const sim::SampledSignals sampled = sim::sampled_signals(sim.plan, sim.truth_t_s[k], settings.sensor.sampling(), no_clip);
+        const Vec3 &f = sampled.accel_unclipped_mps2, &w = sampled.gyro_radps;
         const Vec3 truth = axis < 3 ? sim::apply_accel_errors(sim.errors, f) : sim::apply_gyro_errors(sim.errors, w);
         const int c = axis % 3;
         const double x = truth[c];

@@ -6,6 +6,7 @@ kicktrack_module(sim
     kick_motion.cpp
     motion_plan.cpp
     sensor_model.cpp
+    high_g_sensor.cpp
     simulate.cpp
     scenarios.cpp
     write_simulation.cpp

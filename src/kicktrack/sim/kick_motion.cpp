@@ -38,19 +38,42 @@ struct KickShape {
   double advance = 0, rise = 0;
   bool impact = false;
   double impact_loss = 0, impact_contact = 0;
+  double knee_lead = 0, knee_share = 1, thigh_factor = 0.8;  // the whip
 };
 
-/// Factors of the knot rates at contact: thigh still flexing at ~0.8 of its
-/// mean forward-swing rate, the knee extending at ~1.8 of its mean rate
-/// (knee extension velocity peaks just before contact, Nunome et al. 2002).
-constexpr double kThighContactRateFactor = 0.8;
-constexpr double kKneeContactRateFactor = 1.8;
+/// The knee's peak extension rate: ~1.8 of its mean forward-swing rate (knee
+/// extension velocity peaks just before contact, Nunome et al. 2002).
+constexpr double kKneePeakRateFactor = 1.8;
 /// The knee's lock knot is placed so its mean rate to it is this share of the contact rate.
 constexpr double kKneeLockRateShare = 0.55;
 /// The backswing's peak foot speed stays below this share of the kick's peak speed.
 constexpr double kMaxBackswingSpeedShare = 0.75;
 /// ... by stretching the backswing up to this duration.
 constexpr double kMaxBackswingS = 1.5;
+
+/// Knee knots: flexed at the backswing top, extending fastest at contact (or
+/// `knee_lead` before it, then slowing to `knee_share` of that rate at contact),
+/// fully extended at the lock knot, flexing a little into the follow-through.
+std::vector<Knot> knee_knots(const KickShape& k, double T0, double T1, double T2, double T3, double T4) {
+  const double fwd = T2 - T1;
+  const double peak_rate = kKneePeakRateFactor * (k.kn_max - k.kn_c) / fwd;  // extension, > 0
+  std::vector<Knot> knots = {{T0, 0.0, 0.0, 0.0}, {T1, k.kn_max, 0.0, 0.0}};
+  double contact_rate = peak_rate;
+  if (k.knee_lead > 0.0) {
+    const double lead = std::min(k.knee_lead, 0.5 * fwd);
+    contact_rate = k.knee_share * peak_rate;
+    // the angle the two rates sweep (trapezoid), kept below the backswing's flexion
+    const double angle = std::min(k.kn_c + 0.5 * lead * (peak_rate + contact_rate), 0.5 * (k.kn_c + k.kn_max));
+    knots.push_back({T2 - lead, angle, -peak_rate, 0.0});
+  }
+  const double lock_share = k.knee_lead > 0.0 ? 0.5 : kKneeLockRateShare;
+  const double lock_dt = std::min((k.kn_c - k.kn_lock) / (lock_share * contact_rate), 0.6 * (T3 - T2));
+  knots.push_back({T2, k.kn_c, -contact_rate, 0.0});
+  knots.push_back({T2 + lock_dt, k.kn_lock, 0.0, 0.0});
+  knots.push_back({T3, k.kn_ft, 0.0, 0.0});
+  knots.push_back({T4, 0.0, 0.0, 0.0});
+  return knots;
+}
 
 LimbMotion build_kick(const KickShape& k, double scale) {
   const double T0 = 0.0, T1 = k.t_back;
@@ -61,17 +84,10 @@ LimbMotion build_kick(const KickShape& k, double scale) {
   LimbMotion m;
   m.thigh_rad = with_rates({{T0, 0.0, 0.0, 0.0},
                             {T1, -k.th_ext, 0.0, 0.0},
-                            {T2, k.th_c, kThighContactRateFactor * (k.th_c + k.th_ext) / fwd, 0.0},
+                            {T2, k.th_c, k.thigh_factor * (k.th_c + k.th_ext) / fwd, 0.0},
                             {T3, k.th_ft, 0.0, 0.0},
                             {T4, 0.0, 0.0, 0.0}});
-  const double kn_rate = -kKneeContactRateFactor * (k.kn_max - k.kn_c) / fwd;
-  const double lock_dt = std::min((k.kn_c - k.kn_lock) / (kKneeLockRateShare * -kn_rate), 0.6 * (T3 - T2));
-  m.knee_rad = with_rates({{T0, 0.0, 0.0, 0.0},
-                           {T1, k.kn_max, 0.0, 0.0},
-                           {T2, k.kn_c, kn_rate, 0.0},
-                           {T2 + lock_dt, k.kn_lock, 0.0, 0.0},
-                           {T3, k.kn_ft, 0.0, 0.0},
-                           {T4, 0.0, 0.0, 0.0}});
+  m.knee_rad = with_rates(knee_knots(k, T0, T1, T2, T3, T4));
   m.ankle_rad = catmull_rom({{T0, 0.0}, {T1, k.an_b}, {T2, k.an_c}, {T3, k.an_ft}, {T4, 0.0}});
   m.abduction_rad = catmull_rom({{T0, 0.0}, {T1, k.abd[0]}, {T2, k.abd[1]}, {T3, k.abd[2]}, {T4, 0.0}});
   m.hip_yaw_rad = catmull_rom({{T0, 0.0}, {T1, k.yaw[0]}, {T2, k.yaw[1]}, {T3, k.yaw[2]}, {T4, 0.0}});
@@ -114,6 +130,9 @@ void KickRanges::validate() const {
   check_range(hip_rise_m, "hip_rise_m", -0.1, 0.2);
   check_range(impact_speed_loss, "impact_speed_loss", 0.0, 0.9);
   check_range(impact_contact_s, "impact_contact_s", 0.002, 0.05);
+  check_range(knee_peak_lead_s, "knee_peak_lead_s", 0.0, 0.1);
+  check_range(knee_contact_rate_share, "knee_contact_rate_share", 0.05, 1.0);
+  check_range(thigh_contact_rate_factor, "thigh_contact_rate_factor", 0.0, 3.0);
   if (!(impact_probability >= 0.0 && impact_probability <= 1.0))
     throw InputError({}, "simulator setting impact_probability must be in [0, 1]");
 }
@@ -159,6 +178,12 @@ KickDraw draw_kick(const KickRanges& r, const LegGeometry& leg, Rng& rng) {
   k.impact = rng.bernoulli(r.impact_probability);
   k.impact_loss = r.impact_speed_loss.draw(rng);
   k.impact_contact = r.impact_contact_s.draw(rng);
+  k.thigh_factor = r.thigh_contact_rate_factor.lo;
+  if (r.knee_peak_lead_s.hi > 0.0) {  // drawn only with the whip on: gentle kicks keep their draws
+    k.knee_lead = r.knee_peak_lead_s.draw(rng);
+    k.knee_share = r.knee_contact_rate_share.draw(rng);
+    k.thigh_factor = r.thigh_contact_rate_factor.draw(rng);
+  }
 
   KickDraw out;
   out.target_peak_speed_mps = r.peak_speed_mps.draw(rng);

@@ -48,6 +48,16 @@ struct KickRanges {
   double impact_probability = 0.0;         ///< share of kicks that hit a ball
   Range impact_speed_loss{0.15, 0.30};     ///< fraction of foot speed lost at contact
   Range impact_contact_s{0.008, 0.012};
+  // The whip through contact (maximal kicks, docs/simulator.md "Whip"): the
+  // knee's extension rate peaks `knee_peak_lead_s` before contact, is down to
+  // `knee_contact_rate_share` of that peak at contact and stops at full
+  // extension shortly after, while the thigh still flexes at
+  // `thigh_contact_rate_factor` times its mean forward-swing rate, so the
+  // instep's effective radius |v|/|ω| grows from the shank's towards the whole
+  // leg's. A lead of 0 puts the knee's peak rate at contact (gentle kicks).
+  Range knee_peak_lead_s{0.0, 0.0};
+  Range knee_contact_rate_share{1.0, 1.0};
+  Range thigh_contact_rate_factor{0.8, 0.8};
 
   void validate() const;  ///< throws kt::InputError naming the first bad field
 };

@@ -19,9 +19,17 @@ SimulationSettings paper() {
 SimulationSettings hard() {
   SimulationSettings s = paper();
   s.scenario = "hard";
-  s.motion.kick.peak_speed_mps = {18.0, 25.0};
-  s.motion.kick.knee_flexion_deg = {100.0, 135.0};
+  s.motion.kick.peak_speed_mps = {18.0, 30.0};
+  s.motion.kick.knee_flexion_deg = {85.0, 115.0};
+  s.motion.kick.thigh_extension_deg = {25.0, 40.0};
+  s.motion.kick.thigh_contact_deg = {20.0, 35.0};
   s.motion.kick.impact_probability = 0.5;
+  s.motion.kick.knee_peak_lead_s = {0.005, 0.015};
+  s.motion.kick.knee_contact_rate_share = {0.6, 0.85};
+  s.motion.kick.thigh_contact_rate_factor = {2.2, 2.8};
+  s.motion.kick.knee_contact_deg = {8.0, 18.0};
+  s.motion.kick.knee_lock_deg = {0.0, 4.0};
+  s.motion.kick.hip_advance_m = {0.6, 1.2};
   return s;
 }
 

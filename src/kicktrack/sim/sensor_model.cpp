@@ -94,13 +94,18 @@ void SensorSettings::validate() const {
     throw InputError({}, "noise densities must be >= 0");
   if (!(antialias_substep_s > 0.0 && antialias_substep_s <= 0.01))
     throw InputError({}, "antialias_substep_s must be in (0, 0.01] s");
+  if (!(lowpass_group_delay_s >= 0.0 && lowpass_group_delay_s <= 0.05))
+    throw InputError({}, "lowpass_group_delay_s must be in [0, 0.05] s");
+  if (!(accel_analog_clip_min_g > 0.0 && accel_analog_clip_min_g <= accel_analog_clip_max_g &&
+        accel_analog_clip_max_g <= 1000.0))
+    throw InputError({}, "the accelerometer's analogue clip range must satisfy 0 < min <= max <= 1000 g");
   if (!(timestamp_jitter_s >= 0.0 && drop_probability >= 0.0 && drop_probability < 0.5))
     throw InputError({}, "timestamp jitter must be >= 0 and drop probability in [0, 0.5)");
   errors.validate();
 }
 
-double quantise(double value, double lsb) {
-  const double counts = std::clamp(std::nearbyint(value / lsb), -32767.0, 32767.0);
+double quantise(double value, double lsb, double max_counts) {
+  const double counts = std::clamp(std::nearbyint(value / lsb), -max_counts, max_counts);
   return counts * lsb;
 }
 

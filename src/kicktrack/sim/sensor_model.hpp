@@ -7,26 +7,36 @@
 // off-diagonal axis misalignment / non-orthogonality (cross-axis
 // sensitivity), b the turn-on bias. remove_sensor_errors() inverts it.
 //
-// Stochastic and digital stages, in order, per output sample k:
-//  1. anti-alias: the sample is the average of the true signal over its
-//     interval [t_k - Δt/2, t_k + Δt/2] (a box filter centred on the time
-//     stamp, so without group delay), integrated by Gauss-Legendre
-//     quadrature on sub-steps of `antialias_substep_s`;
-//  2. the deterministic errors above;
-//  3. white noise: the average over Δt of white noise with one-sided density
+// Stages, in order, per output sample k stamped t_k = k Δt:
+//  1. analogue clip: each axis of the true specific force is clipped at the
+//     accelerometer's analogue range (front end and ADC input), drawn per axis
+//     and recording within [accel_analog_clip_min_g, accel_analog_clip_max_g]
+//     (ICM-20649 at ±30 g: specified range 30 g, 16-bit codes reach 32 g; where
+//     between the chain saturates is not published, docs/simulator.md);
+//  2. causal sample timing (causal_sampling.hpp): an optional first-order
+//     low-pass of group delay τ = `lowpass_group_delay_s`, then the mean over
+//     the sample interval that ENDS at the time stamp, [t_k - Δt, t_k];
+//     integrated by Gauss-Legendre quadrature on sub-steps of `antialias_substep_s`.
+//     A clip before the average shows as a single sample near the extreme, or
+//     none at it; a clip after it (stage 5) as a plateau at the 16-bit limit;
+//  3. the deterministic errors above;
+//  4. white noise: the average over Δt of white noise with one-sided density
 //     N has standard deviation σ = N sqrt(f_s / 2)   (f_s = 1/Δt);
-//  4. quantisation to the LSB of the full-scale setting (ICM-20649:
+//  5. quantisation to the LSB of the full-scale setting (ICM-20649:
 //     1024 LSB/g at ±30 g, 8.2 LSB/(deg/s) at ±4000 deg/s), and saturation
 //     at the 16-bit limit ±32767 LSB (the largest value the sensor reports;
-//     io/hex_codec.hpp);
-//  5. timestamps: the sample instants are exact multiples of Δt; the
+//     io/hex_codec.hpp): the digital full scale;
+//  6. timestamps: the sample instants are exact multiples of Δt; the
 //     recorded time stamp adds Gaussian jitter (σ, clamped to ±0.4 Δt);
 //     each sample is dropped with a given probability.
-// With `ideal` every stage is skipped: instantaneous exact values.
+// Stages 1-2 need the motion and are done by the simulator (simulate.cpp,
+// sensed_signals); sense() does 3-6. With `ideal` every stage is skipped:
+// instantaneous exact values.
 #include <cstdint>
 #include <vector>
 
 #include "kicktrack/core/types.hpp"
+#include "kicktrack/sim/causal_sampling.hpp"
 #include "kicktrack/sim/random.hpp"
 
 namespace kt::sim {
@@ -68,25 +78,34 @@ struct SensorSettings {
   double gyro_noise_density_radps_per_rthz = 0.0175 * 0.017453292519943295;
   SensorErrorRanges errors;
   bool with_errors = true;       ///< draw and apply SensorErrors
-  double antialias_substep_s = 2.5e-4;
+  double antialias_substep_s = 2.5e-4;  ///< largest quadrature sub-step of stage 2 (s)
+  /// τ of stage 2's first-order low-pass (s): its group delay; 0 = none.
+  double lowpass_group_delay_s = 0.0;
+  /// Stage 1: the accelerometer's analogue clip level, drawn per axis (g).
+  double accel_analog_clip_min_g = 30.0;
+  double accel_analog_clip_max_g = 33.0;
   double timestamp_jitter_s = 0.0;   ///< 1-sigma of the recorded time stamp
   double drop_probability = 0.0;     ///< per sample
 
   void validate() const;
   double accel_lsb_mps2() const;     ///< quantisation step
   double gyro_lsb_radps() const;
+  /// The digital full scale: the 16-bit limit ±32767 LSB (ICM-20649 at ±30 g:
+  /// 32.0 g), recorded as ImuRecording::*_full_scale as the hex reader does.
   double accel_full_scale_mps2() const { return 32767.0 * accel_lsb_mps2(); }
   double gyro_full_scale_radps() const { return 32767.0 * gyro_lsb_radps(); }
+  /// The sampling kernel of stage 2 at this rate.
+  CausalSampling sampling() const { return {1.0 / rate_hz, lowpass_group_delay_s, antialias_substep_s}; }
 };
 
-/// The true signals of a motion at (or averaged around) given instants.
+/// The true signals of a motion after stages 1-2, one entry per sample instant.
 struct TrueSignal {
   std::vector<Vec3> accel_mps2;   ///< specific force, sensor frame
   std::vector<Vec3> gyro_radps;
 };
 
-/// Quantise to `lsb` and saturate at ±32767 LSB.
-double quantise(double value, double lsb);
+/// Quantise to `lsb` and saturate at ±max_counts LSB (default: the 16-bit limit).
+double quantise(double value, double lsb, double max_counts = 32767.0);
 
 /// What the sensor records from the true signals sampled at `t_true_s`.
 struct SensedRecording {
@@ -95,8 +114,8 @@ struct SensedRecording {
   SensorErrors errors;               ///< the errors drawn (zero when ideal)
 };
 
-/// Stages 2-5 above (stage 1, the averaging, is done by the caller that owns
-/// the motion). Deterministic given the Rng state.
+/// Stages 3-6 above (stages 1-2 are done by the caller that owns the motion).
+/// Deterministic given the Rng state.
 SensedRecording sense(const std::vector<double>& t_true_s, const TrueSignal& truth, const SensorSettings& settings,
                       Rng& rng);
 

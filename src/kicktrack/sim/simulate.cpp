@@ -11,10 +11,6 @@ namespace {
 
 const Vec3 kGravity_world_mps2(0.0, 0.0, -kStandardGravity_mps2);
 
-/// 3-point Gauss-Legendre nodes and weights on [-1, 1].
-constexpr double kGaussNode = 0.7745966692414834;  // sqrt(3/5)
-constexpr double kGaussW0 = 8.0 / 9.0, kGaussW1 = 5.0 / 9.0;
-
 /// Is the foot still during the whole of [a, b]?
 bool still_over(const MotionPlan& plan, double a, double b) {
   for (const Segment& s : plan.segments)
@@ -22,27 +18,28 @@ bool still_over(const MotionPlan& plan, double a, double b) {
   return true;
 }
 
+using Node = Eigen::Matrix<double, 9, 1>;  // clipped f, f, ω
+
 }  // namespace
 
-/// Average of the ideal signals over [a, b] (Gauss-Legendre on sub-steps).
-void averaged_signals(const MotionPlan& plan, double a, double b, double substep_s, Vec3& f, Vec3& w) {
-  const int m = std::max(1, static_cast<int>(std::ceil((b - a) / substep_s - 1e-9)));
-  const double h = (b - a) / m;
-  f.setZero();
-  w.setZero();
-  Vec3 fi, wi;
-  for (int j = 0; j < m; ++j) {
-    const double mid = a + (j + 0.5) * h;
-    const double nodes[3] = {mid - kGaussNode * 0.5 * h, mid, mid + kGaussNode * 0.5 * h};
-    const double weights[3] = {kGaussW1, kGaussW0, kGaussW1};
-    for (int q = 0; q < 3; ++q) {
-      ideal_signals(plan, nodes[q], fi, wi);
-      f += weights[q] * 0.5 * fi;
-      w += weights[q] * 0.5 * wi;
-    }
-  }
-  f /= m;
-  w /= m;
+SampledSignals sampled_signals(const MotionPlan& plan, double t_s, const CausalSampling& sampling, const Vec3& clip) {
+  auto node = [&](double t) {
+    Vec3 f, w;
+    ideal_signals(plan, t, f, w);
+    Node n;
+    n << f.cwiseMax(-clip).cwiseMin(clip), f, w;
+    return n;
+  };
+  SampledSignals out;
+  Node n;
+  if (still_over(plan, t_s - sampling.support_s(), t_s))
+    n = node(t_s);  // constant over the kernel's support
+  else
+    n = causal_sample(node, t_s, sampling, Node::Zero().eval());
+  out.accel_mps2 = n.segment<3>(0);
+  out.accel_unclipped_mps2 = n.segment<3>(3);
+  out.gyro_radps = n.segment<3>(6);
+  return out;
 }
 
 void ideal_signals(const MotionPlan& plan, double t_s, Vec3& accel_mps2, Vec3& gyro_radps) {
@@ -59,30 +56,54 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
   Rng rng(seed);
   Rng motion_rng(rng.child_seed());
   Rng sensor_rng(rng.child_seed());
+  Rng clip_rng(rng.child_seed());
+  Rng high_g_rng(rng.child_seed());
   sim.plan = draw_motion_plan(settings.motion, motion_rng);
   const MotionPlan& plan = sim.plan;
+  const SensorSettings& ss = settings.sensor;
+  const bool ideal = ss.ideal;
+  const bool high_g = settings.high_g.enabled && !ideal;
+  if (!ideal)
+    for (int a = 0; a < 3; ++a)
+      sim.accel_analog_clip_mps2[a] =
+          clip_rng.uniform(ss.accel_analog_clip_min_g, ss.accel_analog_clip_max_g) * kStandardGravity_mps2;
+  const Vec3 high_g_clip = Vec3::Constant(settings.high_g.range_g * kStandardGravity_mps2);
+  CausalSampling high_g_sampling = ss.sampling();
+  high_g_sampling.lowpass_group_delay_s = settings.high_g.lowpass_group_delay_s;
 
-  // Sample instants and the true signals at (or around) them.
-  const double rate = settings.sensor.rate_hz, dt = 1.0 / rate;
+  // Sample instants and the true signals there (stages 1-2 of sensor_model.hpp).
+  const double rate = ss.rate_hz, dt = 1.0 / rate;
   const auto n = static_cast<std::size_t>(std::floor(plan.duration_s * rate)) + 1;
   std::vector<double> t_true(n);
   TrueSignal signal;
   signal.accel_mps2.resize(n);
   signal.gyro_radps.resize(n);
+  std::vector<Vec3> high_g_signal(high_g ? n : 0);
+  std::vector<std::uint8_t> analog_clipped(n, 0);  // the clip moved the sample by > 1/2 LSB (bits 0-2)
   for (std::size_t k = 0; k < n; ++k) {
     t_true[k] = static_cast<double>(k) * dt;
-    if (settings.sensor.ideal || still_over(plan, t_true[k] - 0.5 * dt, t_true[k] + 0.5 * dt))
+    if (ideal) {
       ideal_signals(plan, t_true[k], signal.accel_mps2[k], signal.gyro_radps[k]);
-    else
-      averaged_signals(plan, t_true[k] - 0.5 * dt, t_true[k] + 0.5 * dt, settings.sensor.antialias_substep_s,
-                       signal.accel_mps2[k], signal.gyro_radps[k]);
+      continue;
+    }
+    const SampledSignals x = sampled_signals(plan, t_true[k], ss.sampling(), sim.accel_analog_clip_mps2);
+    signal.accel_mps2[k] = x.accel_mps2;
+    signal.gyro_radps[k] = x.gyro_radps;
+    for (int a = 0; a < 3; ++a)
+      if (std::abs(x.accel_mps2[a] - x.accel_unclipped_mps2[a]) > 0.5 * ss.accel_lsb_mps2()) analog_clipped[k] |= 1u << a;
+    if (high_g) high_g_signal[k] = sampled_signals(plan, t_true[k], high_g_sampling, high_g_clip).accel_mps2;
   }
 
-  SensedRecording sensed = sense(t_true, signal, settings.sensor, sensor_rng);
+  SensedRecording sensed = sense(t_true, signal, ss, sensor_rng);
   sim.errors = sensed.errors;
   sim.recording = std::move(sensed.recording);
   sim.recording.source = "simulated seed " + std::to_string(seed) + " (" + settings.scenario + ")";
   for (double& t : sim.recording.t_s) t = std::nearbyint(t * 1e6) * 1e-6;  // the files keep microseconds
+  if (high_g) {
+    SensedHighG h = sense_high_g(high_g_signal, sensed.kept, rate, settings.high_g, high_g_rng);
+    sim.high_g_accel_mps2 = std::move(h.accel_mps2);
+    sim.high_g_errors = h.errors;
+  }
 
   // Truth at each recorded sample, in the output frame.
   const SensorJet first = plan.at(t_true[sensed.kept.front()]);
@@ -101,7 +122,7 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
   truth.stationary.resize(m);
   truth.saturated.assign(m, 0);
   sim.truth_t_s.resize(m);
-  const double fs_a = settings.sensor.accel_full_scale_mps2(), fs_g = settings.sensor.gyro_full_scale_radps();
+  const double fs_a = ss.accel_full_scale_mps2(), fs_g = ss.gyro_full_scale_radps();
   for (std::size_t i = 0; i < m; ++i) {
     const double t = t_true[sensed.kept[i]];
     const SensorJet j = plan.at(t);
@@ -111,8 +132,9 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
     traj.v_world_mps[i] = R_out_world * j.p_world_m.d;
     traj.q_world_sensor[i] = Quat(R_out_world * j.R_world_sensor.v).normalized();
     truth.stationary[i] = plan.moving_segment(t) == nullptr ? 1 : 0;
-    if (!settings.sensor.ideal)
+    if (!ideal)
       for (int a = 0; a < 3; ++a) {
+        truth.saturated[i] |= analog_clipped[sensed.kept[i]] & (1u << a);
         if (std::abs(sim.recording.accel_mps2[i][a]) >= fs_a * (1.0 - 1e-9)) truth.saturated[i] |= (1u << a);
         if (std::abs(sim.recording.gyro_radps[i][a]) >= fs_g * (1.0 - 1e-9)) truth.saturated[i] |= (8u << a);
       }

@@ -4,8 +4,11 @@
 //   simulate(seed, settings):
 //     plan  = draw_motion_plan(settings.motion, rng)        motion_plan.hpp
 //     truth = plan sampled at t_k = k / rate                 (true pose, exact)
-//     f, ω  = ideal signals at t_k, or their average over each sample interval
+//     f, ω  = ideal signals at t_k, or their causal sample: clipped at the
+//             analogue range, low-passed, averaged over [t_k - Δt, t_k]
+//                                                            causal_sampling.hpp
 //     rec   = sense(f, ω)                                    sensor_model.hpp
+//     high-g channel (optional) = sense_high_g(f)            high_g_sensor.hpp
 //     kicks = kt::kick_metrics(truth, start, end) per kick   kick/metrics.hpp
 //
 // The ideal signals follow from the pose jets (jet.hpp):
@@ -21,6 +24,7 @@
 #include "kicktrack/core/types.hpp"
 #include "kicktrack/kick/metrics.hpp"
 #include "kicktrack/sim/motion_plan.hpp"
+#include "kicktrack/sim/high_g_sensor.hpp"
 #include "kicktrack/sim/sensor_model.hpp"
 
 namespace kt::sim {
@@ -29,9 +33,11 @@ struct SimulationSettings {
   std::string scenario = "paper";  ///< name, for the record only
   MotionSettings motion;
   SensorSettings sensor;
+  HighGSettings high_g;  ///< the optional high-g accelerometer (off by default)
   void validate() const {
     motion.validate();
     sensor.validate();
+    if (high_g.enabled) high_g.validate();
   }
 };
 
@@ -49,11 +55,16 @@ struct Simulation {
   ImuRecording recording;
   /// The truth as a reconstruction (method "truth"): trajectory and attitude
   /// at every recorded sample (at its true instant), stationary = the foot is
-  /// truly at rest, saturated = recorded value at the 16-bit limit (bit mask).
+  /// truly at rest, saturated = the recorded value is clipped (bit mask): at the
+  /// 16-bit limit, or moved by more than half an LSB by the analogue clip.
   Reconstruction truth;
   std::vector<double> truth_t_s;  ///< true instant of each recorded sample (time stamps carry jitter)
   std::vector<TrueKick> kicks;
   SensorErrors errors;
+  Vec3 accel_analog_clip_mps2 = Vec3::Zero();  ///< stage 1 clip level per axis (0 when ideal)
+  /// The high-g channel, one value per recorded sample (empty when it is off).
+  std::vector<Vec3> high_g_accel_mps2;
+  SensorErrors high_g_errors;
 };
 
 Simulation simulate(std::uint64_t seed, const SimulationSettings& settings);
@@ -61,9 +72,14 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings);
 /// Specific force and body rate of the plan at t (instantaneous, exact).
 void ideal_signals(const MotionPlan& plan, double t_s, Vec3& accel_mps2, Vec3& gyro_radps);
 
-/// Mean of the ideal signals over [a_s, b_s]: the simulator's anti-alias
-/// average (3-point Gauss-Legendre on sub-steps of at most `substep_s`).
-void averaged_signals(const MotionPlan& plan, double a_s, double b_s, double substep_s, Vec3& accel_mps2, Vec3& gyro_radps);
+/// Stages 1-2 of the sensor model at the sample stamped t_s (causal_sampling.hpp).
+struct SampledSignals {
+  Vec3 accel_mps2 = Vec3::Zero();            ///< specific force clipped per axis, then sampled
+  Vec3 accel_unclipped_mps2 = Vec3::Zero();  ///< the same without the clip
+  Vec3 gyro_radps = Vec3::Zero();
+};
+SampledSignals sampled_signals(const MotionPlan& plan, double t_s, const CausalSampling& sampling,
+                               const Vec3& accel_clip_mps2);
 
 /// The named scenarios (docs/simulator.md): paper, hard, fast-rate, any-mount, session.
 struct Scenario {

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "kicktrack/core/units.hpp"
 
 #include "kicktrack/io/atomic_dir.hpp"
 #include "kicktrack/io/csv_out.hpp"
@@ -27,6 +30,22 @@ std::string truth_csv(const Simulation& sim) {
   return out;
 }
 
+std::string high_g_csv(const Simulation& sim) {
+  const ImuRecording& rec = sim.recording;
+  if (sim.high_g_accel_mps2.size() != rec.size())
+    throw std::logic_error("high_g_csv: the simulation has no high-g channel");
+  std::string out = "t,ax,ay,az,gx,gy,gz,hax,hay,haz\n";
+  out.reserve(out.size() + rec.size() * 120);
+  const double g = kStandardGravity_mps2;
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    const Vec3 a = rec.accel_mps2[k] / g, w = rec.gyro_radps[k] * kRadToDeg, h = sim.high_g_accel_mps2[k] / g;
+    // 1/1024 g and 0.049 g steps are exact in 10 significant digits; 1/8.2 deg/s to 1e-9
+    fmt::format_to(std::back_inserter(out), "{:.6f},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
+                   rec.t_s[k], a.x(), a.y(), a.z(), w.x(), w.y(), w.z(), h.x(), h.y(), h.z());
+  }
+  return out;
+}
+
 std::string truth_json(const Simulation& sim) {
   io::AnalysisResult r;
   r.method = "truth";
@@ -38,6 +57,11 @@ std::string truth_json(const Simulation& sim) {
   j["seed"] = sim.seed;
   j["scenario"] = sim.settings.scenario;
   j["ideal"] = sim.settings.sensor.ideal;
+  j["sensor"] = {{"lowpass_group_delay_s", sim.settings.sensor.lowpass_group_delay_s},
+                 {"accel_analog_clip_g",
+                  {sim.accel_analog_clip_mps2.x() / kStandardGravity_mps2, sim.accel_analog_clip_mps2.y() / kStandardGravity_mps2,
+                   sim.accel_analog_clip_mps2.z() / kStandardGravity_mps2}},
+                 {"high_g_range_g", sim.high_g_accel_mps2.empty() ? 0.0 : sim.settings.high_g.range_g}};
   nlohmann::json tk = nlohmann::json::array();
   for (const TrueKick& k : sim.kicks)
     tk.push_back({{"motion_start_s", k.start_s},
@@ -52,6 +76,11 @@ void write_simulation(const Simulation& sim, const std::filesystem::path& dir) {
   io::write_xio_csv(sim.recording, out.file("recording.xio.csv").string());
   io::write_icm20649_hex(sim.recording, out.file("recording.hex.txt").string(), sim.settings.sensor.accel_range_g,
                          sim.settings.sensor.gyro_range_dps);
+  if (!sim.high_g_accel_mps2.empty()) {
+    io::TextFile f(out.file("recording.highg.csv"));
+    f.write(high_g_csv(sim));
+    f.close();
+  }
   {
     io::TextFile f(out.file("truth.csv"));
     f.write(truth_csv(sim));

@@ -41,7 +41,7 @@ void check_kicks(const std::string& scenario, int seeds, Range2 speed, Range2 he
 TEST(KickRanges, GentleKicks) { check_kicks("paper", 25, {5.0, 9.0}, {0.35, 1.0}, {0.9, 2.6}); }
 
 TEST(KickRanges, MaximalKicksSaturateTheAccelerometer) {
-  check_kicks("hard", 10, {18.0, 25.0}, {0.3, 1.05}, {0.8, 2.0});
+  check_kicks("hard", 10, {18.0, 30.0}, {0.3, 1.05}, {0.8, 2.0});
   const Simulation sim = simulate(7, scenario_settings("hard"));
   std::size_t saturated = 0;
   for (std::uint8_t m : sim.truth.saturated) saturated += m != 0;
