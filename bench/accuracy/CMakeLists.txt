@@ -5,6 +5,7 @@ add_executable(bench_accuracy
   scoring.cpp
   summary.cpp
   shared_calibration.cpp
+  through_files.cpp
   ../common/smoothed_overrides.cpp)
 target_link_libraries(bench_accuracy PRIVATE
   kicktrack_sim kicktrack_calib kicktrack_pipeline kicktrack_motion kicktrack_kick kicktrack_io kicktrack_core

@@ -2,15 +2,19 @@
 // scenario, in the layout of the paper's Table 1 (Yu, Huang & Ma 2022).
 //
 //   bench_accuracy [--kicks N] [--scenario NAME]... [--method M]... [--json FILE]
-//                  [--quick] [--threads T] [--no-calibration]
+//                  [--quick] [--threads T] [--no-calibration] [--no-files]
 //
 // For each scenario, recordings are simulated in memory from fixed seeds
 // (scenario base seed + 0, 1, 2, ...) until at least N true kicks exist; every
 // method analyzes each recording (kt::analyze), uncalibrated and after a
 // calibration of the same simulated sensor (shared_calibration.hpp); detected
-// kicks are matched to true kicks and scored (scoring.hpp, summary.hpp). The
-// metrics are defined in docs/accuracy-metrics.md. A benchmark, not a test:
-// it prints tables and writes JSON, and asserts nothing.
+// kicks are matched to true kicks and scored (scoring.hpp, summary.hpp). Each
+// recording is also written to files and read back with the project's readers,
+// as a user would get it (through_files.hpp: x-io CSV without the range,
+// ICM-20649 hex, and for `hard` the CSV with the high-g channel), analyzed
+// uncalibrated and scored in a second table ("through files"). The metrics are
+// defined in docs/accuracy-metrics.md. A benchmark, not a test: it prints
+// tables and writes JSON, and asserts nothing.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -19,11 +23,14 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -36,6 +43,7 @@
 #include "scoring.hpp"
 #include "shared_calibration.hpp"
 #include "summary.hpp"
+#include "through_files.hpp"
 
 namespace kt::bench {
 namespace {
@@ -46,11 +54,12 @@ struct BenchScenario {
   std::string sim_name;   ///< kt::sim scenario
   double rate_hz = 0.0;   ///< 0: the scenario's own
   std::uint64_t base_seed = 0;
+  bool high_g = false;    ///< simulate the high-g channel too (its file row; the main recording is the same)
 };
 
 const std::vector<BenchScenario>& bench_scenarios() {
   static const std::vector<BenchScenario> table = {
-      {"paper", "paper", 0.0, 1000},          {"hard", "hard", 0.0, 2000},
+      {"paper", "paper", 0.0, 1000},          {"hard", "hard", 0.0, 2000, true},
       {"fast-rate@400Hz", "fast-rate", 400.0, 3000}, {"fast-rate@1000Hz", "fast-rate", 1000.0, 3000},
       {"any-mount", "any-mount", 0.0, 4000},  {"session", "session", 0.0, 5000},
   };
@@ -65,6 +74,7 @@ struct Options {
   std::string json_path = "bench-accuracy.json";
   unsigned threads = 0;                ///< 0: hardware concurrency
   bool calibration = true;
+  bool files = true;                   ///< the through-files rows
   std::uint64_t seed_offset = 0;       ///< added to every base seed: a disjoint set for tuning
   std::vector<std::string> smoothed_overrides;  ///< NAME=VALUE of SmoothedNoise fields (tuning)
   std::vector<std::string> sensor_error_overrides;  ///< NAME=VALUE of sim::SensorErrorRanges (ablation by error source)
@@ -108,6 +118,10 @@ struct JobResult {
   std::vector<double> seconds;  ///< analysis time per row
   bool calibration_failed = false;
   std::string calibration_failure;
+  // through files: one row per (input, method), input-major
+  std::vector<RecordingScore> file_rows;
+  std::vector<double> file_seconds;
+  std::vector<std::string> file_refused;  ///< per input: the reader's message when it refused the file
 };
 
 RecordingScore run_method(const sim::Simulation& sim, const ImuRecording& rec, Method m, double& seconds) {
@@ -123,6 +137,27 @@ RecordingScore run_method(const sim::Simulation& sim, const ImuRecording& rec, M
   }
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+/// The file rows of one recording (through_files.hpp), written and read in `dir`.
+void run_file_rows(const sim::Simulation& sim, const std::vector<Method>& methods, const std::vector<std::string>& inputs,
+                   const std::filesystem::path& dir, JobResult& r) {
+  r.file_rows.resize(inputs.size() * methods.size());
+  r.file_seconds.assign(r.file_rows.size(), 0.0);
+  r.file_refused.assign(inputs.size(), std::string());
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    ImuRecording rec;
+    try {
+      rec = through_file(sim, inputs[i], dir);
+    } catch (const InputError& e) {
+      r.file_refused[i] = e.what();
+      continue;
+    }
+    for (std::size_t m = 0; m < methods.size(); ++m)
+      r.file_rows[i * methods.size() + m] = run_method(sim, rec, methods[m], r.file_seconds[i * methods.size() + m]);
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
 }
 
 JobResult run_job(const sim::Simulation& sim, const std::vector<Method>& methods, bool calibration) {
@@ -167,9 +202,54 @@ void parallel_for(std::size_t jobs, unsigned threads, F&& work) {
   if (error) std::rethrow_exception(error);
 }
 
+/// The through-files rows of a scenario: printed as a second table and returned
+/// as JSON rows with "input" and "available" (false with the reader's "reason"
+/// when it refused the file).
+nlohmann::json file_rows_json(const std::vector<JobResult>& results, const std::vector<Method>& methods,
+                              const std::vector<std::string>& inputs, std::size_t recordings) {
+  nlohmann::json out = nlohmann::json::array();
+  if (inputs.empty()) return out;
+  std::vector<Row> rows;
+  std::string refused;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    std::string reason;
+    for (const JobResult& r : results)
+      if (reason.empty() && !r.file_refused[i].empty()) reason = r.file_refused[i];
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      if (!reason.empty()) {
+        out.push_back({{"input", inputs[i]}, {"method", to_string(methods[m])}, {"available", false}, {"reason", reason}});
+        continue;
+      }
+      std::vector<RecordingScore> scores;
+      double seconds = 0.0;
+      for (const JobResult& r : results) {
+        scores.push_back(r.file_rows[i * methods.size() + m]);
+        seconds += r.file_seconds[i * methods.size() + m];
+      }
+      Row row = summarise(to_string(methods[m]), false, scores);
+      nlohmann::json j = to_json(row);
+      j["input"] = inputs[i];
+      j["available"] = true;
+      j["analysis_ms_per_recording"] = 1e3 * seconds / static_cast<double>(recordings);
+      nlohmann::json kicks = nlohmann::json::array();
+      for (const RecordingScore& rs : scores)
+        for (const KickScore& k : rs.kicks) kicks.push_back(to_json(k));
+      j["kicks"] = kicks;
+      out.push_back(j);
+      row.method += "@" + short_name(inputs[i]);
+      rows.push_back(row);
+    }
+    if (!reason.empty()) refused += fmt::format("                {}: unavailable, the reader refused the file: {}\n", inputs[i], reason);
+  }
+  std::fputs(format_table("   through files (written and read back, uncalibrated; xio: no range given)", rows).c_str(), stdout);
+  std::fputs(refused.c_str(), stdout);
+  return out;
+}
+
 nlohmann::json run_scenario(const BenchScenario& bs, const Options& o, const std::vector<Method>& methods) {
   sim::SimulationSettings settings = sim::scenario_settings(bs.sim_name);
   if (bs.rate_hz > 0.0) settings.sensor.rate_hz = bs.rate_hz;
+  settings.high_g.enabled = bs.high_g;
   apply_sensor_error_overrides(settings.sensor.errors, o.sensor_error_overrides);
   settings.validate();
   // Enough recordings for N kicks whatever the draw (a session holds >= kicks_min kicks).
@@ -178,10 +258,14 @@ nlohmann::json run_scenario(const BenchScenario& bs, const Options& o, const std
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<JobResult> results(recordings);
   std::vector<std::uint64_t> seeds(recordings);
+  const std::vector<std::string> inputs = o.files ? file_inputs(settings) : std::vector<std::string>();
+  const std::filesystem::path tmp =
+      std::filesystem::temp_directory_path() / fmt::format("kicktrack-bench-accuracy-{}", ::getpid());
   parallel_for(recordings, o.threads, [&](std::size_t i) {
     seeds[i] = bs.base_seed + i;
     const sim::Simulation sim = sim::simulate(seeds[i], settings);
     results[i] = run_job(sim, methods, o.calibration);
+    if (!inputs.empty()) run_file_rows(sim, methods, inputs, tmp / fmt::format("{}-{}", bs.name, seeds[i]), results[i]);
   });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -218,6 +302,7 @@ nlohmann::json run_scenario(const BenchScenario& bs, const Options& o, const std
                "0.07 m, vel RMSE 0.034 m/s along the kick, peak 7.468 vs 7.409 m/s 'error 4.0%' (of the means: 0.8%), "
                "backswing 0.741 vs 0.756 m 'error 2.8%' (of the means: 2.0%); docs/accuracy-metrics.md section 7)\n",
                stdout);
+  const nlohmann::json file_rows = file_rows_json(results, methods, inputs, recordings);
   std::fputs("\n", stdout);
   std::fflush(stdout);
   return {{"name", bs.name},
@@ -227,7 +312,8 @@ nlohmann::json run_scenario(const BenchScenario& bs, const Options& o, const std
           {"seeds", {{"first", bs.base_seed}, {"last", bs.base_seed + recordings - 1}}},
           {"calibration_failures", calibration_failures},
           {"wall_s", wall_s},
-          {"rows", jrows}};
+          {"rows", jrows},
+          {"file_rows", file_rows}};
 }
 
 int run(const Options& o_in) {
@@ -298,6 +384,7 @@ int main(int argc, char** argv) {
   app.add_flag("--quick", o.quick, "Quick mode: at most 20 kicks per scenario");
   app.add_option("--threads", o.threads, "Worker threads (default: all cores)");
   app.add_flag("!--no-calibration", o.calibration, "Skip the rows with calibration");
+  app.add_flag("!--no-files", o.files, "Skip the rows through files (x-io CSV, hex, high-g CSV)");
   app.add_option("--seed-offset", o.seed_offset,
                  "Add this to every scenario's base seed (tune on one set of seeds, report on the default one)")
       ->capture_default_str();

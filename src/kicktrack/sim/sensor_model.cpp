@@ -54,6 +54,20 @@ Mat3 draw_matrix(Rng& rng, double scale, double cross) {
   for (int i = 0; i < 3; ++i) s[i] = 1.0 + truncated_normal(rng, scale);
   return s.asDiagonal() * N;
 }
+/// Declares the samples interval means (stage 2) with the low-pass's delay,
+/// where ImuRecording carries the sample timing (the readers' --sample-timing
+/// and --sensor-delay-s); without those fields there is nothing to declare.
+template <class Recording>
+void declare_interval_end_timing(Recording& rec, double delay_s) {
+  if constexpr (requires {
+                  rec.sample_timing = decltype(rec.sample_timing)::IntervalEnd;
+                  rec.sensor_delay_s = delay_s;
+                }) {
+    rec.sample_timing = decltype(rec.sample_timing)::IntervalEnd;
+    rec.sensor_delay_s = delay_s;
+  }
+}
+
 }  // namespace
 
 SensorErrors draw_sensor_errors(const SensorErrorRanges& r, Rng& rng) {
@@ -131,6 +145,7 @@ SensedRecording sense(const std::vector<double>& t_true_s, const TrueSignal& tru
   if (s.with_errors) out.errors = draw_sensor_errors(s.errors, rng);
   rec.accel_full_scale_mps2 = s.accel_full_scale_mps2();
   rec.gyro_full_scale_radps = s.gyro_full_scale_radps();
+  declare_interval_end_timing(rec, s.lowpass_group_delay_s);
   const double sigma_a = s.accel_noise_density_mps2_per_rthz * std::sqrt(0.5 * s.rate_hz);
   const double sigma_g = s.gyro_noise_density_radps_per_rthz * std::sqrt(0.5 * s.rate_hz);
   const double dt = 1.0 / s.rate_hz;

@@ -25,6 +25,11 @@ using nlohmann::json;
 namespace {
 
 constexpr double kFrame = 1.0 / 240.0;
+// The simulated samples are means over the interval ending at their stamp
+// (docs/simulator.md, "Sample timing"), so they describe the foot half a
+// sample (5 ms at 100 Hz) before it; analyzed as instants, the IMU's time axis
+// runs that much late against the video, and the offset found is that much lower.
+constexpr double kInstantTimingLag_s = 0.5 / 100.0;
 
 class ValidateCli : public ::testing::Test {
  protected:
@@ -78,7 +83,8 @@ TEST_F(ValidateCli, SmoothedMethodRecoversTheOffsetAndAgreesWithTheTruth) {
     for (const char* key : {"bias_m", "loa_lower_m", "loa_upper_m", "outside_pct"})
       ASSERT_TRUE(j["bland_altman"][axis][key].is_number()) << axis << " " << key;
   // The offset to a tenth of a frame (IMU time stamps carry jitter, the video 3 mm noise).
-  EXPECT_NEAR(j["time_offset_s"].get<double>(), video_truth("104")["time_offset_s"].get<double>(), 0.1 * kFrame);
+  EXPECT_NEAR(j["time_offset_s"].get<double>(), video_truth("104")["time_offset_s"].get<double>() - kInstantTimingLag_s,
+              0.1 * kFrame);
   EXPECT_NEAR(j["video"]["front_minus_side_s"].get<double>(), 0.0123, 0.25 * kFrame);
   // The video agrees with the truth; the IMU's metrics are those of kicks.json
   // (same definitions, same samples); the smoothed IMU agrees with the video within centimetres.
@@ -125,7 +131,7 @@ TEST_F(ValidateCli, ShortVideoAroundTheKick) {
               " --out " + (d / "val").string());
   ASSERT_EQ(r.status, 0) << r.out;
   const json j = json::parse(slurp(d / "val" / "validation.json"));
-  EXPECT_NEAR(j["time_offset_s"].get<double>(), 2.5, 0.1 * kFrame);
+  EXPECT_NEAR(j["time_offset_s"].get<double>(), 2.5 - kInstantTimingLag_s, 0.1 * kFrame);
   EXPECT_LT(j["position_rmse_m"].get<double>(), 0.05);
 }
 
