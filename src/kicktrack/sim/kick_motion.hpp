@@ -8,7 +8,9 @@
 //   fast -> T3 top of the follow-through -> T4 back at rest, foot on the ground
 //   under the hip, which has advanced by `hip_advance_m`.
 // The knee additionally passes a "lock" knot shortly after T2 where its fast
-// extension has stopped (so the spline never hyperextends the knee).
+// extension has stopped (so the spline never hyperextends the knee), and, for
+// the whip of maximal kicks, a knot `knee_peak_lead_s` before T2 where its
+// extension is fastest (KickRanges, docs/simulator.md "Whip").
 // Velocities at T2 are set so the shank whips through the bottom (peak foot
 // speed there); other interior knot rates are Catmull-Rom (central secants).
 // The forward swing (T1..T3) is then stretched or compressed in time until the

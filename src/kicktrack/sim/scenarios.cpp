@@ -24,6 +24,7 @@ SimulationSettings hard() {
   s.motion.kick.thigh_extension_deg = {25.0, 40.0};
   s.motion.kick.thigh_contact_deg = {20.0, 35.0};
   s.motion.kick.impact_probability = 0.5;
+  // the whip through contact (docs/simulator.md, "Whip")
   s.motion.kick.knee_peak_lead_s = {0.005, 0.015};
   s.motion.kick.knee_contact_rate_share = {0.6, 0.85};
   s.motion.kick.thigh_contact_rate_factor = {2.2, 2.8};
@@ -63,7 +64,8 @@ SimulationSettings session() {
 const std::vector<Scenario>& scenarios() {
   static const std::vector<Scenario> table = {
       {"paper", "gentle instep kicks (5-9 m/s), ICM-20649 errors, 100 Hz, typical mount", paper()},
-      {"hard", "maximal kicks (18-25 m/s) past the ±30 g / ±4000 deg/s range, half with a ball impact", hard()},
+      {"hard", "maximal kicks (18-30 m/s), a whip through contact, 40-190 g past the ±30 g range, half with a ball "
+               "impact", hard()},
       {"fast-rate", "as paper at 400 Hz (other rates with --rate-hz)", fast_rate()},
       {"any-mount", "as paper with the sensor at a uniformly random orientation on the instep", any_mount()},
       {"session", "3-5 kicks (5-14 m/s) with walking steps and still plant phases between them, "
