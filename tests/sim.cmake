@@ -17,7 +17,9 @@ kicktrack_test(sim_tests
 kicktrack_test(bench_scoring_tests
   SOURCES
     unit/sim/test_bench_scoring.cpp
+    unit/sim/test_bench_through_files.cpp
     ${PROJECT_SOURCE_DIR}/bench/accuracy/scoring.cpp
     ${PROJECT_SOURCE_DIR}/bench/accuracy/summary.cpp
+    ${PROJECT_SOURCE_DIR}/bench/accuracy/through_files.cpp
   DEPS nlohmann_json::nlohmann_json fmt::fmt)
 target_include_directories(bench_scoring_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/accuracy)

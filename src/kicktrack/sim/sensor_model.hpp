@@ -29,8 +29,8 @@
 //  6. timestamps: the sample instants are exact multiples of Δt; the
 //     recorded time stamp adds Gaussian jitter (σ, clamped to ±0.4 Δt);
 //     each sample is dropped with a given probability.
-// Stages 1-2 need the motion and are done by the simulator (simulate.cpp,
-// sensed_signals); sense() does 3-6. With `ideal` every stage is skipped:
+// Stages 1-2 need the motion and are done by the simulator (simulate.hpp,
+// sampled_signals); sense() does 3-6. With `ideal` every stage is skipped:
 // instantaneous exact values.
 #include <cstdint>
 #include <vector>
@@ -81,7 +81,7 @@ struct SensorSettings {
   double antialias_substep_s = 2.5e-4;  ///< largest quadrature sub-step of stage 2 (s)
   /// τ of stage 2's first-order low-pass (s): its group delay; 0 = none.
   double lowpass_group_delay_s = 0.0;
-  /// Stage 1: the accelerometer's analogue clip level, drawn per axis (g).
+  /// Stage 1: the accelerometer's analogue clip level, drawn per axis and recording within [min, max] (g).
   double accel_analog_clip_min_g = 30.0;
   double accel_analog_clip_max_g = 33.0;
   double timestamp_jitter_s = 0.0;   ///< 1-sigma of the recorded time stamp
