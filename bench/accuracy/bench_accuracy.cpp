@@ -42,6 +42,7 @@
 #include "kicktrack/sim/simulate.hpp"
 #include "scoring.hpp"
 #include "shared_calibration.hpp"
+#include "parallel_for.hpp"
 #include "summary.hpp"
 #include "through_files.hpp"
 
@@ -178,28 +179,6 @@ JobResult run_job(const sim::Simulation& sim, const std::vector<Method>& methods
   for (std::size_t i = 0; i < methods.size(); ++i)
     r.rows[methods.size() + i] = run_method(sim, corrected, methods[i], r.seconds[methods.size() + i]);
   return r;
-}
-
-/// Runs `jobs` indices on `threads` workers; rethrows the first failure.
-template <class F>
-void parallel_for(std::size_t jobs, unsigned threads, F&& work) {
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < jobs; i = next++) {
-      try {
-        work(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
 }
 
 /// The through-files rows of a scenario: printed as a second table and returned
