@@ -8,6 +8,7 @@ kicktrack_module(sim
     run_motion.cpp
     run_plan.cpp
     sensor_model.cpp
+    high_g_sensor.cpp
     simulate.cpp
     scenarios.cpp
     write_simulation.cpp
