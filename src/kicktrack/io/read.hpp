@@ -1,5 +1,5 @@
 #pragma once
-// Readers for the three input formats (docs/input-formats.md, README "Input formats").
+// Readers for the three input formats (docs/input-formats.md).
 // Every reader converts raw units to SI once, here; everything downstream is SI.
 //
 //  * ICM-20649 raw hex (Yu et al. 2022's log): six big-endian two's-complement
