@@ -1,5 +1,5 @@
 // `kicktrack validate`: compare an IMU analysis with two Tracker video views
-// (issue 6, docs/validation.md). A thin layer over kt::validate.
+// (docs/validation.md). A thin layer over kt::validate.
 //
 //   kicktrack validate --imu ANALYZE_DIR --side SIDE.txt --front FRONT.txt --out DIR
 //   kicktrack validate --batch LIST.txt --out DIR

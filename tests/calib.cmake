@@ -1,4 +1,4 @@
-# Tests of the calib module (issue 5).
+# Tests of the calib module.
 kicktrack_test(calib_tests
   SOURCES
     unit/calib/test_accel_fit.cpp

@@ -1,4 +1,4 @@
-# Tests of the io module's recording readers and writers (issue 2, "Input formats", "Bad input").
+# Tests of the io module's recording readers and writers (docs/input-formats.md).
 kicktrack_test(test_io
   SOURCES
     unit/io/test_hex_codec.cpp

@@ -1,4 +1,4 @@
-# Simulator tests (issue 3): building blocks against analytic truth, the
+# Simulator tests: building blocks against analytic truth, the
 # sensor model's statistics, physical ranges, and the ideal-IMU round trip.
 kicktrack_test(sim_tests
   SOURCES

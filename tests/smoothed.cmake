@@ -1,4 +1,4 @@
-# Tests of the default method (issue 4): attitude, stationary detector,
+# Tests of the default method: attitude, stationary detector,
 # ESKF + RTS smoother against analytic truth, kick frame; regression on the
 # shared real recordings.
 kicktrack_test(smoothed_tests SOURCES

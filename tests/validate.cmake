@@ -1,4 +1,4 @@
-# Tests of the validate module (issue 6): Tracker import, two views, alignment, agreement, CLI.
+# Tests of the validate module: Tracker import, two views, alignment, agreement, CLI.
 kicktrack_test(validate_tests
   SOURCES
     unit/validate/test_tracker_reader.cpp

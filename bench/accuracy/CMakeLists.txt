@@ -1,4 +1,4 @@
-# The accuracy benchmark (issue 3): a program that prints tables and writes
+# The accuracy benchmark (docs/accuracy-metrics.md): a program that prints tables and writes
 # JSON, never a test. Links only the modules it uses.
 add_executable(bench_accuracy
   bench_accuracy.cpp

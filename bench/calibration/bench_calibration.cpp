@@ -1,4 +1,4 @@
-// Calibration accuracy over many simulated recordings (issue 5 targets:
+// Calibration accuracy over many simulated recordings (targets, docs/calibration.md:
 // bias within 3 mg, scale within 0.1 %, misalignment within 0.1 deg, residual
 // after calibration at the noise floor).
 //   bench_calibration [--seeds N] [--out FILE.json]

@@ -117,7 +117,7 @@ fs::path recording_in_format(const Options& o, const std::string& format, double
 
 /// The recording file for (rate, length), generated on first use.
 fs::path recording(const Options& o, double rate_hz, double length_s, std::size_t& samples) {
-  // "xio7": the x-io format of synthetic.hpp (7 significant digits; the earlier 9-digit files were "session-*")
+  // "xio7": the x-io format of synthetic.hpp (7 significant digits, as x-io's software writes it)
   const fs::path p = o.work / fmt::format("xio7-session-{:g}hz-{:g}s.csv", rate_hz, length_s);
   samples = static_cast<std::size_t>(length_s * rate_hz + 0.5);
   if (!fs::exists(p)) {

@@ -1,6 +1,6 @@
 #pragma once
 // What the report reads from a `kicktrack validate` output folder:
-//   validation.json   the contract of issue 6 (time_offset_s, position_rmse_m, ...,
+//   validation.json   the contract of docs/validation.md (time_offset_s, position_rmse_m, ...,
 //                     bland_altman: {x|y|z: {bias_m, loa_lower_m, loa_upper_m, outside_pct}});
 //                     optionally "kicks": [ {same fields per kick}, ... ] for a batch.
 //   the aligned-samples CSV (first of aligned_samples.csv, aligned.csv, or any other

@@ -15,13 +15,9 @@ const std::string kRoot = KICKTRACK_SHARED_DATA;
 
 double closure(const ImuRecording& rec) { return real::closure_error_m(reconstruct_smoothed(rec, SmoothedSettings{}).trajectory); }
 
-// Regression bounds at the measured closure plus ~20-40 %. Measured in
-// session 5, with the ZARU gate, the gated initial alignment and the adaptive
-// velocity noise: short_walk 0.082 m (target 0.04: NOT met), long_walk
-// 0.237 m (target 0.2: NOT met), openshoe 0.419 m (target 0.3: NOT met);
-// before (ungated ZARU) 0.121 / 0.094 / 0.267 m, with a heading that drifted
-// ~1 deg/s on gaitmap's walk (test below). x-io's own method: 0.082 / 0.421 m,
-// OpenShoe's: 0.64 m.
+// Regression bounds at the measured closure plus ~20-40 % (docs/method-smoothed.md
+// section 8: short_walk 0.082 m, long_walk 0.237 m, openshoe 0.419 m; x-io's own
+// method: 0.082 / 0.421 m, OpenShoe's: 0.64 m).
 // The closures of these loops are dominated by heading error, which no
 // zero-velocity update observes; they move by +-0.1-0.3 m with any change that
 // touches the heading (docs/method-smoothed.md, "Known limits"), so gaitmap's

@@ -25,7 +25,7 @@ inline AccelModel model(const Vec3& bias_mg, const Vec3& scale, const Vec3& mis_
   return m;
 }
 
-/// Recording of `n` poses from the simulator, errors within the ranges.
+/// Recording of `n` poses from the simulator, errors within the ranges of docs/calibration.md.
 inline SimulatedCalibration sim(std::uint64_t seed, int n = 18) {
   CalibrationSimSettings s;
   s.seed = seed;

@@ -1,4 +1,4 @@
-// Each bad input of issue 5: a clear error, or a warning that the fit is not
+// Each bad input of a calibration recording: a clear error, or a warning that the fit is not
 // to be trusted, never a silently bad calibration.
 #include <gtest/gtest.h>
 

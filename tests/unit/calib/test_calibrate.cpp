@@ -1,5 +1,5 @@
 // calibrate() on simulated calibration recordings: still poses, round trip
-// of known sensor errors within the targets, apply/JSON round trips.
+// of known sensor errors within the targets of docs/calibration.md, apply/JSON round trips.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,7 +44,7 @@ TEST(StillPoses, NoPoseInContinuousMotion) {
 
 // Round trip: the simulator applies known errors (bias ±50 mg, scale ±2 %,
 // misalignment ±1°, ICM-20649 noise and quantisation); calibrate recovers
-// them within the targets: bias 3 mg, scale 0.1 %, misalignment 0.1°.
+// them within the targets of docs/calibration.md: bias 3 mg, scale 0.1 %, misalignment 0.1°.
 class RoundTrip : public ::testing::TestWithParam<std::uint64_t> {};
 
 TEST_P(RoundTrip, FullModelRecoversErrorsWithinTargets) {

@@ -1,5 +1,5 @@
 // Each bad input gives a kt::InputError naming the file, the line and what
-// was expected (issue 2, "Bad input").
+// was expected (docs/input-formats.md, "Warnings and errors").
 #include <gtest/gtest.h>
 
 #include <string>

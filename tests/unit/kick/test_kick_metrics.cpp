@@ -103,7 +103,7 @@ TEST(KickDetection, AStepThatSweepsBackAsItLandsIsNotAKick) {
   ASSERT_EQ(d.warnings.size(), 1u);
   EXPECT_EQ(d.warnings[0].code, "no_kick");
   EXPECT_NE(d.warnings[0].message.find("1 with a backswing lower than"), std::string::npos) << d.warnings[0].message;
-  // The old rule alone (retreat against the forward swing, no lift needed) took it for a kick.
+  // A retreat rule alone (retreat against the forward swing, no lift needed) takes it for a kick.
   s.min_backswing_height_m = 0.0;
   s.min_backswing_retreat_m = 0.10;
   EXPECT_EQ(detect_kicks(r, s).kicks.size(), 1u);
@@ -122,7 +122,7 @@ TEST(KickDetection, AKickWithLiftButNoRetreatIsAKick) {
   ASSERT_EQ(d.kicks.size(), 1u);
   EXPECT_NEAR(d.kicks[0].backswing_height_m, 0.5, 1e-3);
   EXPECT_NEAR(d.kicks[0].peak_speed_mps, std::hypot(kPi / 2 * 1.2 / 0.3, 0.5 * kPi * std::sin(2 * kPi * 0.65)), 0.02);
-  // Requiring a retreat (the old default, 0.10 m) rejects it.
+  // Requiring a retreat (0.10 m) rejects it.
   KickSettings s;
   s.min_backswing_retreat_m = 0.10;
   EXPECT_TRUE(detect_kicks(r, s).kicks.empty());

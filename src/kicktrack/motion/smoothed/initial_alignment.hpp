@@ -16,9 +16,8 @@
 // blocks of L samples with mean rates m_j; with m~ the per-axis median of the
 // m_j, only blocks with |m_j - m~|^2 / sigma_b^2 <= gate (chi-square, 3 dof;
 // sigma_b = the zero-rate update's sigma for a block of that length) enter the
-// means. On gaitmap's left foot the last 0.06 s of the 0.86 s first rest turn
-// at 14 deg/s: the plain mean made that a 0.6 deg/s gyro bias, which the whole
-// walk then carried as heading drift.
+// means: a turn at the end of the rest would otherwise become a gyro bias and,
+// over the whole recording, heading drift (docs/method-smoothed.md section 3).
 #include <cstdint>
 #include <vector>
 
