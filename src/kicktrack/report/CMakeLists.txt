@@ -30,6 +30,8 @@ kicktrack_module(report
     plot3d.cpp
     validation_data.cpp
     kick_figures.cpp
+    kick_signal_figures.cpp
+    kick_trajectory_figures.cpp
     validation_figures.cpp
     comparison_figures.cpp
     overlay_frame.cpp

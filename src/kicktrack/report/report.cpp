@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/core/require.hpp"
 #include "kicktrack/io/atomic_dir.hpp"
 #include "kicktrack/report/comparison_figures.hpp"
 #include "kicktrack/report/html_page.hpp"
@@ -43,12 +44,12 @@ void remove_stale_figures(const fs::path& out, const RenderedReport& r) {
 }  // namespace
 
 void ReportSettings::validate() const {
-  auto fail = [](const std::string& what) { throw InputError({}, "report settings: " + what); };
-  if (!(figure_width_px >= 200.0 && figure_width_px <= 4000.0)) fail("figure_width_px must be in [200, 4000]");
-  if (!(figure_height_px >= 150.0 && figure_height_px <= 4000.0)) fail("figure_height_px must be in [150, 4000]");
-  if (triads_per_kick < 0 || triads_per_kick > 100) fail("triads_per_kick must be in [0, 100]");
-  if (!(margin_s >= 0.0 && margin_s <= 10.0)) fail("margin_s must be in [0, 10] s");
-  if (view_max_points < 10 || view_max_points > 100000) fail("view_max_points must be in [10, 100000]");
+  constexpr std::string_view what = "report settings";
+  require(figure_width_px >= 200.0 && figure_width_px <= 4000.0, what, "figure_width_px must be in [200, 4000]");
+  require(figure_height_px >= 150.0 && figure_height_px <= 4000.0, what, "figure_height_px must be in [150, 4000]");
+  require(triads_per_kick >= 0 && triads_per_kick <= 100, what, "triads_per_kick must be in [0, 100]");
+  require(margin_s >= 0.0 && margin_s <= 10.0, what, "margin_s must be in [0, 10] s");
+  require(view_max_points >= 10 && view_max_points <= 100000, what, "view_max_points must be in [10, 100000]");
 }
 
 RenderedReport render_report(const io::AnalysisDir& analysis, const ValidationData* validation_in,
