@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 struct AnalyzeOptions {
   std::vector<std::string> inputs;
   std::string out_dir;
-  std::string method = "smoothed";  // the default method (issue 4); --method paper is the reference paper
+  std::string method = to_string(MethodSettings{}.method);  // the library's default; --method paper is the reference paper
   std::string frame = "world";
   std::string calibration_file;
   bool report = false;
@@ -47,7 +47,7 @@ struct AnalyzeOptions {
 /// One line per kick, then the warnings.
 std::string summary(const std::string& input, const Analysis& a) {
   std::string s = fmt::format("{}: {} kick{} ({})\n", input, a.kicks.size(), a.kicks.size() == 1 ? "" : "s",
-                              a.reconstruction.method);
+                              to_string(*a.reconstruction.method));
   for (std::size_t i = 0; i < a.kicks.size(); ++i) {
     const KickMetrics& k = a.kicks[i];
     std::string sigma_v = k.peak_speed_sigma_mps ? fmt::format(" ± {:.2f}", *k.peak_speed_sigma_mps) : "";
@@ -66,13 +66,14 @@ std::string summary(const std::string& input, const Analysis& a) {
 /// Analyzes one file into one folder; returns the summary text.
 std::string run_one(const std::string& input, const fs::path& out, const AnalyzeOptions& o) {
   ImuRecording rec = io::read_recording(input, o.read);
-  if (!o.calibration_file.empty()) rec = calib::apply_calibration_file(o.calibration_file, rec, o.read);
-  const Analysis a = analyze(rec, o.analyze);
+  AnalyzeSettings settings = o.analyze;
+  if (!o.calibration_file.empty()) settings.calibration = calib::load_compatible_calibration(o.calibration_file, rec, o.read);
+  const Analysis a = analyze(std::move(rec), settings);
   io::AnalysisResult r;
-  r.method = a.reconstruction.method;
-  r.sample_rate_hz = rec.nominal_rate_hz;
+  r.method = to_string(*a.reconstruction.method);
+  r.sample_rate_hz = a.recording.nominal_rate_hz;
   r.frame = o.frame;
-  r.recording = &rec;
+  r.recording = &a.recording;
   r.reconstruction = &a.reconstruction;
   r.kicks = a.kicks;
   r.warnings = a.warnings;

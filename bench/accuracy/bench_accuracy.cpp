@@ -110,14 +110,16 @@ struct JobResult {
   std::string calibration_failure;
 };
 
-RecordingScore run_method(const sim::Simulation& sim, const ImuRecording& rec, Method m, double& seconds) {
+RecordingScore run_method(const sim::Simulation& sim, Method m, double& seconds,
+                          const std::optional<calib::Calibration>& calibration = std::nullopt) {
   AnalyzeSettings as;
+  as.calibration = calibration;  // the first stage of analyze, as `analyze --calibration` runs it
   as.method.method = m;
   as.method.smoothed = g_smoothed;
   const auto t0 = std::chrono::steady_clock::now();
   RecordingScore out;
   try {
-    out = score_recording(sim, analyze(rec, as));
+    out = score_recording(sim, analyze(sim.recording, as));
   } catch (const InputError&) {
     out = score_failure(sim);
   }
@@ -130,7 +132,7 @@ JobResult run_job(const sim::Simulation& sim, const std::vector<Method>& methods
   const std::size_t rows = methods.size() * (calibration ? 2 : 1);
   r.rows.resize(rows);
   r.seconds.assign(rows, 0.0);
-  for (std::size_t i = 0; i < methods.size(); ++i) r.rows[i] = run_method(sim, sim.recording, methods[i], r.seconds[i]);
+  for (std::size_t i = 0; i < methods.size(); ++i) r.rows[i] = run_method(sim, methods[i], r.seconds[i]);
   if (!calibration) return r;
   const SharedCalibration cal = calibrate_like(sim);
   if (!cal.calibration) {
@@ -139,9 +141,8 @@ JobResult run_job(const sim::Simulation& sim, const std::vector<Method>& methods
     for (std::size_t i = 0; i < methods.size(); ++i) r.rows[methods.size() + i] = score_failure(sim);
     return r;
   }
-  const ImuRecording corrected = calib::apply_calibration(sim.recording, *cal.calibration);
   for (std::size_t i = 0; i < methods.size(); ++i)
-    r.rows[methods.size() + i] = run_method(sim, corrected, methods[i], r.seconds[methods.size() + i]);
+    r.rows[methods.size() + i] = run_method(sim, methods[i], r.seconds[methods.size() + i], cal.calibration);
   return r;
 }
 

@@ -1,7 +1,8 @@
-# Module calib: still-pose detection, accelerometer/gyroscope calibration (issue 5).
+# Module calib: still-pose detection, accelerometer/gyroscope calibration.
 kicktrack_module(calib
   SOURCES
     still_poses.cpp
+    apply_calibration.cpp
     accel_fit.cpp
     gyro_fit.cpp
     coverage.cpp

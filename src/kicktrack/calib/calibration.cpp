@@ -5,9 +5,8 @@
 #include <fmt/format.h>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/core/require.hpp"
 #include "kicktrack/core/units.hpp"
-#include "kicktrack/io/hex_codec.hpp"
-#include "kicktrack/motion/saturation.hpp"
 
 namespace kt::calib {
 namespace {
@@ -167,83 +166,13 @@ void require_enough(const Calibration& c, const CalibrationSettings& s, const st
                                  n, s.still.min_duration_s, c.poses.size(), s.min_poses, rejection_summary(c)));
 }
 
-}  // namespace
-
-std::string to_string(AccelModelKind k) { return k == AccelModelKind::Paper ? "paper" : "full"; }
-
-std::string to_string(GyroModelKind k) { return k == GyroModelKind::Bias ? "bias" : "full"; }
-
-GyroModelKind parse_gyro_model(const std::string& name) {
-  if (name == "bias") return GyroModelKind::Bias;
-  if (name == "full") return GyroModelKind::Full;
-  throw InputError({}, "unknown gyroscope model '" + name + "', expected 'bias' or 'full'");
-}
-
-AccelModelKind parse_accel_model(const std::string& name) {
-  if (name == "paper") return AccelModelKind::Paper;
-  if (name == "full") return AccelModelKind::Full;
-  throw InputError({}, "unknown calibration model '" + name + "', expected 'paper' or 'full'");
-}
-
-void CalibrationSettings::validate() const {
-  still.validate();
-  fit.validate();
-  gyro_fit.validate();
-  auto bad = [](const std::string& w) { throw InputError({}, "calibration settings: " + w); };
-  if (min_poses < 6) bad("min_poses must be >= 6");
-  if (recommended_poses < min_poses) bad("recommended_poses must be >= min_poses");
-  if (!(pose_motion_factor > 1.0)) bad("pose_motion_factor must be > 1");
-  if (!(pose_rotation_radps > 0.0)) bad("pose_rotation_radps must be > 0");
-  if (!(gravity_tolerance > 0.0 && gravity_tolerance < 1.0)) bad("gravity_tolerance must be in (0, 1)");
-  if (!(saturation_fraction > 0.0 && saturation_fraction <= 1.0)) bad("saturation_fraction must be in (0, 1]");
-  if (!(outlier_factor > 1.0) || !(outlier_floor_mps2 >= 0.0)) bad("outlier_factor must be > 1, outlier_floor_mps2 >= 0");
-  if (max_outlier_rounds < 0) bad("max_outlier_rounds must be >= 0");
-  if (!(min_coverage_eigenvalue >= 0.0 && warn_coverage_eigenvalue >= min_coverage_eigenvalue))
-    bad("need 0 <= min_coverage_eigenvalue <= warn_coverage_eigenvalue");
-  if (!(warn_residual_factor > 1.0)) bad("warn_residual_factor must be > 1");
-}
-
-std::optional<int> accel_range_g_of(const ImuRecording& rec) {
-  if (!rec.accel_full_scale_mps2) return std::nullopt;
-  for (int r : {4, 8, 16, 30}) {
-    const double fs = 32767.0 / *io::accel_lsb_per_g(r) * kStandardGravity_mps2;
-    if (std::abs(*rec.accel_full_scale_mps2 - fs) < 1e-3 * fs) return r;
-  }
-  return std::nullopt;
-}
-
-std::optional<int> gyro_range_dps_of(const ImuRecording& rec) {
-  if (!rec.gyro_full_scale_radps) return std::nullopt;
-  for (int r : {500, 1000, 2000, 4000}) {
-    const double fs = 32767.0 / *io::gyro_lsb_per_dps(r) * kDegToRad;
-    if (std::abs(*rec.gyro_full_scale_radps - fs) < 1e-3 * fs) return r;
-  }
-  return std::nullopt;
-}
-
-Calibration calibrate(const ImuRecording& rec, const CalibrationSettings& s) {
-  s.validate();
-  Calibration c;
-  c.model = to_string(s.model);
-  c.source = rec.source;
-  c.format = rec.format;
-  c.accel_range_g = accel_range_g_of(rec);
-  c.gyro_range_dps = gyro_range_dps_of(rec);
-  c.gravity_mps2 = s.fit.gravity_mps2;
-  c.detection = detect_still_poses(rec, s.still);
-  for (const StillPose& p : c.detection.poses) c.poses.push_back(PoseReport{p, false, "", 0.0, 0.0});
-  c.detection.poses.clear();
-  c.poses_found = c.poses.size();
-
-  screen_poses(rec, s, c);
-  require_enough(c, s, rec.source);
-
-  // Coverage of the usable poses: all near one plane is fatal, poor is a warning.
+/// Coverage of the usable poses: all near one plane is fatal, poor is a warning.
+void check_coverage(const CalibrationSettings& s, const std::string& source, Calibration& c) {
   std::vector<Vec3> dirs;
   for (std::size_t i : used_indices(c)) dirs.push_back(c.poses[i].pose.accel_mean_mps2);
   c.coverage = sphere_coverage(dirs);
   if (c.coverage.min_eigenvalue < s.min_coverage_eigenvalue)
-    throw InputError({rec.source, {}, {}},
+    throw InputError({source, {}, {}},
                      fmt::format("the {} still poses lie near one plane (smallest eigenvalue of the direction second "
                                  "moment {:.4f}, need >= {:.3f}; 1/3 is ideal): the scale along its normal cannot be "
                                  "determined; hold the sensor in orientations spread over the whole sphere",
@@ -258,8 +187,10 @@ Calibration calibrate(const ImuRecording& rec, const CalibrationSettings& s) {
          fmt::format("no still pose within {:.0f} deg of some direction (a hemisphere is nearly empty): the fit is not "
                      "to be trusted",
                      c.coverage.largest_empty_cap_deg));
+}
 
-  // Residual-outlier rejection (one pose per round, by leave-one-out), then the fit.
+/// Residual-outlier rejection, one pose per round, by leave-one-out.
+void reject_outliers(const CalibrationSettings& s, const std::string& source, Calibration& c) {
   for (int round = 0; round < s.max_outlier_rounds; ++round) {
     const std::optional<OutlierCandidate> worst = worst_pose(c, s);
     if (!worst || std::abs(worst->deviation_mps2) <= worst->limit_mps2) break;
@@ -272,10 +203,12 @@ Calibration calibrate(const ImuRecording& rec, const CalibrationSettings& s) {
                      bad.pose.start_s, bad.pose.end_s, worst->deviation_mps2 / c.gravity_mps2 * 1e3,
                      worst->limit_mps2 / c.gravity_mps2 * 1e3),
          bad.pose.start_s);
-    require_enough(c, s, rec.source);
+    require_enough(c, s, source);
   }
-  const AccelFit fit = fit_used(c, s);
+}
 
+/// The accelerometer fit's results into the calibration.
+void store_accel_fit(const AccelFit& fit, Calibration& c) {
   c.accel = fit.model;
   c.accel_bias_sigma_mps2 = fit.bias_sigma_mps2;
   c.accel_scale_sigma = fit.scale_sigma;
@@ -286,8 +219,11 @@ Calibration calibrate(const ImuRecording& rec, const CalibrationSettings& s) {
   c.uncertainty_from_noise_only = fit.variance_from_noise_only;
   c.residual_rms_before_mps2 = rms(fit.residual_before_mps2);
   c.residual_rms_after_mps2 = rms(fit.residual_after_mps2);
+}
 
-  // Per-pose residuals (rejected ones too), noise floors, gyro bias.
+/// Per-pose residuals (rejected poses too), the noise floors and the gyro bias
+/// (mean over the used poses, with its standard error).
+void pose_residuals_and_gyro_bias(const ImuRecording& rec, Calibration& c) {
   const Mat3 M = c.accel.matrix();
   double noise_var = 0.0, sample_var = 0.0, sample_sq = 0.0;
   std::size_t n_used = 0, n_samples = 0;
@@ -318,43 +254,45 @@ Calibration calibrate(const ImuRecording& rec, const CalibrationSettings& s) {
   c.gyro_bias_sigma_radps = (spread / static_cast<double>(std::max<std::size_t>(1, n_used - 1)) /
                              static_cast<double>(n_used))
                                 .cwiseSqrt();
+}
 
-  // Gyroscope matrix from the turns between the used poses (gyro_fit.hpp).
-  if (s.gyro_model == GyroModelKind::Full) {
-    std::vector<StillPose> used;
-    std::vector<Vec3> ups;
-    for (const PoseReport& r : c.poses)
-      if (r.used) {
-        used.push_back(r.pose);
-        ups.push_back(c.accel.apply(r.pose.accel_mean_mps2).normalized());
-      }
-    const GyroFit gf = fit_gyro(rec, used, ups, c.gyro_bias_radps, s.gyro_fit);
-    c.gyro_turns_used = gf.turns_used;
-    c.gyro_residual_rms_before_rad = gf.residual_rms_before_rad;
-    c.gyro_residual_rms_after_rad = gf.residual_rms_after_rad;
-    if (gf.estimated && gf.converged && gf.matrix.allFinite()) {
-      c.gyro_matrix = gf.matrix;
-      c.gyro_matrix_sigma = gf.matrix_sigma;
-      c.gyro_matrix_estimated = true;
-      if (gf.residual_rms_after_rad > s.warn_gyro_residual_rad)
-        warn(c, "gyro_fit_residual",
-             fmt::format("the turns between poses misfit by {:.2f} deg RMS after the gyroscope fit (limit {:.2f} deg): "
-                         "the gyroscope scale is not to be trusted",
-                         gf.residual_rms_after_rad * kRadToDeg, s.warn_gyro_residual_rad * kRadToDeg));
-    } else {
-      warn(c, "gyro_scale_not_estimated",
-           fmt::format("only {} usable turns between still poses (need {}): gyroscope scale and misalignment not "
-                       "estimated, bias only",
-                       gf.turns_used, s.gyro_fit.min_turns));
+/// Gyroscope matrix from the turns between the used poses (gyro_fit.hpp).
+void fit_gyro_matrix(const ImuRecording& rec, const CalibrationSettings& s, Calibration& c) {
+  std::vector<StillPose> used;
+  std::vector<Vec3> ups;
+  for (const PoseReport& r : c.poses)
+    if (r.used) {
+      used.push_back(r.pose);
+      ups.push_back(c.accel.apply(r.pose.accel_mean_mps2).normalized());
     }
+  const GyroFit gf = fit_gyro(rec, used, ups, c.gyro_bias_radps, s.gyro_fit);
+  c.gyro_turns_used = gf.turns_used;
+  c.gyro_residual_rms_before_rad = gf.residual_rms_before_rad;
+  c.gyro_residual_rms_after_rad = gf.residual_rms_after_rad;
+  if (gf.estimated && gf.converged && gf.matrix.allFinite()) {
+    c.gyro_matrix = gf.matrix;
+    c.gyro_matrix_sigma = gf.matrix_sigma;
+    c.gyro_matrix_estimated = true;
+    if (gf.residual_rms_after_rad > s.warn_gyro_residual_rad)
+      warn(c, "gyro_fit_residual",
+           fmt::format("the turns between poses misfit by {:.2f} deg RMS after the gyroscope fit (limit {:.2f} deg): "
+                       "the gyroscope scale is not to be trusted",
+                       gf.residual_rms_after_rad * kRadToDeg, s.warn_gyro_residual_rad * kRadToDeg));
+  } else {
+    warn(c, "gyro_scale_not_estimated",
+         fmt::format("only {} usable turns between still poses (need {}): gyroscope scale and misalignment not "
+                     "estimated, bias only",
+                     gf.turns_used, s.gyro_fit.min_turns));
   }
+}
 
-  // Doubts that still allow a result.
-  if (n_used < s.recommended_poses)
+/// Doubts that still allow a result, as warnings.
+void warn_doubts(const CalibrationSettings& s, Calibration& c) {
+  if (c.poses_used < s.recommended_poses)
     warn(c, "few_poses",
          fmt::format("only {} usable still poses (at least {} recommended, ideally 12-24): the uncertainties are "
                      "large and the fit is not to be trusted",
-                     n_used, s.recommended_poses));
+                     c.poses_used, s.recommended_poses));
   if (c.uncertainty_from_noise_only)
     warn(c, "no_residual_dof",
          "as many poses as parameters: the uncertainties come from the sensor noise only and misfit cannot be seen");
@@ -371,68 +309,67 @@ Calibration calibrate(const ImuRecording& rec, const CalibrationSettings& s) {
                      "explain the poses (motion, temperature drift, or the paper model lacks misalignment)",
                      c.residual_rms_after_mps2 / c.gravity_mps2 * 1e3,
                      c.residual_noise_floor_mps2 / c.gravity_mps2 * 1e3));
+}
+
+}  // namespace
+
+std::string to_string(AccelModelKind k) { return k == AccelModelKind::Paper ? "paper" : "full"; }
+
+std::string to_string(GyroModelKind k) { return k == GyroModelKind::Bias ? "bias" : "full"; }
+
+GyroModelKind parse_gyro_model(const std::string& name) {
+  if (name == "bias") return GyroModelKind::Bias;
+  if (name == "full") return GyroModelKind::Full;
+  throw InputError({}, "unknown gyroscope model '" + name + "', expected 'bias' or 'full'");
+}
+
+AccelModelKind parse_accel_model(const std::string& name) {
+  if (name == "paper") return AccelModelKind::Paper;
+  if (name == "full") return AccelModelKind::Full;
+  throw InputError({}, "unknown calibration model '" + name + "', expected 'paper' or 'full'");
+}
+
+void CalibrationSettings::validate() const {
+  still.validate();
+  fit.validate();
+  gyro_fit.validate();
+  constexpr std::string_view what = "calibration settings";
+  require(min_poses >= 6, what, "min_poses must be >= 6");
+  require(recommended_poses >= min_poses, what, "recommended_poses must be >= min_poses");
+  require(pose_motion_factor > 1.0, what, "pose_motion_factor must be > 1");
+  require(pose_rotation_radps > 0.0, what, "pose_rotation_radps must be > 0");
+  require(gravity_tolerance > 0.0 && gravity_tolerance < 1.0, what, "gravity_tolerance must be in (0, 1)");
+  require(saturation_fraction > 0.0 && saturation_fraction <= 1.0, what, "saturation_fraction must be in (0, 1]");
+  require(outlier_factor > 1.0 && outlier_floor_mps2 >= 0.0, what, "outlier_factor must be > 1, outlier_floor_mps2 >= 0");
+  require(max_outlier_rounds >= 0, what, "max_outlier_rounds must be >= 0");
+  require(min_coverage_eigenvalue >= 0.0 && warn_coverage_eigenvalue >= min_coverage_eigenvalue, what,
+          "need 0 <= min_coverage_eigenvalue <= warn_coverage_eigenvalue");
+  require(warn_residual_factor > 1.0, what, "warn_residual_factor must be > 1");
+}
+
+Calibration calibrate(const ImuRecording& rec, const CalibrationSettings& s) {
+  s.validate();
+  Calibration c;
+  c.model = to_string(s.model);
+  c.source = rec.source;
+  c.format = rec.format;
+  c.accel_range_g = accel_range_g_of(rec);
+  c.gyro_range_dps = gyro_range_dps_of(rec);
+  c.gravity_mps2 = s.fit.gravity_mps2;
+  c.detection = detect_still_poses(rec, s.still);
+  for (const StillPose& p : c.detection.poses) c.poses.push_back(PoseReport{p, false, "", 0.0, 0.0});
+  c.detection.poses.clear();
+  c.poses_found = c.poses.size();
+
+  screen_poses(rec, s, c);
+  require_enough(c, s, rec.source);
+  check_coverage(s, rec.source, c);
+  reject_outliers(s, rec.source, c);
+  store_accel_fit(fit_used(c, s), c);
+  pose_residuals_and_gyro_bias(rec, c);
+  if (s.gyro_model == GyroModelKind::Full) fit_gyro_matrix(rec, s, c);
+  warn_doubts(s, c);
   return c;
-}
-
-ImuRecording apply_calibration(const ImuRecording& rec, const Calibration& cal) {
-  ImuRecording out = rec;
-  // The clip levels are exact only in the raw values: the mask goes along
-  // (per raw axis; a calibrated axis is its raw axis plus <= a few % of the others).
-  out.saturated_mask = detect_saturation(rec);
-  const Mat3 M = cal.accel.matrix();
-  for (std::size_t k = 0; k < rec.size(); ++k) {
-    out.accel_mps2[k] = M * (rec.accel_mps2[k] - cal.accel.bias_mps2);
-    out.gyro_radps[k] = cal.gyro_matrix * (rec.gyro_radps[k] - cal.gyro_bias_radps);
-  }
-  if (rec.accel_full_scale_mps2) {
-    double fs = *rec.accel_full_scale_mps2;
-    for (int i = 0; i < 3; ++i)
-      fs = std::min(fs, std::abs(M(i, i)) * (*rec.accel_full_scale_mps2 - std::abs(cal.accel.bias_mps2(i))));
-    out.accel_full_scale_mps2 = fs;
-  }
-  if (rec.gyro_full_scale_radps) {
-    double fs = *rec.gyro_full_scale_radps;
-    for (int i = 0; i < 3; ++i)
-      fs = std::min(fs, std::abs(cal.gyro_matrix(i, i)) * (*rec.gyro_full_scale_radps - std::abs(cal.gyro_bias_radps(i))));
-    out.gyro_full_scale_radps = fs;
-  }
-  const std::optional<int> ra = accel_range_g_of(rec);
-  if (cal.accel_range_g.has_value() != ra.has_value())
-    out.warnings.push_back(Warning{
-        "calibration_range_unknown",
-        fmt::format("the calibration was made at accelerometer range {} and the recording is at {}: cannot check that "
-                    "they match",
-                    cal.accel_range_g ? fmt::format("±{} g", *cal.accel_range_g) : "unknown",
-                    ra ? fmt::format("±{} g", *ra) : "unknown"),
-        std::nullopt});
-  return out;
-}
-
-void check_compatible(const Calibration& cal, const ImuRecording& rec, const io::ReadSettings& settings) {
-  const bool hex = rec.format == "icm20649-hex";
-  const std::optional<int> ra = hex ? std::optional<int>(settings.accel_range_g) : accel_range_g_of(rec);
-  const std::optional<int> rg = hex ? std::optional<int>(settings.gyro_range_dps) : gyro_range_dps_of(rec);
-  if (cal.accel_range_g && ra && *cal.accel_range_g != *ra)
-    throw InputError({cal.source, {}, {}},
-                     fmt::format("the calibration was made at accelerometer range ±{} g but {} is read at ±{} g; bias "
-                                 "and scale differ between ranges: calibrate at ±{} g",
-                                 *cal.accel_range_g, rec.source, *ra, *ra));
-  if (cal.gyro_range_dps && rg && *cal.gyro_range_dps != *rg)
-    throw InputError({cal.source, {}, {}},
-                     fmt::format("the calibration was made at gyroscope range ±{} deg/s but {} is read at ±{} deg/s; "
-                                 "calibrate at ±{} deg/s",
-                                 *cal.gyro_range_dps, rec.source, *rg, *rg));
-}
-
-ImuRecording apply_calibration_file(const std::string& path, const ImuRecording& rec,
-                                    const io::ReadSettings& settings) {
-  const Calibration cal = load_calibration(path);
-  try {
-    check_compatible(cal, rec, settings);
-  } catch (const InputError& e) {
-    throw InputError({path, {}, {}}, e.detail());  // name the calibration file, not the recording it came from
-  }
-  return apply_calibration(rec, cal);
 }
 
 }  // namespace kt::calib

@@ -1,5 +1,5 @@
 #pragma once
-// Sensor calibration from a recording of still poses (issue 5).
+// Sensor calibration from a recording of still poses (docs/calibration.md).
 //
 //   calibrate():  detect still poses -> reject unusable poses (saturated, not
 //   gravity-only, moving, rotating) -> check the sphere coverage -> fit the
@@ -142,11 +142,12 @@ ImuRecording apply_calibration(const ImuRecording& rec, const Calibration& cal);
 /// bias and scale differ between ranges.
 void check_compatible(const Calibration& cal, const ImuRecording& rec, const io::ReadSettings& settings);
 
-/// What `kicktrack analyze --calibration FILE.json` does before every method:
-/// load_calibration(path), check_compatible (throws for another range
-/// setting), apply_calibration. Throws kt::InputError naming the file.
-ImuRecording apply_calibration_file(const std::string& path, const ImuRecording& rec,
-                                    const io::ReadSettings& settings);
+/// What `kicktrack analyze --calibration FILE.json` does for every input:
+/// load_calibration(path), then check_compatible with the recording (throws for
+/// another range setting). Throws kt::InputError naming the file. The result is
+/// applied as the first stage of pipeline::analyze (AnalyzeSettings::calibration).
+Calibration load_compatible_calibration(const std::string& path, const ImuRecording& rec,
+                                        const io::ReadSettings& settings);
 
 /// The range setting a recording was read with, from its full-scale field
 /// (hex input only; 32767 / sensitivity, hex_codec.hpp); nullopt if unknown.

@@ -9,6 +9,7 @@
 
 #include "kicktrack/calib/coverage.hpp"
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/core/require.hpp"
 #include "kicktrack/io/atomic_dir.hpp"
 #include "kicktrack/io/hex_codec.hpp"
 #include "kicktrack/io/write_recording.hpp"
@@ -60,18 +61,18 @@ AccelModel equivalent_accel_model(const SensorErrorsTruth& e) {
 }
 
 void CalibrationSimSettings::validate() const {
-  auto bad = [](const std::string& w) { throw InputError({}, "calibration simulation: " + w); };
-  if (poses < 1 || poses > 1000) bad("poses must be in 1..1000");
-  if (!(pose_duration_s > 0.0) || !(move_duration_s > 0.0)) bad("durations must be > 0");
-  if (!(rate_hz > 0.0)) bad("rate_hz must be > 0");
-  if (accel_range_g != 4 && accel_range_g != 8 && accel_range_g != 16 && accel_range_g != 30)
-    bad("accel_range_g must be 4, 8, 16 or 30");
-  if (gyro_range_dps != 500 && gyro_range_dps != 1000 && gyro_range_dps != 2000 && gyro_range_dps != 4000)
-    bad("gyro_range_dps must be 500, 1000, 2000 or 4000");
-  if (max_accel_bias_mps2 < 0 || max_accel_scale_error < 0 || max_accel_misalignment_rad < 0 ||
-      max_gyro_bias_radps < 0 || max_gyro_scale_error < 0 || max_gyro_misalignment_rad < 0 ||
-      accel_noise_density_mps2_per_rthz < 0 || gyro_noise_density_radps_per_rthz < 0)
-    bad("error bounds and noise densities must be >= 0");
+  constexpr std::string_view what = "calibration simulation";
+  require(poses >= 1 && poses <= 1000, what, "poses must be in 1..1000");
+  require(pose_duration_s > 0.0 && move_duration_s > 0.0, what, "durations must be > 0");
+  require(rate_hz > 0.0, what, "rate_hz must be > 0");
+  require(accel_range_g == 4 || accel_range_g == 8 || accel_range_g == 16 || accel_range_g == 30, what,
+          "accel_range_g must be 4, 8, 16 or 30");
+  require(gyro_range_dps == 500 || gyro_range_dps == 1000 || gyro_range_dps == 2000 || gyro_range_dps == 4000, what,
+          "gyro_range_dps must be 500, 1000, 2000 or 4000");
+  require(!(max_accel_bias_mps2 < 0 || max_accel_scale_error < 0 || max_accel_misalignment_rad < 0 ||
+            max_gyro_bias_radps < 0 || max_gyro_scale_error < 0 || max_gyro_misalignment_rad < 0 ||
+            accel_noise_density_mps2_per_rthz < 0 || gyro_noise_density_radps_per_rthz < 0),
+          what, "error bounds and noise densities must be >= 0");
 }
 
 SimulatedCalibration simulate_calibration(const CalibrationSimSettings& s) {

@@ -5,13 +5,10 @@
 #include <string>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/core/require.hpp"
 
 namespace kt::calib {
 namespace {
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw InputError({}, "still-pose settings: " + what);
-}
 
 /// Windowed RMS-over-axes standard deviation around each sample, with prefix
 /// sums (O(n)). Values are centred on the first sample to avoid cancellation.
@@ -44,24 +41,18 @@ double quantile(std::vector<double> v, double q) {
   return v[k];
 }
 
-double sample_rate_hz(const ImuRecording& rec) {
-  if (rec.nominal_rate_hz > 0.0) return rec.nominal_rate_hz;
-  if (rec.size() >= 2 && rec.t_s.back() > rec.t_s.front())
-    return static_cast<double>(rec.size() - 1) / (rec.t_s.back() - rec.t_s.front());
-  return 0.0;
-}
-
 }  // namespace
 
 void StillPoseSettings::validate() const {
-  require(window_s > 0.0, "window_s must be > 0, got " + std::to_string(window_s));
-  require(min_duration_s > 0.0, "min_duration_s must be > 0");
-  require(trim_s >= 0.0, "trim_s must be >= 0");
-  require(noise_floor_quantile > 0.0 && noise_floor_quantile < 1.0, "noise_floor_quantile must be in (0, 1)");
-  require(noise_floor_factor >= 1.0, "noise_floor_factor must be >= 1");
-  require(min_accel_std_mps2 > 0.0 && max_accel_std_mps2 >= min_accel_std_mps2,
+  constexpr std::string_view what = "still-pose settings";
+  require(window_s > 0.0, what, "window_s must be > 0, got " + std::to_string(window_s));
+  require(min_duration_s > 0.0, what, "min_duration_s must be > 0");
+  require(trim_s >= 0.0, what, "trim_s must be >= 0");
+  require(noise_floor_quantile > 0.0 && noise_floor_quantile < 1.0, what, "noise_floor_quantile must be in (0, 1)");
+  require(noise_floor_factor >= 1.0, what, "noise_floor_factor must be >= 1");
+  require(min_accel_std_mps2 > 0.0 && max_accel_std_mps2 >= min_accel_std_mps2, what,
           "need 0 < min_accel_std_mps2 <= max_accel_std_mps2");
-  require(min_gyro_std_radps > 0.0 && max_gyro_std_radps >= min_gyro_std_radps,
+  require(min_gyro_std_radps > 0.0 && max_gyro_std_radps >= min_gyro_std_radps, what,
           "need 0 < min_gyro_std_radps <= max_gyro_std_radps");
 }
 
@@ -100,8 +91,7 @@ StillPose summarise_pose(const ImuRecording& rec, std::size_t first, std::size_t
 
 StillPoseDetection detect_still_poses(const ImuRecording& rec, const StillPoseSettings& settings) {
   settings.validate();
-  const double rate = sample_rate_hz(rec);
-  if (!(rate > 0.0)) throw InputError({rec.source, {}, {}}, "calibration needs a sample rate (time column or --rate-hz)");
+  const double rate = nominal_rate_hz(rec);  // the reader's (core/require.hpp)
   const auto half = static_cast<std::size_t>(std::max(1.0, std::round(0.5 * settings.window_s * rate)));
   if (rec.size() < 2 * half + 1)
     throw InputError({rec.source, {}, {}}, "recording has " + std::to_string(rec.size()) +

@@ -1,1 +1,1 @@
-kicktrack_module(core SOURCES error.cpp)
+kicktrack_module(core SOURCES error.cpp require.cpp)

@@ -53,9 +53,17 @@ struct Trajectory {
   std::size_t size() const { return t_s.size(); }
 };
 
+/// The reconstruction methods (motion/method.hpp dispatches; to_string gives
+/// the names used on the command line and in kicks.json).
+enum class Method {
+  Paper,     ///< Yu, Huang & Ma 2022, section 2, step by step (docs/method-paper.md)
+  Smoothed,  ///< ESKF + ZUPT + RTS smoother (docs/method-smoothed.md); the default
+};
+
 /// What every reconstruction method returns.
 struct Reconstruction {
-  std::string method;                ///< "paper", "smoothed", ...
+  /// The method that made it; empty for a trajectory no method made (the simulator's truth).
+  std::optional<Method> method;
   Trajectory trajectory;
   /// Per sample: 1 when the method judged the sensor still (its zero-velocity
   /// or velocity-reset rule fired), 0 otherwise. Kick detection segments on it.

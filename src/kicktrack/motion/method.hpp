@@ -9,13 +9,8 @@
 
 namespace kt {
 
-enum class Method {
-  Paper,     ///< Yu, Huang & Ma 2022, section 2, step by step
-  Smoothed,  ///< ESKF + ZUPT + RTS smoother (the default once issue 4 lands)
-};
-
 struct MethodSettings {
-  Method method = Method::Paper;
+  Method method = Method::Smoothed;  ///< the default of `kicktrack analyze` too
   PaperSettings paper;
   SmoothedSettings smoothed;
   void validate() const;

@@ -1,4 +1,4 @@
 kicktrack_module(pipeline
   SOURCES
     analyze.cpp
-  DEPS kicktrack_motion kicktrack_kick kicktrack_core)
+  DEPS kicktrack_calib kicktrack_motion kicktrack_kick kicktrack_core)

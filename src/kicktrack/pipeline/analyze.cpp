@@ -10,13 +10,14 @@ void AnalyzeSettings::validate() const {
   kicks.validate();
 }
 
-Analysis analyze(const ImuRecording& rec, const AnalyzeSettings& s) {
+Analysis analyze(ImuRecording rec, const AnalyzeSettings& s) {
   s.validate();
   Analysis a;
-  a.reconstruction = reconstruct(rec, s.method);
+  a.recording = s.calibration ? calib::apply_calibration(rec, *s.calibration) : std::move(rec);
+  a.reconstruction = reconstruct(a.recording, s.method);
   KickDetection det = detect_kicks(a.reconstruction, s.kicks);
   a.kicks = std::move(det.kicks);
-  a.warnings = rec.warnings;
+  a.warnings = a.recording.warnings;
   a.warnings.insert(a.warnings.end(), a.reconstruction.warnings.begin(), a.reconstruction.warnings.end());
   a.warnings.insert(a.warnings.end(), det.warnings.begin(), det.warnings.end());
   if (s.frame == OutputFrame::Kick) {

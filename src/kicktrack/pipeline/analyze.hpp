@@ -1,9 +1,10 @@
 #pragma once
 // The whole analysis of one recording, as the paper orders it:
-//   reconstruct (method) -> detect kicks -> kick metrics -> (optional) kick frame.
-// Calibration, when given, is applied to the recording before this (calib/).
+//   (optional) calibrate -> reconstruct (method) -> detect kicks -> kick metrics -> (optional) kick frame.
+#include <optional>
 #include <vector>
 
+#include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/types.hpp"
 #include "kicktrack/kick/metrics.hpp"
 #include "kicktrack/motion/method.hpp"
@@ -16,6 +17,9 @@ enum class OutputFrame {
 };
 
 struct AnalyzeSettings {
+  /// Applied to the recording first (calib::apply_calibration; `analyze
+  /// --calibration FILE.json`, loaded by calib::load_compatible_calibration).
+  std::optional<calib::Calibration> calibration;
   MethodSettings method;
   KickSettings kicks;
   OutputFrame frame = OutputFrame::World;
@@ -23,11 +27,13 @@ struct AnalyzeSettings {
 };
 
 struct Analysis {
+  ImuRecording recording;  ///< the recording the method ran on: the input, calibrated when a calibration was given
   Reconstruction reconstruction;
   std::vector<KickMetrics> kicks;
   std::vector<Warning> warnings;  ///< reader + method + kick detection, in that order
 };
 
-Analysis analyze(const ImuRecording& rec, const AnalyzeSettings& settings);
+/// Takes the recording by value (move it in: it comes back in Analysis::recording).
+Analysis analyze(ImuRecording rec, const AnalyzeSettings& settings);
 
 }  // namespace kt

@@ -91,7 +91,6 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
   const Mat3 R_out_world = Eigen::AngleAxisd(-yaw0, Vec3::UnitZ()).toRotationMatrix();
   const Vec3 p0 = first.p_world_m.v;
   Reconstruction& truth = sim.truth;
-  truth.method = "truth";
   Trajectory& traj = truth.trajectory;
   const std::size_t m = sensed.kept.size();
   traj.t_s.resize(m);

@@ -45,7 +45,7 @@ TEST(SmoothedMethod, NoiseFreeFastKickAt100HzIsReproduced) {
   EXPECT_LT(e.v_max, 0.02);
   EXPECT_LT(e.peak_speed_rel, 0.003);
   EXPECT_LT(e.height, 0.003);
-  EXPECT_EQ(r.method, "smoothed");
+  EXPECT_EQ(r.method, Method::Smoothed);
   ASSERT_EQ(r.stationary.size(), rec.size());
   EXPECT_EQ(r.stationary[10], 1);
   EXPECT_EQ(r.stationary[130], 0);

@@ -191,7 +191,7 @@ IntegrationResult integrate_with_resets(const std::vector<double>& t_s, std::vec
 }
 
 int reset_sample_count(const PaperSettings& s, double rate_hz) {
-  if (!s.reset_count_scales_with_rate || rate_hz <= 0.0) return s.reset_after_zero_samples;
+  if (!s.reset_count_scales_with_rate) return s.reset_after_zero_samples;
   const double n = std::round(s.reset_after_zero_samples * rate_hz / 100.0);
   return std::max(1, static_cast<int>(n));
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/core/require.hpp"
 #include "kicktrack/motion/method.hpp"
 #include "kicktrack/motion/paper/paper_stages.hpp"
 #include "kicktrack/motion/saturation.hpp"
@@ -10,20 +11,17 @@
 namespace kt {
 
 void PaperSettings::validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v))
-      throw InputError({}, std::string("paper method: ") + name + " must be a positive number");
-  };
-  positive(gravity_window_s, "gravity_window_s");
-  if (!(accel_deadband_mps2 >= 0.0)) throw InputError({}, "paper method: accel_deadband_mps2 must be >= 0");
-  if (!(velocity_threshold_mps >= 0.0)) throw InputError({}, "paper method: velocity_threshold_mps must be >= 0");
-  if (reset_after_zero_samples < 1) throw InputError({}, "paper method: reset_after_zero_samples must be >= 1");
+  constexpr std::string_view what = "paper method";
+  require(gravity_window_s > 0.0 && std::isfinite(gravity_window_s), what, "gravity_window_s must be a positive number");
+  require(accel_deadband_mps2 >= 0.0, what, "accel_deadband_mps2 must be >= 0");
+  require(velocity_threshold_mps >= 0.0, what, "velocity_threshold_mps must be >= 0");
+  require(reset_after_zero_samples >= 1, what, "reset_after_zero_samples must be >= 1");
 }
 
 Reconstruction reconstruct_paper(const ImuRecording& rec, const PaperSettings& s) {
   s.validate();
   Reconstruction out;
-  out.method = "paper";
+  out.method = Method::Paper;
   const std::size_t n = rec.size();
   if (n < 2) throw InputError({rec.source, {}, {}}, "the recording holds fewer than 2 samples");
 
@@ -63,7 +61,7 @@ Reconstruction reconstruct_paper(const ImuRecording& rec, const PaperSettings& s
     accel_db = paper::apply_deadband(std::move(accel_world), s.accel_deadband_mps2, s.deadband_mode);
   }
   // ... and trapezoidal double integration with the stationary rule (eq. 11).
-  const int reset_n = paper::reset_sample_count(s, rec.nominal_rate_hz);
+  const int reset_n = paper::reset_sample_count(s, nominal_rate_hz(rec));  // the reader's rate (core/require.hpp)
   paper::IntegrationResult integ = paper::integrate_with_resets(rec.t_s, std::move(accel_db), reset_n, s);
 
   out.trajectory.t_s = rec.t_s;

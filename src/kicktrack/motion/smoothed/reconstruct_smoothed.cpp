@@ -7,6 +7,7 @@
 #include <string>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/core/require.hpp"
 #include "kicktrack/motion/method.hpp"
 #include "kicktrack/motion/saturation.hpp"
 #include "kicktrack/motion/saturation_bridge.hpp"
@@ -23,39 +24,38 @@ namespace {
 constexpr double kVelocityNoiseWarnScale = 4.0;
 }  // namespace
 
+namespace {
+constexpr std::string_view kSettingsName = "smoothed method";  ///< prefix of the settings' error messages
+}  // namespace
+
 void SmoothedNoise::validate() const {
-  auto non_negative = [](double v, const char* name) {
-    if (!(v >= 0.0) || !std::isfinite(v)) throw InputError({}, std::string("smoothed method: ") + name + " must be >= 0");
-  };
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw InputError({}, std::string("smoothed method: ") + name + " must be > 0");
-  };
-  positive(accel_noise_density_mps2_per_sqrthz, "accel_noise_density_mps2_per_sqrthz");
-  positive(gyro_noise_density_radps_per_sqrthz, "gyro_noise_density_radps_per_sqrthz");
-  non_negative(accel_relative_noise_per_sqrthz, "accel_relative_noise_per_sqrthz");
-  non_negative(gyro_relative_noise_per_sqrthz, "gyro_relative_noise_per_sqrthz");
-  non_negative(accel_bias_walk_mps3_per_sqrthz, "accel_bias_walk_mps3_per_sqrthz");
-  non_negative(gyro_bias_walk_radps2_per_sqrthz, "gyro_bias_walk_radps2_per_sqrthz");
-  positive(accel_bias_sigma_mps2, "accel_bias_sigma_mps2");
-  non_negative(accel_scale_sigma_fraction, "accel_scale_sigma_fraction");
-  non_negative(accel_cross_axis_sigma_fraction, "accel_cross_axis_sigma_fraction");
-  non_negative(gyro_scale_sigma_fraction, "gyro_scale_sigma_fraction");
-  non_negative(gyro_cross_axis_sigma_fraction, "gyro_cross_axis_sigma_fraction");
-  positive(gyro_bias_sigma_floor_radps, "gyro_bias_sigma_floor_radps");
-  positive(zupt_sigma_mps, "zupt_sigma_mps");
-  non_negative(zupt_lever_arm_m, "zupt_lever_arm_m");
-  positive(zaru_sigma_radps, "zaru_sigma_radps");
-  non_negative(zaru_min_still_s, "zaru_min_still_s");
-  non_negative(zaru_gate_chi2, "zaru_gate_chi2");
-  non_negative(saturation_excess_fraction, "saturation_excess_fraction");
-  non_negative(saturation_bridged_excess_fraction, "saturation_bridged_excess_fraction");
-  non_negative(saturation_bridged_relative, "saturation_bridged_relative");
-  non_negative(level_ground_sigma_m, "level_ground_sigma_m");
-  if (velocity_noise_batch < 0) throw InputError({}, "smoothed method: velocity_noise_batch must be >= 0");
-  if (!(velocity_noise_min_scale > 0.0) || !(velocity_noise_max_scale >= velocity_noise_min_scale) || !std::isfinite(velocity_noise_max_scale))
-    throw InputError({}, "smoothed method: velocity_noise_min_scale must be > 0 and <= velocity_noise_max_scale");
-  positive(gravity_mps2, "gravity_mps2");
-  non_negative(gravity_sigma_mps2, "gravity_sigma_mps2");
+  require_positive(accel_noise_density_mps2_per_sqrthz, kSettingsName, "accel_noise_density_mps2_per_sqrthz");
+  require_positive(gyro_noise_density_radps_per_sqrthz, kSettingsName, "gyro_noise_density_radps_per_sqrthz");
+  require_non_negative(accel_relative_noise_per_sqrthz, kSettingsName, "accel_relative_noise_per_sqrthz");
+  require_non_negative(gyro_relative_noise_per_sqrthz, kSettingsName, "gyro_relative_noise_per_sqrthz");
+  require_non_negative(accel_bias_walk_mps3_per_sqrthz, kSettingsName, "accel_bias_walk_mps3_per_sqrthz");
+  require_non_negative(gyro_bias_walk_radps2_per_sqrthz, kSettingsName, "gyro_bias_walk_radps2_per_sqrthz");
+  require_positive(accel_bias_sigma_mps2, kSettingsName, "accel_bias_sigma_mps2");
+  require_non_negative(accel_scale_sigma_fraction, kSettingsName, "accel_scale_sigma_fraction");
+  require_non_negative(accel_cross_axis_sigma_fraction, kSettingsName, "accel_cross_axis_sigma_fraction");
+  require_non_negative(gyro_scale_sigma_fraction, kSettingsName, "gyro_scale_sigma_fraction");
+  require_non_negative(gyro_cross_axis_sigma_fraction, kSettingsName, "gyro_cross_axis_sigma_fraction");
+  require_positive(gyro_bias_sigma_floor_radps, kSettingsName, "gyro_bias_sigma_floor_radps");
+  require_positive(zupt_sigma_mps, kSettingsName, "zupt_sigma_mps");
+  require_non_negative(zupt_lever_arm_m, kSettingsName, "zupt_lever_arm_m");
+  require_positive(zaru_sigma_radps, kSettingsName, "zaru_sigma_radps");
+  require_non_negative(zaru_min_still_s, kSettingsName, "zaru_min_still_s");
+  require_non_negative(zaru_gate_chi2, kSettingsName, "zaru_gate_chi2");
+  require_non_negative(saturation_excess_fraction, kSettingsName, "saturation_excess_fraction");
+  require_non_negative(saturation_bridged_excess_fraction, kSettingsName, "saturation_bridged_excess_fraction");
+  require_non_negative(saturation_bridged_relative, kSettingsName, "saturation_bridged_relative");
+  require_non_negative(level_ground_sigma_m, kSettingsName, "level_ground_sigma_m");
+  require(velocity_noise_batch >= 0, kSettingsName, "velocity_noise_batch must be >= 0");
+  require(velocity_noise_min_scale > 0.0 && velocity_noise_max_scale >= velocity_noise_min_scale &&
+              std::isfinite(velocity_noise_max_scale),
+          kSettingsName, "velocity_noise_min_scale must be > 0 and <= velocity_noise_max_scale");
+  require_positive(gravity_mps2, kSettingsName, "gravity_mps2");
+  require_non_negative(gravity_sigma_mps2, kSettingsName, "gravity_sigma_mps2");
 }
 
 void SmoothedSettings::validate() const {
@@ -63,33 +63,16 @@ void SmoothedSettings::validate() const {
   gravity_check.validate();
   noise.validate();
   saturation_bridge.validate();
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw InputError({}, std::string("smoothed method: ") + name + " must be > 0");
-  };
-  positive(covariance_step_s, "covariance_step_s");
-  positive(still_covariance_step_s, "still_covariance_step_s");
-  positive(max_window_s, "max_window_s");
-  auto non_negative = [](double v, const char* name) {
-    if (!(v >= 0.0) || !std::isfinite(v)) throw InputError({}, std::string("smoothed method: ") + name + " must be >= 0");
-  };
-  non_negative(smoothing_rest_s, "smoothing_rest_s");
-  non_negative(transition_substep_s, "transition_substep_s");
-  positive(min_initial_still_s, "min_initial_still_s");
-  positive(fallback_initial_s, "fallback_initial_s");
+  require_positive(covariance_step_s, kSettingsName, "covariance_step_s");
+  require_positive(still_covariance_step_s, kSettingsName, "still_covariance_step_s");
+  require_positive(max_window_s, kSettingsName, "max_window_s");
+  require_non_negative(smoothing_rest_s, kSettingsName, "smoothing_rest_s");
+  require_non_negative(transition_substep_s, kSettingsName, "transition_substep_s");
+  require_positive(min_initial_still_s, kSettingsName, "min_initial_still_s");
+  require_positive(fallback_initial_s, kSettingsName, "fallback_initial_s");
 }
 
 namespace {
-
-double sample_rate_hz(const ImuRecording& rec) {
-  if (rec.nominal_rate_hz > 0.0) return rec.nominal_rate_hz;
-  std::vector<double> dt;
-  dt.reserve(rec.size());
-  for (std::size_t i = 1; i < rec.size(); ++i)
-    if (rec.t_s[i] > rec.t_s[i - 1]) dt.push_back(rec.t_s[i] - rec.t_s[i - 1]);
-  if (dt.empty()) throw InputError({rec.source, {}, {}}, "time stamps do not advance; expected increasing times");
-  std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
-  return 1.0 / dt[dt.size() / 2];
-}
 
 /// Full scale per axis: the reader's when known, else the largest magnitude seen on the axis.
 FullScale full_scale_of(const ImuRecording& rec) {
@@ -149,10 +132,10 @@ Warning saturation_warning(const ImuRecording& rec, const std::vector<std::uint8
 Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSettings& settings) {
   settings.validate();
   if (rec.size() < 2) throw InputError({rec.source, {}, {}}, "the smoothed method needs at least 2 samples");
-  const double rate_hz = sample_rate_hz(rec);
+  const double rate_hz = nominal_rate_hz(rec);  // the reader's (core/require.hpp)
 
   Reconstruction out;
-  out.method = "smoothed";
+  out.method = Method::Smoothed;
   out.saturated = detect_saturation(rec);
   // Clipped runs reconstructed from their neighbours (saturation_bridge.hpp); `imu` is what the filter sees.
   const FullScale full_scale = full_scale_of(rec);
@@ -191,9 +174,8 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
                             rec.t_s[0]});
   // The adaptive velocity noise (SmoothedNoise::velocity_noise_batch) raised
   // the accelerometer's noise by more than 2x in sigma: the recording
-  // integrates far worse than the model of the sensor says (gaitmap's
-  // NilsPods: 3.5x / 1.9x). The results stand with widened sigmas, but the
-  // user should know.
+  // integrates far worse than the model of the sensor says. The results stand
+  // with widened sigmas, but the user should know.
   if (track.velocity_noise_scale > kVelocityNoiseWarnScale) {
     char msg[320];
     std::snprintf(msg, sizeof msg,

@@ -4,18 +4,17 @@
 #include <string>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/core/require.hpp"
 #include "kicktrack/motion/attitude/rotation_vector.hpp"
 #include "kicktrack/motion/stationary/shoe_detector.hpp"
 
 namespace kt {
 
 void GravityCheckSettings::validate() const {
-  auto non_negative = [](double v, const char* name) {
-    if (!(v >= 0.0) || !std::isfinite(v)) throw InputError({}, std::string("gravity check: ") + name + " must be >= 0");
-  };
-  non_negative(gyro_relative_sigma, "gyro_relative_sigma");
-  non_negative(gyro_bias_sigma_radps, "gyro_bias_sigma_radps");
-  non_negative(tilt_sigma0_rad, "tilt_sigma0_rad");
+  constexpr std::string_view what = "gravity check";
+  require_non_negative(gyro_relative_sigma, what, "gyro_relative_sigma");
+  require_non_negative(gyro_bias_sigma_radps, what, "gyro_bias_sigma_radps");
+  require_non_negative(tilt_sigma0_rad, what, "tilt_sigma0_rad");
 }
 
 namespace {

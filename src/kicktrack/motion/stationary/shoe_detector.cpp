@@ -5,21 +5,20 @@
 #include <string>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/core/require.hpp"
 
 namespace kt {
 
 void ShoeSettings::validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw InputError({}, std::string("stationary detector: ") + name + " must be > 0");
-  };
-  positive(window_s, "window_s");
-  positive(accel_noise_density_mps2_per_sqrthz, "accel_noise_density_mps2_per_sqrthz");
-  positive(gyro_noise_density_radps_per_sqrthz, "gyro_noise_density_radps_per_sqrthz");
-  positive(plant_accel_tolerance_mps2, "plant_accel_tolerance_mps2");
-  positive(plant_gyro_tolerance_radps, "plant_gyro_tolerance_radps");
-  positive(noise_estimate_s, "noise_estimate_s");
-  if (min_window_samples < 1) throw InputError({}, "stationary detector: min_window_samples must be >= 1");
-  if (!std::isfinite(false_alarm_z)) throw InputError({}, "stationary detector: false_alarm_z must be finite");
+  constexpr std::string_view what = "stationary detector";
+  require_positive(window_s, what, "window_s");
+  require_positive(accel_noise_density_mps2_per_sqrthz, what, "accel_noise_density_mps2_per_sqrthz");
+  require_positive(gyro_noise_density_radps_per_sqrthz, what, "gyro_noise_density_radps_per_sqrthz");
+  require_positive(plant_accel_tolerance_mps2, what, "plant_accel_tolerance_mps2");
+  require_positive(plant_gyro_tolerance_radps, what, "plant_gyro_tolerance_radps");
+  require_positive(noise_estimate_s, what, "noise_estimate_s");
+  require(min_window_samples >= 1, what, "min_window_samples must be >= 1");
+  require(std::isfinite(false_alarm_z), what, "false_alarm_z must be finite");
 }
 
 double chi_square_quantile(double dof, double z) {
