@@ -3,5 +3,5 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install-deps.sh" --if-missing
-KICKTRACK_CMAKE_ARGS="-DKICKTRACK_WERROR=${KICKTRACK_WERROR:-OFF}" "$root/scripts/build.sh"
+KICKTRACK_CMAKE_ARGS="-DKICKTRACK_WERROR=${KICKTRACK_WERROR:-ON}" "$root/scripts/build.sh"
 ctest --test-dir "$root/build" --output-on-failure -j"$(nproc)"
