@@ -125,8 +125,10 @@ struct JobResult {
   std::vector<std::string> file_refused;  ///< per input: the reader's message when it refused the file
 };
 
-RecordingScore run_method(const sim::Simulation& sim, const ImuRecording& rec, Method m, double& seconds) {
+RecordingScore run_method(const sim::Simulation& sim, const ImuRecording& rec, Method m, double& seconds,
+                          const std::optional<calib::Calibration>& calibration = std::nullopt) {
   AnalyzeSettings as;
+  as.calibration = calibration;  // the first stage of analyze, as `analyze --calibration` runs it
   as.method.method = m;
   as.method.smoothed = g_smoothed;
   const auto t0 = std::chrono::steady_clock::now();
@@ -175,9 +177,8 @@ JobResult run_job(const sim::Simulation& sim, const std::vector<Method>& methods
     for (std::size_t i = 0; i < methods.size(); ++i) r.rows[methods.size() + i] = score_failure(sim);
     return r;
   }
-  const ImuRecording corrected = calib::apply_calibration(sim.recording, *cal.calibration);
   for (std::size_t i = 0; i < methods.size(); ++i)
-    r.rows[methods.size() + i] = run_method(sim, corrected, methods[i], r.seconds[methods.size() + i]);
+    r.rows[methods.size() + i] = run_method(sim, sim.recording, methods[i], r.seconds[methods.size() + i], cal.calibration);
   return r;
 }
 
