@@ -158,7 +158,7 @@ TEST(CliAnalyze, SignalsCsvOnlyWithTheSignalsOption) {
   EXPECT_EQ(slurp(dir / "with" / "trajectory.csv"), slurp(dir / "plain" / "trajectory.csv"));
   const std::string sig = slurp(dir / "with" / "signals.csv");
   EXPECT_EQ(sig.substr(0, sig.find('\n')),
-            "t_s,ax_mps2,ay_mps2,az_mps2,gx_radps,gy_radps,gz_radps,stationary,saturated");
+            "t_s,ax_mps2,ay_mps2,az_mps2,gx_radps,gy_radps,gz_radps,stationary,saturated,still_test,stance_test");
   const auto j = nlohmann::json::parse(slurp(dir / "with" / "kicks.json"));
   EXPECT_EQ(static_cast<std::size_t>(std::count(sig.begin(), sig.end(), '\n')) - 1, j["samples"].get<std::size_t>());
   // Row 1 is the file's first sample (0, 0.853658537 deg/s, ..., -0.436523438 g, ...) in SI units.

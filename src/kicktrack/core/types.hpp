@@ -66,7 +66,9 @@ struct Reconstruction {
   std::optional<Method> method;
   Trajectory trajectory;
   /// Per sample: 1 when the method judged the sensor still (its zero-velocity
-  /// or velocity-reset rule fired), 0 otherwise. Kick detection segments on it.
+  /// or velocity-reset rule fired), 2 on the stance of a running foot (the
+  /// smoothed method's accepted candidate stances: short, and always a
+  /// boundary between motions), 0 otherwise. Kick detection segments on it.
   std::vector<std::uint8_t> stationary;
   /// Per sample bit mask of saturated axes: bits 0-2 accel x,y,z; bits 3-5 gyro x,y,z.
   std::vector<std::uint8_t> saturated;
@@ -76,6 +78,12 @@ struct Reconstruction {
   /// current motion (the last still sample before it), so that the kick
   /// metrics can turn p_sigma_m[backswing_top].z() into backswing_height_sigma_m.
   std::vector<Vec3> p_sigma_m;
+  /// The zero-velocity detector's statistics over its threshold per sample
+  /// (empty when the method has none): still_test < 1 is a still sample,
+  /// stance_test the candidate-stance statistic over the same threshold (a
+  /// candidate below its stride's own threshold, 1 to stance_max_threshold;
+  /// motion/stationary/shoe_detector.hpp).
+  std::vector<float> still_test, stance_test;
   std::vector<Warning> warnings;
 };
 

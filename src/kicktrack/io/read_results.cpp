@@ -145,7 +145,7 @@ AnalysisDir read_analysis_dir(const fs::path& dir) {
     for (const auto& r : rows) a.trajectory.q_world_sensor.push_back(Quat(r[1], r[2], r[3], r[4]).normalized());
   }
   if (fs::exists(dir / "signals.csv")) {
-    const auto rows = read_numeric_csv(dir / "signals.csv", 9, false, "t_s,ax_mps2");
+    const auto rows = read_numeric_csv(dir / "signals.csv", 9, true, "t_s,ax_mps2");
     for (const auto& r : rows) {
       a.signals.t_s.push_back(r[0]);
       a.signals.accel_mps2.emplace_back(r[1], r[2], r[3]);

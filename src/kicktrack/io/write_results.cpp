@@ -87,14 +87,18 @@ void write_attitude_csv(const Trajectory& tr, const std::filesystem::path& file)
 
 void write_signals_csv(const ImuRecording& rec, const Reconstruction& recon, const std::filesystem::path& file) {
   TextFile f(file);
-  f.write("t_s,ax_mps2,ay_mps2,az_mps2,gx_radps,gy_radps,gz_radps,stationary,saturated\n");
+  f.write("t_s,ax_mps2,ay_mps2,az_mps2,gx_radps,gy_radps,gz_radps,stationary,saturated,still_test,stance_test\n");
   for (std::size_t k = 0; k < rec.size(); ++k) {
     const Vec3& a = rec.accel_mps2[k];
     const Vec3& g = rec.gyro_radps[k];
     const int still = k < recon.stationary.size() ? recon.stationary[k] : 0;
     const int sat = k < recon.saturated.size() ? recon.saturated[k] : 0;
     // the flags are small integers: 0 decimals gives the same text as "{}"
-    f.fixed_row<6, 5, 5, 5, 6, 6, 6, 0, 0>({rec.t_s[k], a.x(), a.y(), a.z(), g.x(), g.y(), g.z(), double(still), double(sat)});
+    // the detector's statistics over its threshold (core/types.hpp); -1 when the method has none
+    const double still_test = k < recon.still_test.size() ? recon.still_test[k] : -1.0;
+    const double stance_test = k < recon.stance_test.size() ? recon.stance_test[k] : -1.0;
+    f.fixed_row<6, 5, 5, 5, 6, 6, 6, 0, 0, 3, 3>(
+        {rec.t_s[k], a.x(), a.y(), a.z(), g.x(), g.y(), g.z(), double(still), double(sat), still_test, stance_test});
   }
   f.close();
 }

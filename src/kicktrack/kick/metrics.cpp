@@ -14,6 +14,8 @@ void KickSettings::validate() const {
   if (!(min_backswing_retreat_m >= 0.0)) throw InputError({}, "kick detection: min_backswing_retreat_m must be >= 0");
   if (!(min_still_s >= 0.0)) throw InputError({}, "kick detection: min_still_s must be >= 0");
   if (!(min_motion_s >= 0.0)) throw InputError({}, "kick detection: min_motion_s must be >= 0");
+  if (!(min_peak_to_mean_speed >= 0.0) || !std::isfinite(min_peak_to_mean_speed))
+    throw InputError({}, "kick detection: min_peak_to_mean_speed must be >= 0");
 }
 
 namespace {
@@ -31,13 +33,15 @@ std::vector<Segment> motion_segments(const Reconstruction& rec, const KickSettin
   const std::size_t n = t.size();
   std::vector<std::uint8_t> still(rec.stationary.begin(), rec.stationary.end());
   still.resize(n, 0);
-  // Still runs shorter than min_still_s do not split motion.
+  // Still runs shorter than min_still_s do not split motion; a running
+  // stance (2) always does: it is short by nature.
   for (std::size_t k = 0; k < n;) {
     if (!still[k]) { ++k; continue; }
     std::size_t j = k;
-    while (j < n && still[j]) ++j;
+    bool stance = false;
+    while (j < n && still[j]) stance |= still[j++] == 2;
     const bool at_edge = k == 0 || j == n;
-    if (!at_edge && t[j - 1] - t[k] < s.min_still_s) std::fill(still.begin() + k, still.begin() + j, 0);
+    if (!at_edge && !stance && t[j - 1] - t[k] < s.min_still_s) std::fill(still.begin() + k, still.begin() + j, 0);
     k = j;
   }
   std::vector<Segment> segs;
@@ -113,7 +117,7 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
     out.warnings.push_back({"no_kick", "no kick found: the recording is too short", std::nullopt});
     return out;
   }
-  std::size_t slow = 0, unrested = 0, low = 0, forward_only = 0;
+  std::size_t slow = 0, unrested = 0, low = 0, forward_only = 0, stride = 0;
   for (const Segment& seg : motion_segments(rec, s)) {
     KickMetrics m = kick_metrics(rec, seg.start, seg.end);
     if (m.peak_speed_mps < s.min_peak_speed_mps) { ++slow; continue; }
@@ -125,6 +129,11 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
     // swing; a walking step barely does. The height is the metric's own
     // backswing height (top before the peak minus the rest height at start).
     if (m.backswing_height_m < s.min_backswing_height_m) { ++low; continue; }
+    // A running stride also lifts the foot and reaches 2-3.4x the running
+    // speed at mid-swing; a kick's peak is far above the foot's mean speed
+    // over its motion (docs/kick-metrics.md, "Strides and kicks").
+    const double mean_speed = horizontal(tr.p_world_m[seg.end] - tr.p_world_m[seg.start]).norm() / (tr.t_s[seg.end] - tr.t_s[seg.start]);
+    if (m.peak_speed_mps < s.min_peak_to_mean_speed * mean_speed) { ++stride; continue; }
     // Optionally the foot must also retreat against the kick direction between
     // its start and the peak.
     if (s.min_backswing_retreat_m > 0.0) {
@@ -143,11 +152,12 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
   }
   if (out.kicks.empty()) {
     std::string why = "no kick found";
-    if (slow + unrested + low + forward_only > 0)
+    if (slow + unrested + low + forward_only + stride > 0)
       why += ": " + std::to_string(slow) + " motion(s) slower than " + std::to_string(s.min_peak_speed_mps) +
              " m/s, " + std::to_string(unrested) + " fastest at a still end (velocity not at rest), " + std::to_string(low) + " with a backswing lower than " +
              std::to_string(s.min_backswing_height_m) + " m (steps?) and " + std::to_string(forward_only) +
-             " without a backswing retreat of " + std::to_string(s.min_backswing_retreat_m) + " m";
+             " without a backswing retreat of " + std::to_string(s.min_backswing_retreat_m) + " m, " + std::to_string(stride) +
+             " running stride(s) (peak below " + std::to_string(s.min_peak_to_mean_speed) + "x the mean speed)";
     else
       why += ": the sensor never moved between still phases";
     out.warnings.push_back({"no_kick", why, std::nullopt});

@@ -8,7 +8,7 @@
 namespace kt {
 
 struct KickMetrics {
-  double start_s = 0.0;  ///< end of the still phase before the kick
+  double start_s = 0.0;  ///< end of the still phase (or running stance) before the kick
   double end_s = 0.0;    ///< start of the still phase after it
   double peak_speed_mps = 0.0;
   double peak_speed_time_s = 0.0;
@@ -41,7 +41,12 @@ struct KickSettings {
   /// peak. 0 (the default) does not require it: with a step into the kick the
   /// foot lifts behind the body without going behind its own start point.
   double min_backswing_retreat_m = 0.0;
-  /// Still phases shorter than this do not split a motion segment.
+  /// Its peak speed is at least this many times the foot's mean horizontal
+  /// speed over the motion (displacement / duration): a running stride's
+  /// peak is 2-3.4x it, a kick's 5x and more. 0 turns the rule off.
+  double min_peak_to_mean_speed = 4.0;
+  /// Still phases shorter than this do not split a motion segment (a running
+  /// stance, Reconstruction::stationary = 2, always does).
   double min_still_s = 0.05;
   /// Motion segments shorter than this are ignored (a twitch, not a kick).
   double min_motion_s = 0.15;

@@ -98,6 +98,7 @@ TEST(KickDetection, AStepThatSweepsBackAsItLandsIsNotAKick) {
   EXPECT_LT(m.kick_direction_world.x(), -0.99);  // the "forward swing" points back
   KickSettings s;
   s.min_peak_speed_mps = 0.8 * m.peak_speed_mps;  // fast enough: only the backswing rules decide
+  s.min_peak_to_mean_speed = 0.0;
   const KickDetection d = detect_kicks(r, s);
   EXPECT_TRUE(d.kicks.empty());
   ASSERT_EQ(d.warnings.size(), 1u);
@@ -183,6 +184,55 @@ TEST(KickDetection, SaturationAndSigmaAreCarried) {
   EXPECT_DOUBLE_EQ(*d.kicks[0].backswing_height_sigma_m, 0.02);
   ASSERT_EQ(d.warnings.size(), 1u);
   EXPECT_EQ(d.warnings[0].code, "saturation");
+}
+
+}  // namespace
+}  // namespace kt
+
+namespace kt {
+namespace {
+
+// A run-up: four running strides (2.5 m in 0.5 s, the foot rising 0.35 m,
+// peaking at pi/2 x its mean speed) between 40 ms running stances
+// (Reconstruction::stationary = 2), then a kick straight out of the last
+// stance. Every stride is fast and lifts the foot: only the peak-to-mean
+// rule tells it from the kick, which is found once, from its own stance.
+constexpr double kStrideS = 0.5, kStanceS = 0.04, kStrideM = 2.5;
+Vec3 runup_path(double t) {
+  Vec3 p = Vec3::Zero();
+  for (int i = 0; i < 4; ++i) {
+    const double a = 0.5 + i * kStrideS + kStanceS, b = 0.5 + (i + 1) * kStrideS;
+    p.x() += kStrideM * ramp(t, a, b);
+    p.z() += 0.35 * bump(t, a, b);
+  }
+  const double k0 = 0.5 + 4 * kStrideS + kStanceS;  // the kick: as kick_path, along +x
+  p.x() += -0.4 * ramp(t, k0, k0 + 0.5) + 1.6 * ramp(t, k0 + 0.5, k0 + 0.8);
+  p.z() += 0.5 * bump(t, k0, k0 + 1.0);
+  return p;
+}
+
+TEST(KickDetection, ARunUpKickIsFoundOnceFromItsLastStanceAndNoStrideIsAKick) {
+  Reconstruction r = from_path(1000.0, 5.0, runup_path);
+  // The stances between strides are running stances (2), shorter than min_still_s.
+  const auto n = r.stationary.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = r.trajectory.t_s[k];
+    if (r.stationary[k] && t > 0.6 && t < 0.5 + 4 * kStrideS + kStanceS + 0.01) r.stationary[k] = 2;
+  }
+  KickSettings s;
+  const KickDetection d = detect_kicks(r, s);
+  ASSERT_EQ(d.kicks.size(), 1u);
+  const KickMetrics& k = d.kicks[0];
+  EXPECT_NEAR(k.start_s, 0.5 + 4 * kStrideS + kStanceS, 2e-3);  // the last stance's end
+  EXPECT_NEAR(k.backswing_height_m, 0.5, 1e-3);                  // above that stance
+  // Without the rule every stride is a "kick" too.
+  s.min_peak_to_mean_speed = 0.0;
+  EXPECT_EQ(detect_kicks(r, s).kicks.size(), 5u);
+  // Marked as plain still (1), the 40 ms stances would not split the motion: one long "kick" from the first rest.
+  for (auto& v : r.stationary) v = v ? 1 : 0;
+  const KickDetection merged = detect_kicks(r, s);
+  ASSERT_EQ(merged.kicks.size(), 1u);
+  EXPECT_LT(merged.kicks[0].start_s, 0.6);
 }
 
 }  // namespace

@@ -47,6 +47,7 @@ TEST(KickFrame, SmoothedAnalyticKickInTheKickFrame) {
   KickSettings ks;
   ks.min_backswing_retreat_m = 0.0;  // the analytic swing goes forward only
   ks.min_peak_speed_mps = 1.0;
+  ks.min_peak_to_mean_speed = 0.0;  // a straight swing: its peak is ~2x its mean speed
   std::vector<KickMetrics> kicks = detect_kicks(r, ks).kicks;
   ASSERT_EQ(kicks.size(), 1u);
   const double height = kicks[0].backswing_height_m;

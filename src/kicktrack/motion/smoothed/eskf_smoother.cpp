@@ -150,7 +150,8 @@ class EskfRun {
       record(k);
     }
     if (!still) seen_motion_ = true;
-    for (std::size_t i = block_start_ + 1; i <= k; ++i) out_.stationary[i] = still;
+    const std::uint8_t flag = still ? kind : std::uint8_t{kMoving};  // kStill, or kCandidateStance for an accepted running stance
+    for (std::size_t i = block_start_ + 1; i <= k; ++i) out_.stationary[i] = flag;
     if (kind == kStill) stance_rejections_ = 0;
     node.p_post = f_.P;
     block_start_ = k;

@@ -58,8 +58,9 @@ struct SmoothedTrack {
   Trajectory trajectory;  ///< world frame of the alignment, origin at sample 0
   std::vector<double> speed_sigma_mps;
   std::vector<Vec3> p_sigma_m;
-  /// Per sample: 1 where the filter applied the still-phase updates (the
-  /// still samples, and the candidate stances it accepted), else 0.
+  /// Per sample where the filter applied the still-phase updates: 1 on still
+  /// samples, 2 on the candidate stances it accepted (StillKind,
+  /// stationary/shoe_detector.hpp); else 0.
   std::vector<std::uint8_t> stationary;
   Vec3 final_accel_bias_mps2 = Vec3::Zero();
   Vec3 final_gyro_bias_radps = Vec3::Zero();

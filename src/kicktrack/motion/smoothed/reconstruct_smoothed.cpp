@@ -175,6 +175,10 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   out.speed_sigma_mps = std::move(track.speed_sigma_mps);
   out.p_sigma_m = std::move(track.p_sigma_m);
   out.stationary = std::move(track.stationary);
+  out.still_test.resize(shoe.test_statistic.size());
+  for (std::size_t i = 0; i < shoe.test_statistic.size(); ++i) out.still_test[i] = static_cast<float>(shoe.test_statistic[i] / shoe.threshold);
+  out.stance_test.resize(shoe.stance_statistic.size());
+  for (std::size_t i = 0; i < shoe.stance_statistic.size(); ++i) out.stance_test[i] = static_cast<float>(shoe.stance_statistic[i] / shoe.threshold);
   if (!alignment.from_still_period)
     out.warnings.push_back({"no_initial_still",
                             "the recording does not start with a still period of " + std::to_string(settings.min_initial_still_s) +
