@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 
 #include "kicktrack/motion/method.hpp"
+#include "pyshoe_vicon.hpp"
 #include "real_data.hpp"
 
 namespace kt {
@@ -65,6 +67,32 @@ TEST(SmoothedReal, GaitmapStrideLengthMatchesMocap) {
   EXPECT_LT(std::abs(real::mean(e.length_error_m)), 0.05);
   EXPECT_LT(real::stddev(e.length_error_m), 0.05);
   EXPECT_LT(std::abs(real::mean(e.clearance_error_m)), 0.05);
+}
+
+}  // namespace
+}  // namespace kt
+
+namespace kt {
+namespace {
+
+// pyshoe-vicon (data/real/pyshoe-vicon): walking, a fast walk and runs at
+// 200 Hz against Vicon, default settings, scored as PyShoe scores it (mean
+// horizontal error after the best 2D rigid fit, bench/real/pyshoe_vicon.hpp).
+// Bounds at the measured error plus ~40 % (bench_real prints the table); the
+// runs need the running-stance detection (without it 2.0-9.1 m).
+TEST(SmoothedReal, PyshoeViconWalksAndRunsFollowVicon) {
+  const std::map<std::string, double> bound_m = {
+      {"2017-12-15-17-59-19", 0.08}, {"2017-12-15-17-59-50", 0.19}, {"2017-12-15-18-00-13", 0.07}, {"2017-12-15-18-00-40", 0.18},
+      {"2017-12-15-18-01-18", 0.15}, {"2017-12-15-18-01-51", 0.18}, {"2017-12-15-18-02-28", 0.17}, {"2017-12-15-18-03-05", 0.2},
+      {"2018-02-09-11-29-43", 0.11}, {"2018-02-09-11-32-01", 0.1}};
+  double sum = 0.0;
+  for (const real::PyshoeTrial& t : real::pyshoe_trials()) {
+    const Reconstruction r = reconstruct_smoothed(real::read_pyshoe(kRoot, t.name), SmoothedSettings{});
+    const double err = real::aligned_mean_horizontal_error_m(r.trajectory.p_world_m, real::read_pyshoe_truth(kRoot, t.name).vicon_m);
+    EXPECT_LT(err, bound_m.at(t.name)) << t.name << " (" << t.motion << ")";
+    sum += err;
+  }
+  EXPECT_LT(sum / static_cast<double>(real::pyshoe_trials().size()), 0.12);
 }
 
 }  // namespace
