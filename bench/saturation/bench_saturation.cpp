@@ -39,7 +39,7 @@
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/method.hpp"
-#include "kicktrack/motion/saturation.hpp"
+#include "kicktrack/sensor/saturation.hpp"
 #include "kicktrack/motion/saturation_bridge.hpp"
 #include "kicktrack/pipeline/analyze.hpp"
 #include "kicktrack/sim/simulate.hpp"

@@ -26,7 +26,7 @@
 #include "kicktrack/motion/attitude/rotation_vector.hpp"
 #include "kicktrack/motion/method.hpp"
 #include "kicktrack/motion/paper/paper_stages.hpp"
-#include "kicktrack/motion/saturation.hpp"
+#include "kicktrack/sensor/saturation.hpp"
 #include "kicktrack/motion/smoothed/eskf_smoother.hpp"
 #include "kicktrack/motion/smoothed/initial_alignment.hpp"
 #include "kicktrack/motion/stationary/shoe_detector.hpp"

@@ -8,4 +8,4 @@ kicktrack_module(calib
     calibration.cpp
     calibration_json.cpp
     simulate_calibration.cpp
-  DEPS kicktrack_core kicktrack_io kicktrack_sim kicktrack_motion nlohmann_json::nlohmann_json fmt::fmt)
+  DEPS kicktrack_core kicktrack_io kicktrack_sim kicktrack_sensor nlohmann_json::nlohmann_json fmt::fmt)

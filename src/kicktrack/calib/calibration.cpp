@@ -7,7 +7,7 @@
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/core/units.hpp"
 #include "kicktrack/io/hex_codec.hpp"
-#include "kicktrack/motion/saturation.hpp"
+#include "kicktrack/sensor/saturation.hpp"
 
 namespace kt::calib {
 namespace {
@@ -410,8 +410,8 @@ ImuRecording apply_calibration(const ImuRecording& rec, const Calibration& cal) 
 
 void check_compatible(const Calibration& cal, const ImuRecording& rec, const io::ReadSettings& settings) {
   const bool hex = rec.format == "icm20649-hex";
-  const std::optional<int> ra = hex ? std::optional<int>(settings.accel_range_g) : accel_range_g_of(rec);
-  const std::optional<int> rg = hex ? std::optional<int>(settings.gyro_range_dps) : gyro_range_dps_of(rec);
+  const std::optional<int> ra = hex ? std::optional<int>(io::hex_accel_range_g(settings)) : accel_range_g_of(rec);
+  const std::optional<int> rg = hex ? std::optional<int>(io::hex_gyro_range_dps(settings)) : gyro_range_dps_of(rec);
   if (cal.accel_range_g && ra && *cal.accel_range_g != *ra)
     throw InputError({cal.source, {}, {}},
                      fmt::format("the calibration was made at accelerometer range ±{} g but {} is read at ±{} g; bias "

@@ -19,6 +19,29 @@ struct Warning {
   std::optional<double> time_s;  ///< where in the recording, if it has one place
 };
 
+/// Which axes of one sample are saturated (at or beyond the sensor's full
+/// scale, so the recorded value is not the true one). Channel c = 0, 1, 2 is the
+/// accelerometer's x, y, z axis and c = 3, 4, 5 the gyroscope's; bit c is set
+/// when channel c is saturated. This is the one definition of the layout:
+/// ImuRecording::saturated_mask, Reconstruction::saturated, detect_saturation
+/// (sensor/saturation.hpp) and the saturation bridge all use it.
+using SaturationMask = std::uint8_t;
+inline constexpr SaturationMask kAccelSaturationBits = 0x07;  ///< channels 0-2
+inline constexpr SaturationMask kGyroSaturationBits = 0x38;   ///< channels 3-5
+/// The bit of channel c (0-5).
+constexpr SaturationMask saturation_bit(int channel) { return static_cast<SaturationMask>(1u << channel); }
+
+/// How a sample relates to its time stamp (the sensor's output filter).
+enum class SampleTiming {
+  /// The sample is the signal at its time stamp (or the mean over an interval
+  /// centred on it, which is the same to second order).
+  Instant,
+  /// The sample is the mean over the interval that ends at its time stamp,
+  /// (t_{k-1}, t_k]: a decimating sensor that averages its internal samples
+  /// over each output period; its centre is half a sample earlier.
+  IntervalEnd,
+};
+
 /// One IMU recording in SI units, sensor frame, structure of arrays.
 /// accel_mps2 is specific force (what an accelerometer measures: +9.81 on the
 /// axis pointing up when still), gyro_radps the body angular rate.
@@ -29,15 +52,27 @@ struct ImuRecording {
   std::vector<Vec3> accel_mps2;       ///< specific force, sensor frame
   std::vector<Vec3> gyro_radps;       ///< angular rate, sensor frame
   double nominal_rate_hz = 0.0;       ///< from --rate-hz, or the median of the time steps
-  /// Full-scale limits when known (hex input knows them from the range setting);
-  /// samples at or beyond them are saturated.
+  /// Full-scale limits when known (hex input: the range setting's 32767 LSB;
+  /// CSV: --accel-range-g / --gyro-range-dps); samples at or beyond them are
+  /// saturated (sensor/saturation.hpp).
   std::optional<double> accel_full_scale_mps2;
   std::optional<double> gyro_full_scale_radps;
+  /// The samples' relation to their time stamps and the output filter's group
+  /// delay (s): sample k describes the signal around t_k - sensor_delay_s (its
+  /// instant, or the end of its interval). Set by the reader from the format's
+  /// default or --sample-timing / --sensor-delay-s (docs/input-formats.md).
+  SampleTiming sample_timing = SampleTiming::Instant;
+  double sensor_delay_s = 0.0;
+  /// Optional second, high-g accelerometer on the same axes (CSV columns
+  /// hax,hay,haz): specific force, sensor frame, one per sample; empty when absent.
+  /// Where the main accelerometer saturates, the methods use these values.
+  std::vector<Vec3> high_g_accel_mps2;
+  std::optional<double> high_g_full_scale_mps2;  ///< its full scale when known (--high-g-range-g)
   std::vector<Warning> warnings;      ///< found while reading (gaps, repeated time stamps)
-  /// Per-sample saturation bits of the RAW sensor axes (bits 0-2 accel, 3-5 gyro),
-  /// set by a transformation that moves the values off their clip levels (the
-  /// calibration, calib::apply_calibration); empty: kt::detect_saturation looks at the values.
-  std::vector<std::uint8_t> saturated_mask;
+  /// Per-sample saturation of the RAW sensor axes, set by a transformation that
+  /// moves the values off their clip levels (the calibration,
+  /// calib::apply_calibration); empty: kt::detect_saturation looks at the values.
+  std::vector<SaturationMask> saturated_mask;
 
   std::size_t size() const { return t_s.size(); }
 };
@@ -60,8 +95,8 @@ struct Reconstruction {
   /// Per sample: 1 when the method judged the sensor still (its zero-velocity
   /// or velocity-reset rule fired), 0 otherwise. Kick detection segments on it.
   std::vector<std::uint8_t> stationary;
-  /// Per sample bit mask of saturated axes: bits 0-2 accel x,y,z; bits 3-5 gyro x,y,z.
-  std::vector<std::uint8_t> saturated;
+  /// Per sample: the saturated axes of the input (SaturationMask).
+  std::vector<SaturationMask> saturated;
   /// Optional 1-sigma uncertainties per sample (empty when the method has none):
   std::vector<double> speed_sigma_mps;  ///< of |v_world|
   /// Of each position axis RELATIVE to the position at the start of the

@@ -7,7 +7,7 @@
 namespace kt::io {
 namespace {
 
-constexpr std::array<std::string_view, kSlotCount> kSlotNames = {"t", "ax", "ay", "az", "gx", "gy", "gz"};
+constexpr std::array<std::string_view, kSlotCount> kSlotNames = {"t", "ax", "ay", "az", "gx", "gy", "gz", "hax", "hay", "haz"};
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -30,7 +30,7 @@ ColumnSpec parse_column_spec(const std::string& spec) {
         if (name == kSlotNames[static_cast<std::size_t>(s)]) slot = s;
       if (slot == kSkip)
         throw InputError({}, "--columns '" + spec + "': unknown column name '" + std::string(name) +
-                                 "'; expected t, ax, ay, az, gx, gy, gz or - (skip)");
+                                 "'; expected t, ax, ay, az, gx, gy, gz, hax, hay, haz or - (skip)");
       if (seen[static_cast<std::size_t>(slot)])
         throw InputError({}, "--columns '" + spec + "': column '" + std::string(name) + "' given twice");
       seen[static_cast<std::size_t>(slot)] = true;
@@ -43,7 +43,11 @@ ColumnSpec parse_column_spec(const std::string& spec) {
     if (!seen[static_cast<std::size_t>(s)])
       throw InputError({}, "--columns '" + spec + "': missing '" + std::string(kSlotNames[static_cast<std::size_t>(s)]) +
                                "'; all of ax, ay, az, gx, gy, gz are needed (t is optional)");
+  const int high_g = seen[kHax] + seen[kHay] + seen[kHaz];
+  if (high_g != 0 && high_g != 3)
+    throw InputError({}, "--columns '" + spec + "': the high-g accelerometer needs all of hax, hay, haz (or none)");
   out.has_time = seen[kT];
+  out.has_high_g = high_g == 3;
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The --columns specification of the generic CSV reader: a comma-separated
-// list of t, ax, ay, az, gx, gy, gz and "-" (skip this column), in file order,
+// list of t, ax, ay, az, gx, gy, gz, the optional high-g accelerometer hax, hay,
+// haz, and "-" (skip this column), in file order,
 // e.g. "-,ax,-,ay,-,az,-,gx,-,gy,-,gz,-" for the left foot of gaitmap's file.
 #include <array>
 #include <string>
@@ -8,12 +9,15 @@
 
 namespace kt::io {
 
-/// Destination slots of a parsed row: time, then accel x..z, then gyro x..z.
-enum Slot : int { kSkip = -1, kT = 0, kAx, kAy, kAz, kGx, kGy, kGz, kSlotCount };
+/// Destination slots of a parsed row: time, then accel x..z, then gyro x..z
+/// (the kMainSlotCount every table has), then the high-g accelerometer x..z.
+enum Slot : int { kSkip = -1, kT = 0, kAx, kAy, kAz, kGx, kGy, kGz, kHax, kHay, kHaz, kSlotCount };
+inline constexpr int kMainSlotCount = kHax;
 
 struct ColumnSpec {
   std::vector<int> slot_of_column;  ///< one Slot per file column
   bool has_time = false;
+  bool has_high_g = false;  ///< hax, hay, haz given (all three or none)
 };
 
 /// Parses "t,ax,...". Throws kt::InputError (no location) on an unknown name,

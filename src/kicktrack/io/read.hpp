@@ -28,14 +28,26 @@ enum class TimeUnit { S, Ms, Us, Ns };
 
 struct ReadSettings {
   Format format = Format::Auto;
-  int accel_range_g = 30;       ///< ICM-20649 full scale: 4, 8, 16, 30 g
-  int gyro_range_dps = 4000;    ///< ICM-20649 full scale: 500, 1000, 2000, 4000 deg/s
+  /// Full-scale range of the accelerometer (g) and gyroscope (deg/s). Hex input:
+  /// the ICM-20649 range setting (4, 8, 16, 30 g; 500, 1000, 2000, 4000 deg/s),
+  /// unset = 30 g / 4000 deg/s. CSV input: any positive range, unset = unknown
+  /// (saturation is then judged from the values, sensor/saturation.hpp).
+  std::optional<double> accel_range_g;
+  std::optional<double> gyro_range_dps;
   std::optional<double> rate_hz;  ///< sample rate when there is no time column (hex default 100)
   std::string columns;          ///< generic CSV column names, e.g. "t,ax,ay,az,gx,gy,gz"; "-" skips
   AccelUnit accel_unit = AccelUnit::Auto;
   GyroUnit gyro_unit = GyroUnit::Auto;
   TimeUnit time_unit = TimeUnit::S;
   double gap_warning_periods = 3.0;  ///< a time step above this many nominal periods is a gap warning
+  /// High-g accelerometer columns (hax,hay,haz in `columns`): their unit
+  /// (Auto: the main accelerometer's) and full-scale range in g (unset: unknown).
+  AccelUnit high_g_unit = AccelUnit::Auto;
+  std::optional<double> high_g_range_g;
+  /// The samples' timing and the output filter's group delay (s); unset: the
+  /// format's default (default_sample_timing, docs/input-formats.md).
+  std::optional<SampleTiming> sample_timing;
+  std::optional<double> sensor_delay_s;
 
   /// Throws kt::InputError explaining the first invalid field.
   void validate() const;
@@ -64,5 +76,17 @@ TimeUnit parse_time_unit(const std::string& name);
 
 /// Seconds per unit of a time column (1, 1e-3, 1e-6, 1e-9).
 double seconds_per(TimeUnit u);
+
+/// The ICM-20649 ranges a hex file is read with (the settings' or 30 g / 4000 deg/s);
+/// throw kt::InputError when the setting is not one of the part's ranges.
+int hex_accel_range_g(const ReadSettings& settings);
+int hex_gyro_range_dps(const ReadSettings& settings);
+
+/// The sample timing a format has unless --sample-timing says otherwise:
+/// IntervalEnd for the ICM-20649 hex log and x-io CSV (decimating MEMS parts that
+/// average each output period), Instant for generic CSV (unknown source).
+SampleTiming default_sample_timing(Format format);
+std::string to_string(SampleTiming timing);            ///< "instant", "interval-end"
+SampleTiming parse_sample_timing(const std::string& name);
 
 }  // namespace kt::io

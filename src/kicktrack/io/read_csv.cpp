@@ -6,6 +6,8 @@
 //    from the first data row;
 //  * columns from --columns, else 7+ columns = t,ax,ay,az,gx,gy,gz and
 //    6 = ax,ay,az,gx,gy,gz;
+//  * an optional high-g accelerometer (hax,hay,haz in --columns) in --high-g-unit
+//    (default: the accelerometer's unit);
 //  * units from --accel-unit/--gyro-unit/--time-unit, or inferred
 //    (recording_checks.hpp) with an "inferred_unit" warning.
 #include <fmt/format.h>
@@ -113,6 +115,7 @@ ImuRecording parse_csv(std::string_view text, const std::string& source, const R
   }
   layout.slot_of_column = spec.slot_of_column;
   layout.has_time = spec.has_time;
+  layout.has_high_g = spec.has_high_g;
   layout.seconds_per_time_unit = seconds_per(settings.time_unit);
   if (!layout.has_time && !settings.rate_hz)
     throw InputError({source, {}, {}},
@@ -131,6 +134,8 @@ ImuRecording parse_csv(std::string_view text, const std::string& source, const R
   const AccelUnit accel = resolve_accel_unit(rec, settings.accel_unit, "--accel-unit " + to_string(settings.accel_unit));
   const GyroUnit gyro = resolve_gyro_unit(rec, settings.gyro_unit, accel);
   scale_to_si_and_check(rec, accel, gyro, first_row);
+  if (layout.has_high_g) scale_high_g_to_si(rec, settings.high_g_unit == AccelUnit::Auto ? accel : settings.high_g_unit, first_row);
+  set_full_scales(rec, settings);
   return rec;
 }
 

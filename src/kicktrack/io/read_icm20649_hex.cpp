@@ -53,8 +53,9 @@ std::int16_t word_or_fail(const char* p, std::size_t word_index, const std::stri
 
 ImuRecording parse_icm20649_hex(std::string_view text, const std::string& source, const ReadSettings& settings) {
   require_content(text, source);
-  const double accel_si_per_lsb = kStandardGravity_mps2 / *accel_lsb_per_g(settings.accel_range_g);
-  const double gyro_si_per_lsb = kDegToRad / *gyro_lsb_per_dps(settings.gyro_range_dps);
+  const int accel_range_g = hex_accel_range_g(settings);
+  const double accel_si_per_lsb = kStandardGravity_mps2 / *accel_lsb_per_g(accel_range_g);
+  const double gyro_si_per_lsb = kDegToRad / *gyro_lsb_per_dps(hex_gyro_range_dps(settings));
   ImuRecording rec;
   rec.source = source;
   rec.format = "icm20649-hex";
@@ -143,7 +144,7 @@ ImuRecording parse_icm20649_hex(std::string_view text, const std::string& source
     rec.warnings.push_back({"accel_scale",
                             fmt::format("median |a| is {:.3g} g where about 1 g (gravity at rest) is expected: is "
                                         "--accel-range-g {} the range the sensor was set to?",
-                                        median_g, settings.accel_range_g),
+                                        median_g, accel_range_g),
                             std::nullopt});
   return rec;
 }

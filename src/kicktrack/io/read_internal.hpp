@@ -21,13 +21,14 @@ struct TableLayout {
   std::vector<int> slot_of_column;  ///< Slot (column_spec.hpp) per column, kSkip for ignored ones
   std::size_t n_columns = 0;        ///< every row must have exactly this many fields
   bool has_time = false;
+  bool has_high_g = false;          ///< slots kHax..kHaz are filled: rows go to rec.high_g_accel_mps2 too
   double seconds_per_time_unit = 1.0;
   std::string columns_origin;       ///< for messages: "the header (line 1)", "--columns", ...
 };
 
 /// Parses every content row from `first` (the first data row) to the end of
 /// the text into rec.t_s (in s, when has_time), rec.accel_mps2 and
-/// rec.gyro_radps (still in the file's units). Throws kt::InputError with
+/// rec.gyro_radps (and rec.high_g_accel_mps2 when has_high_g; still in the file's units). Throws kt::InputError with
 /// the line for a bad field, a wrong number of fields, or time going backwards.
 void parse_table_rows(Cursor first, const TableLayout& layout, ImuRecording& rec);
 

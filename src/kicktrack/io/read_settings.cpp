@@ -37,15 +37,54 @@ constexpr std::array<std::pair<GyroUnit, const char*>, 3> kGyroUnits = {
     {{GyroUnit::Auto, "auto"}, {GyroUnit::Dps, "dps"}, {GyroUnit::Radps, "radps"}}};
 constexpr std::array<std::pair<TimeUnit, const char*>, 4> kTimeUnits = {
     {{TimeUnit::S, "s"}, {TimeUnit::Ms, "ms"}, {TimeUnit::Us, "us"}, {TimeUnit::Ns, "ns"}}};
+constexpr std::array<std::pair<SampleTiming, const char*>, 2> kTimings = {
+    {{SampleTiming::Instant, "instant"}, {SampleTiming::IntervalEnd, "interval-end"}}};
 
 }  // namespace
 
+int hex_accel_range_g(const ReadSettings& s) {
+  const double r = s.accel_range_g.value_or(30.0);
+  const int ri = static_cast<int>(r);
+  if (ri != r || !accel_lsb_per_g(ri))
+    throw InputError({}, fmt::format("--accel-range-g {}: the ICM-20649 ranges are 4, 8, 16 or 30 g", r));
+  return ri;
+}
+
+int hex_gyro_range_dps(const ReadSettings& s) {
+  const double r = s.gyro_range_dps.value_or(4000.0);
+  const int ri = static_cast<int>(r);
+  if (ri != r || !gyro_lsb_per_dps(ri))
+    throw InputError({}, fmt::format("--gyro-range-dps {}: the ICM-20649 ranges are 500, 1000, 2000 or 4000 deg/s", r));
+  return ri;
+}
+
+SampleTiming default_sample_timing(Format format) {
+  switch (format) {
+    case Format::Icm20649Hex:
+    case Format::XioCsv: return SampleTiming::IntervalEnd;
+    case Format::Csv:
+    case Format::Auto: break;
+  }
+  return SampleTiming::Instant;
+}
+
+std::string to_string(SampleTiming t) { return name_of(kTimings, t); }
+SampleTiming parse_sample_timing(const std::string& name) { return parse_name(kTimings, name, "--sample-timing"); }
+
 void ReadSettings::validate() const {
-  if (!accel_lsb_per_g(accel_range_g))
-    throw InputError({}, fmt::format("--accel-range-g {}: the ICM-20649 ranges are 4, 8, 16 or 30 g", accel_range_g));
-  if (!gyro_lsb_per_dps(gyro_range_dps))
-    throw InputError({}, fmt::format("--gyro-range-dps {}: the ICM-20649 ranges are 500, 1000, 2000 or 4000 deg/s",
-                                     gyro_range_dps));
+  auto positive_finite = [](const std::optional<double>& v, const char* option, const char* unit) {
+    if (v && !(std::isfinite(*v) && *v > 0.0))
+      throw InputError({}, fmt::format("{} {}: a positive range in {} expected", option, *v, unit));
+  };
+  positive_finite(accel_range_g, "--accel-range-g", "g");
+  positive_finite(gyro_range_dps, "--gyro-range-dps", "deg/s");
+  positive_finite(high_g_range_g, "--high-g-range-g", "g");
+  if (format == Format::Icm20649Hex) {
+    (void)hex_accel_range_g(*this);
+    (void)hex_gyro_range_dps(*this);
+  }
+  if (sensor_delay_s && !(std::isfinite(*sensor_delay_s) && *sensor_delay_s >= 0.0 && *sensor_delay_s < 1.0))
+    throw InputError({}, fmt::format("--sensor-delay-s {}: a group delay in s, >= 0 and below 1, expected", *sensor_delay_s));
   if (rate_hz && !(std::isfinite(*rate_hz) && *rate_hz > 0.0))
     throw InputError({}, fmt::format("--rate-hz {}: a positive sample rate in Hz expected", *rate_hz));
   if (!(std::isfinite(gap_warning_periods) && gap_warning_periods > 1.0))

@@ -24,6 +24,7 @@ void parse_table_rows(Cursor c, const TableLayout& layout, ImuRecording& rec) {
   if (layout.has_time) rec.t_s.reserve(rows_estimate);
   rec.accel_mps2.reserve(rows_estimate);
   rec.gyro_radps.reserve(rows_estimate);
+  if (layout.has_high_g) rec.high_g_accel_mps2.reserve(rows_estimate);
   const int* slots = layout.slot_of_column.data();
   const std::size_t n_slots = layout.slot_of_column.size();
   const double time_scale = layout.seconds_per_time_unit;
@@ -58,6 +59,7 @@ void parse_table_rows(Cursor c, const TableLayout& layout, ImuRecording& rec) {
     }
     rec.accel_mps2.emplace_back(v[kAx], v[kAy], v[kAz]);
     rec.gyro_radps.emplace_back(v[kGx], v[kGy], v[kGz]);
+    if (layout.has_high_g) rec.high_g_accel_mps2.emplace_back(v[kHax], v[kHay], v[kHaz]);
     ++c.line;
   }
 }

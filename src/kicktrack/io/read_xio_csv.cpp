@@ -58,7 +58,7 @@ TableLayout layout_from_header(std::string_view header, const std::string& sourc
     if (comma == std::string_view::npos) break;
     header.remove_prefix(comma + 1);
   }
-  for (int s = 0; s < kSlotCount; ++s) {
+  for (int s = 0; s < kMainSlotCount; ++s) {
     if (seen[static_cast<std::size_t>(s)]) continue;
     std::string_view wanted = s == kT ? "Time (s)" : "";
     for (const NamedColumn& col : kXioColumns)
@@ -93,6 +93,7 @@ ImuRecording parse_xio_csv(std::string_view text, const std::string& source, con
   finish_times(rec, settings.rate_hz, settings.gap_warning_periods);
   resolve_accel_unit(rec, AccelUnit::G, "x-io header 'Accelerometer X (g)'");
   scale_to_si_and_check(rec, AccelUnit::G, GyroUnit::Dps, first_row);
+  set_full_scales(rec, settings);
   return rec;
 }
 

@@ -61,6 +61,11 @@ double kth_smallest_positive_step(const std::vector<double>& t, std::size_t k) {
   return value;
 }
 
+void set_full_scales(ImuRecording& rec, const ReadSettings& settings) {
+  if (settings.accel_range_g) rec.accel_full_scale_mps2 = *settings.accel_range_g * kStandardGravity_mps2;
+  if (settings.gyro_range_dps) rec.gyro_full_scale_radps = *settings.gyro_range_dps * kDegToRad;
+}
+
 void synthesize_times(ImuRecording& rec, double rate_hz) {
   const std::size_t n = rec.accel_mps2.size();
   rec.t_s.resize(n);
@@ -185,6 +190,19 @@ GyroUnit resolve_gyro_unit(ImuRecording& rec, GyroUnit declared, AccelUnit accel
                                       unit == GyroUnit::Dps ? "deg/s" : "rad/s", reason),
                           std::nullopt});
   return unit;
+}
+
+void scale_high_g_to_si(ImuRecording& rec, AccelUnit unit, Cursor first_row) {
+  const double factor = unit == AccelUnit::G ? kStandardGravity_mps2 : 1.0;
+  const double limit = kMaxPlausibleAccel_g * kStandardGravity_mps2;
+  for (std::size_t i = 0; i < rec.high_g_accel_mps2.size(); ++i) {
+    Vec3& a = rec.high_g_accel_mps2[i];
+    a *= factor;
+    if (!(a.norm() <= limit))
+      fail_at(rec.source, line_of_row(first_row, i),
+              fmt::format("high-g accelerometer |a| = {:.4g} g is beyond any MEMS part ({} g): is --high-g-unit right?",
+                          a.norm() / kStandardGravity_mps2, kMaxPlausibleAccel_g));
+  }
 }
 
 void scale_to_si(ImuRecording& rec, AccelUnit accel, GyroUnit gyro) {

@@ -50,6 +50,13 @@ AccelUnit resolve_accel_unit(ImuRecording& rec, AccelUnit declared, const std::s
 /// goes with the accelerometer's: g -> deg/s, m/s^2 -> rad/s), with a warning.
 GyroUnit resolve_gyro_unit(ImuRecording& rec, GyroUnit declared, AccelUnit accel);
 
+/// The full scales of a table format from --accel-range-g / --gyro-range-dps, when given.
+void set_full_scales(ImuRecording& rec, const ReadSettings& settings);
+
+/// Multiplies the high-g accelerometer's values into SI and throws kt::InputError
+/// at the line of the first beyond kMaxPlausibleAccel_g.
+void scale_high_g_to_si(ImuRecording& rec, AccelUnit unit, Cursor first_row);
+
 /// Multiplies the values in place into SI.
 void scale_to_si(ImuRecording& rec, AccelUnit accel, GyroUnit gyro);
 

@@ -1,8 +1,10 @@
 kicktrack_module(motion
   SOURCES
     method.cpp
-    saturation.cpp
+    sample_timing.cpp
     saturation_bridge.cpp
+    constrained_lsq.cpp
+    high_g_fill.cpp
     paper/paper_stages.cpp
     paper/reconstruct_paper.cpp
     smoothed/reconstruct_smoothed.cpp
@@ -13,4 +15,4 @@ kicktrack_module(motion
     stationary/shoe_detector.cpp
     stationary/gravity_check.cpp
     attitude/rotation_vector.cpp
-  DEPS kicktrack_core)
+  DEPS kicktrack_sensor kicktrack_core)

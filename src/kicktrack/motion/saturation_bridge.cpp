@@ -8,6 +8,7 @@
 #include <string>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/motion/constrained_lsq.hpp"
 
 namespace kt {
 
@@ -17,6 +18,7 @@ void SaturationBridgeSettings::validate() const {
   if (polynomial_degree < 0 || polynomial_degree > 6) fail("polynomial_degree must be in 0..6");
   if (rigid_context_samples < 2) fail("rigid_context_samples must be >= 2");
   if (rigid_pivot_degree < 0 || rigid_pivot_degree > 3) fail("rigid_pivot_degree must be in 0..3");
+  if (rigid_lever_degree < 0 || rigid_lever_degree > 1) fail("rigid_lever_degree must be 0 or 1");
   if (rigid_robust_iterations < 1) fail("rigid_robust_iterations must be >= 1");
   if (max_run_samples < 0) fail("max_run_samples must be >= 0 (0: bridge nothing)");
   if (min_context_samples < 1 || min_context_samples > 2 * context_samples)
@@ -36,13 +38,13 @@ double value_of(const ImuRecording& rec, std::size_t k, int axis) {
 
 /// Clamps a fitted value onto the clipped run and records it (header: x̂_k).
 void store(const ImuRecording& rec, std::size_t k, int axis, double fitted, double full_scale, const SaturationBridgeSettings& s,
-           SaturationBridgeResult& out) {
+           SaturationBridgeResult& out, double sigma = 0.0) {
   const double recorded = value_of(rec, k, axis);
   const double sign = recorded >= 0.0 ? 1.0 : -1.0;
   const double cap = std::max(s.max_full_scales * full_scale, std::abs(recorded));
-  out.values.push_back({k, axis, sign * std::min(std::max(sign * fitted, std::abs(recorded)), cap)});
+  out.values.push_back({k, axis, sign * std::min(std::max(sign * fitted, std::abs(recorded)), cap), sigma});
   if (out.bridged.empty()) out.bridged.assign(rec.size(), 0);
-  out.bridged[k] |= static_cast<std::uint8_t>(1u << axis);
+  out.bridged[k] |= saturation_bit(axis);
 }
 
 // ---- polynomial model -------------------------------------------------------
@@ -78,10 +80,10 @@ bool fit_polynomial(const ImuRecording& rec, int axis, const std::vector<std::si
 }
 
 /// Bridges the run a..b of one axis with the polynomial model, or counts it as left.
-void polynomial_run(const ImuRecording& rec, const std::vector<std::uint8_t>& saturated, int axis, std::size_t a, std::size_t b,
+void polynomial_run(const ImuRecording& rec, const std::vector<SaturationMask>& saturated, int axis, std::size_t a, std::size_t b,
                     double full_scale, const SaturationBridgeSettings& s, SaturationBridgeResult& out) {
   const std::size_t n = rec.size(), run = b - a + 1;
-  const auto bit = static_cast<std::uint8_t>(1u << axis);
+  const SaturationMask bit = saturation_bit(axis);
   const auto c = static_cast<std::size_t>(s.context_samples);
   std::vector<std::size_t> context;
   std::size_t left = 0, right = 0;
@@ -102,7 +104,7 @@ void polynomial_run(const ImuRecording& rec, const std::vector<std::uint8_t>& sa
 
 /// Calls f(a, b) for every run of `bit` in saturated[from..to].
 template <class F>
-void for_each_run(const std::vector<std::uint8_t>& saturated, std::uint8_t bit, std::size_t from, std::size_t to, F&& f) {
+void for_each_run(const std::vector<SaturationMask>& saturated, SaturationMask bit, std::size_t from, std::size_t to, F&& f) {
   for (std::size_t k = from; k <= to && k < saturated.size(); ++k) {
     if (!(saturated[k] & bit)) continue;
     const std::size_t a = k;
@@ -121,95 +123,104 @@ Vec3 gyro_at(const ImuRecording& rec, std::size_t k, const std::vector<BridgedVa
   return w;
 }
 
-/// Bridges the accelerometer cluster a..b with the rigid-body model; false
+/// The lever-arm model's rows over one window: row(k, axis) of f = c(τ) + M (r0 + r1 τ) + 2 [ω]× r1 / h
+/// (saturation_bridge.hpp), with τ = (t - t_mid) / h.
+struct LeverModel {
+  const ImuRecording& rec;
+  const std::vector<Vec3>& w;  ///< gyro over [w0 - 1, w1 + 1] (bridged where clipped)
+  std::size_t w_first;         ///< sample of w[0]
+  double t_mid, h;
+  int lever_degree, pivot_degree;
+  int unknowns() const { return 3 * (lever_degree + 1) + 3 * (pivot_degree + 1); }
+  void row(std::size_t k, int axis, Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> out) const {
+    const double span = rec.t_s[k + 1] - rec.t_s[k - 1];
+    const Vec3& wk = w[k - w_first];
+    const Vec3 wdot = span > 0.0 ? Vec3((w[k + 1 - w_first] - w[k - 1 - w_first]) / span) : Vec3::Zero();
+    const Mat3 M = skew(wdot) + skew(wk) * skew(wk);
+    const double tau = (rec.t_s[k] - t_mid) / h;
+    out.setZero();
+    out.head<3>() = M.row(axis);
+    if (lever_degree >= 1) out.segment<3>(3) = tau * M.row(axis) + (2.0 / h) * skew(wk).row(axis);
+    const int c0 = 3 * (lever_degree + 1);
+    double p = 1.0;
+    for (int q = 0; q <= pivot_degree; ++q, p *= tau) out(c0 + 3 * q + axis) = p;
+  }
+};
+
+/// Bridges the accelerometer cluster a..b with the lever-arm model; false
 /// (nothing stored) when the model cannot be used there.
-bool rigid_body_cluster(const ImuRecording& rec, const std::vector<std::uint8_t>& saturated, std::size_t a, std::size_t b,
-                        const std::vector<BridgedValue>& gyro_values, const std::vector<std::uint8_t>& gyro_bridged,
+bool rigid_body_cluster(const ImuRecording& rec, const std::vector<SaturationMask>& saturated, std::size_t a, std::size_t b,
+                        const std::vector<BridgedValue>& gyro_values, const std::vector<SaturationMask>& gyro_bridged,
                         const Vec3& full_scale, const SaturationBridgeSettings& s, SaturationBridgeResult& out) {
   const std::size_t n = rec.size();
   const auto C = static_cast<std::size_t>(s.rigid_context_samples);
   if (b - a + 1 > static_cast<std::size_t>(s.max_run_samples) || a < C + 1 || b + C + 2 > n) return false;
   const std::size_t w0 = a - C, w1 = b + C;
   for (std::size_t k = w0 - 1; k <= w1 + 1; ++k) {
-    const std::uint8_t gyro_clipped = static_cast<std::uint8_t>(saturated[k] >> 3);
-    const std::uint8_t gyro_fixed = gyro_bridged.empty() ? 0 : static_cast<std::uint8_t>(gyro_bridged[k] >> 3);
+    const auto gyro_clipped = static_cast<SaturationMask>(saturated[k] & kGyroSaturationBits);
+    const auto gyro_fixed = static_cast<SaturationMask>(gyro_bridged.empty() ? 0 : gyro_bridged[k] & kGyroSaturationBits);
     if (gyro_clipped & ~gyro_fixed) return false;
   }
-  // Window-local gyro (bridged where it was clipped), then M_k = [ω̇]× + [ω]×².
   std::vector<Vec3> w(w1 - w0 + 3);
   for (std::size_t k = w0 - 1; k <= w1 + 1; ++k) w[k - (w0 - 1)] = gyro_at(rec, k, gyro_values);
-  const int Q = s.rigid_pivot_degree, unknowns = 3 + 3 * (Q + 1);
-  const double t_mid = 0.5 * (rec.t_s[a] + rec.t_s[b]), h = 0.5 * (rec.t_s[w1] - rec.t_s[w0]);
-  if (!(h > 0.0)) return false;
-  auto row_of = [&](std::size_t k, int axis, Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> row) {
-    const double span = rec.t_s[k + 1] - rec.t_s[k - 1];
-    const Vec3& wk = w[k - (w0 - 1)];
-    const Vec3 wdot = span > 0.0 ? Vec3((w[k + 1 - (w0 - 1)] - w[k - 1 - (w0 - 1)]) / span) : Vec3::Zero();
-    const Mat3 M = skew(wdot) + skew(wk) * skew(wk);
-    row.setZero();
-    row.head<3>() = M.row(axis);
-    const double tau = (rec.t_s[k] - t_mid) / h;
-    double p = 1.0;
-    for (int q = 0; q <= Q; ++q, p *= tau) row(3 + 3 * q + axis) = p;
-  };
-  std::vector<std::pair<std::size_t, int>> rows;
+  const LeverModel model{rec, w, w0 - 1, 0.5 * (rec.t_s[a] + rec.t_s[b]), 0.5 * (rec.t_s[w1] - rec.t_s[w0]),
+                         s.rigid_lever_degree, s.rigid_pivot_degree};
+  if (!(model.h > 0.0)) return false;
+  const int unknowns = model.unknowns();
+  std::vector<std::pair<std::size_t, int>> rows, clipped;
   for (std::size_t k = w0; k <= w1; ++k)
-    for (int axis = 0; axis < 3; ++axis)
-      if (!(saturated[k] & (1u << axis)) && rec.t_s[k + 1] > rec.t_s[k - 1]) rows.emplace_back(k, axis);
-  const auto m = static_cast<Eigen::Index>(rows.size());
+    for (int axis = 0; axis < 3; ++axis) {
+      const bool is_clipped = saturated[k] & saturation_bit(axis);
+      if (is_clipped && k >= a && k <= b) clipped.emplace_back(k, axis);
+      if (!is_clipped && rec.t_s[k + 1] > rec.t_s[k - 1]) rows.emplace_back(k, axis);
+    }
+  const auto m = static_cast<Eigen::Index>(rows.size()), mc = static_cast<Eigen::Index>(clipped.size());
   if (m < 2 * unknowns) return false;
-  // The clipped samples of the cluster: their model rows and clip levels (s |x|).
-  std::vector<std::pair<std::size_t, int>> clipped;
-  for (std::size_t k = a; k <= b; ++k)
-    for (int axis = 0; axis < 3; ++axis)
-      if (saturated[k] & (1u << axis)) clipped.emplace_back(k, axis);
-  const auto mc = static_cast<Eigen::Index>(clipped.size());
-  Eigen::MatrixXd A(m + mc, unknowns);  // observed rows, then the clipped rows
-  Eigen::VectorXd y(m + mc), theta;
-  for (Eigen::Index i = 0; i < m + mc; ++i) {
-    const auto& [k, axis] = i < m ? rows[static_cast<std::size_t>(i)] : clipped[static_cast<std::size_t>(i - m)];
-    row_of(k, axis, A.row(i));
+  Eigen::MatrixXd A(m, unknowns), Cc(mc, unknowns);
+  Eigen::VectorXd y(m), dc(mc);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const auto& [k, axis] = rows[static_cast<std::size_t>(i)];
+    model.row(k, axis, A.row(i));
     y(i) = rec.accel_mps2[k][axis];
   }
-  // Robust fit to the observed rows plus the active clip constraints (a clipped
-  // sample whose prediction fell below its clip level is observed at the level;
-  // one round of activation, then refit).
-  Eigen::VectorXd weight = Eigen::VectorXd::Ones(m + mc);
-  weight.tail(mc).setZero();
-  for (int round = 0; round < 2; ++round) {
-    for (int pass = 0; pass < s.rigid_robust_iterations; ++pass) {
-      // Minimum-norm solution: a rotation about one fixed axis leaves the part of r
-      // along it undetermined (and without effect on f); no rotation at all leaves r
-      // undetermined and the polynomial takes over.
-      const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(weight.asDiagonal() * A);
-      if (cod.rank() < unknowns - 1) return false;
-      theta = cod.solve(weight.asDiagonal() * y);
-      const Eigen::VectorXd e = (A * theta - y).cwiseAbs();
-      std::vector<double> used;
-      for (Eigen::Index i = 0; i < m + mc; ++i)
-        if (i < m || weight(i) > 0.0) used.push_back(e(i));
-      std::nth_element(used.begin(), used.begin() + static_cast<long>(used.size() / 2), used.end());
-      const double sigma = std::max(1.4826 * used[used.size() / 2], kRobustSigmaFloorMps2);
-      for (Eigen::Index i = 0; i < m + mc; ++i)
-        if (i < m || weight(i) > 0.0) weight(i) = std::sqrt(std::min(1.0, kHuberK * sigma / std::max(e(i), 1e-300)));
-    }
-    bool activated = false;
-    for (Eigen::Index i = m; i < m + mc; ++i) {
-      const double sign = y(i) >= 0.0 ? 1.0 : -1.0;
-      if (weight(i) == 0.0 && sign * A.row(i).dot(theta) < std::abs(y(i))) {
-        weight(i) = 1.0;
-        activated = true;
-      }
-    }
-    if (!activated) break;
+  // Every clipped axis sample is at least its clip level: sign * f_k >= |x_k|.
+  for (Eigen::Index i = 0; i < mc; ++i) {
+    const auto& [k, axis] = clipped[static_cast<std::size_t>(i)];
+    const double x = rec.accel_mps2[k][axis];
+    model.row(k, axis, Cc.row(i));
+    if (x < 0.0) Cc.row(i) *= -1.0;
+    dc(i) = std::abs(x);
   }
-  Eigen::RowVectorXd row(unknowns);
+  // Robust (Huber-reweighted) constrained fit.
+  Eigen::VectorXd weight = Eigen::VectorXd::Ones(m), theta;
+  double sigma = kRobustSigmaFloorMps2;
+  for (int pass = 0; pass < s.rigid_robust_iterations; ++pass) {
+    const ConstrainedLsq fit = solve_constrained_lsq(weight.asDiagonal() * A, weight.asDiagonal() * y, Cc, dc);
+    theta = fit.x;
+    const Eigen::VectorXd e = (A * theta - y).cwiseAbs();
+    std::vector<double> used(e.data(), e.data() + e.size());
+    std::nth_element(used.begin(), used.begin() + static_cast<long>(used.size() / 2), used.end());
+    sigma = std::max(1.4826 * used[used.size() / 2], kRobustSigmaFloorMps2);
+    for (Eigen::Index i = 0; i < m; ++i) weight(i) = std::sqrt(std::min(1.0, kHuberK * sigma / std::max(e(i), 1e-300)));
+  }
+  // Does the window determine θ? (no rotation: the polynomial takes over)
+  const Eigen::MatrixXd WA = weight.asDiagonal() * A;
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(WA);
+  if (cod.rank() < unknowns - (s.rigid_lever_degree + 1)) return false;  // a fixed rotation axis leaves r0, r1 along it free
+  // Covariance of θ from the residual scatter, Σ = σ² (Aᵀ W A)⁺, and of each bridged value.
+  const Eigen::MatrixXd cov = sigma * sigma * cod.pseudoInverse() * cod.pseudoInverse().transpose();
   for (int axis = 0; axis < 3; ++axis) {
-    const auto bit = static_cast<std::uint8_t>(1u << axis);
-    for_each_run(saturated, bit, a, b, [&](std::size_t ra, std::size_t rb) {
+    for_each_run(saturated, saturation_bit(axis), a, b, [&](std::size_t ra, std::size_t rb) {
+      // The run's error is one error of θ, common to its samples: the sigma of each sample is
+      // set so that the run's sum has the variance of the correlated errors (1ᵀ Σ_run 1).
+      Eigen::MatrixXd B(static_cast<Eigen::Index>(rb - ra + 1), unknowns);
+      for (std::size_t k = ra; k <= rb; ++k) model.row(k, axis, B.row(static_cast<Eigen::Index>(k - ra)));
+      const Eigen::MatrixXd run_cov = B * cov * B.transpose();
+      const double marginal_sum = run_cov.trace(), sum_var = run_cov.sum();
       for (std::size_t k = ra; k <= rb; ++k) {
-        row_of(k, axis, row);
-        store(rec, k, axis, row.dot(theta), full_scale[axis], s, out);
+        const auto i = static_cast<Eigen::Index>(k - ra);
+        const double var = marginal_sum > 0.0 ? run_cov(i, i) * std::max(sum_var, 0.0) / marginal_sum : 0.0;
+        store(rec, k, axis, B.row(i).dot(theta), full_scale[axis], s, out, std::hypot(std::sqrt(var), sigma));
       }
       ++out.runs_bridged;
       ++out.runs_rigid_body;
@@ -220,7 +231,7 @@ bool rigid_body_cluster(const ImuRecording& rec, const std::vector<std::uint8_t>
 
 }  // namespace
 
-SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vector<std::uint8_t>& saturated,
+SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vector<SaturationMask>& saturated,
                                          const Vec3& accel_full_scale_mps2, const Vec3& gyro_full_scale_radps,
                                          const SaturationBridgeSettings& s) {
   s.validate();
@@ -229,17 +240,17 @@ SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vec
                                                " entries, expected one per sample (" + std::to_string(rec.size()) + ")");
   SaturationBridgeResult out;
   const std::size_t n = rec.size();
-  if (std::none_of(saturated.begin(), saturated.end(), [](std::uint8_t m) { return m != 0; })) return out;
+  if (std::none_of(saturated.begin(), saturated.end(), [](SaturationMask m) { return m != 0; })) return out;
   // Gyro first: the rigid-body accelerometer model uses the bridged gyro.
   for (int c = 0; c < 3; ++c)
-    for_each_run(saturated, static_cast<std::uint8_t>(1u << (c + 3)), 0, n - 1, [&](std::size_t a, std::size_t b) {
+    for_each_run(saturated, saturation_bit(c + 3), 0, n - 1, [&](std::size_t a, std::size_t b) {
       polynomial_run(rec, saturated, c + 3, a, b, gyro_full_scale_radps[c], s, out);
     });
   const std::vector<BridgedValue> gyro_values = out.values;
-  const std::vector<std::uint8_t> gyro_bridged = out.bridged;
+  const std::vector<SaturationMask> gyro_bridged = out.bridged;
   auto polynomial_accel = [&](std::size_t from, std::size_t to) {
     for (int c = 0; c < 3; ++c)
-      for_each_run(saturated, static_cast<std::uint8_t>(1u << c), from, to, [&](std::size_t a, std::size_t b) {
+      for_each_run(saturated, saturation_bit(c), from, to, [&](std::size_t a, std::size_t b) {
         polynomial_run(rec, saturated, c, a, b, accel_full_scale_mps2[c], s, out);
       });
   };
@@ -251,14 +262,14 @@ SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vec
   const auto C = static_cast<std::size_t>(s.rigid_context_samples);
   std::size_t k = 0;
   while (k < n) {
-    if (!(saturated[k] & 7u)) {
+    if (!(saturated[k] & kAccelSaturationBits)) {
       ++k;
       continue;
     }
     const std::size_t a = k;
     std::size_t b = k;
     for (++k; k < n && k <= b + C; ++k)
-      if (saturated[k] & 7u) b = k;
+      if (saturated[k] & kAccelSaturationBits) b = k;
     if (!rigid_body_cluster(rec, saturated, a, b, gyro_values, gyro_bridged, accel_full_scale_mps2, s, out)) polynomial_accel(a, b);
   }
   return out;

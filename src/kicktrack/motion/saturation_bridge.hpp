@@ -16,31 +16,45 @@
 //              t_mid = (t_a + t_b)/2, h = half the span of C (conditioning only),
 //              d = min(polynomial_degree, |C| − 1)
 //
-// Rigid body (accelerometer, default). A kick's specific force past ±30 g is
+// Lever arm (accelerometer, default). A kick's specific force past ±30 g is
 // almost all rotation: the foot turns about the knee at 20-40 rad/s. For a
-// point fixed on a rigid body (Titterton & Weston 2004, §2.3, the transport
-// of acceleration between two points of one body),
+// point at r (sensor frame) from a point O whose specific force in the sensor
+// frame is c (Titterton & Weston 2004, §2.3, the transport of acceleration in a
+// rotating frame),
 //
-//   f_k = c(τ_k) + M_k r,   M_k = [ω̇_k]× + [ω_k]×²,   ω̇_k = (ω_{k+1} − ω_{k−1}) / (t_{k+1} − t_{k−1})
+//   f_k = c(τ_k) + M_k r(τ_k) + 2 [ω_k]× ṙ + r̈,   M_k = [ω̇_k]× + [ω_k]×²,
+//   ω̇_k = (ω_{k+1} − ω_{k−1}) / (t_{k+1} − t_{k−1}).
 //
-// with r (sensor frame) the vector from a point O of the foot-shank unit to the
-// sensor, constant while the ankle is locked, and c(τ) = Σ_{q<=Q} c_q τ^q the
-// specific force of O in the sensor frame, slowly varying compared with the
-// rotation terms (Q = rigid_pivot_degree). The gyro is not clipped in a maximal
-// kick (±4000 deg/s, peak ~2700) and gives M_k; the 3 + 3(Q+1) unknowns
-// θ = (r, c_0..c_Q) are fitted by least squares to every unclipped accelerometer
-// axis sample of the window [a − C, b + C] (C = rigid_context_samples; a, b the
-// first and last sample of a cluster of clipped accelerometer samples, runs
-// closer than C merged), including the unclipped axes inside the cluster. A ball
-// impact inside the window is an outlier of the model: the fit is iteratively
-// reweighted with Huber weights (Huber 1964), w_i = min(1, k σ / |e_i|), k = 2,
-// σ = max(1.4826 · median|e|, 1 m/s²), `rigid_robust_iterations` passes. The
-// clip is a constraint too (s·f_k >= |x_k|): a clipped sample the fit puts below
-// its clip level is added as an observation at the level and the fit repeated
-// once (an active-set step; it removes 11 % of the velocity change the fit
-// misses on the `hard` tuning seeds). The
-// model is exact for a rigid body with constant r and polynomial c when ω is
-// quadratic in time (the central difference is then exact).
+// A kicking leg is a whip, not one rigid body: through contact the knee extends
+// and the instep's effective radius |v|/|ω| grows from ~0.6 to ~0.85 m within the
+// 30-50 ms of a clip. The lever arm is therefore r(τ) = r0 + r1 τ (τ = (t − t_mid)/h,
+// ṙ = r1 / h; rigid_lever_degree = 1; 0 is the rigid body, r constant), with
+// the Coriolis term 2 [ω]× ṙ; a constant r̈ is absorbed by c. c(τ) = Σ_{q<=Q} c_q τ^q
+// is the slowly varying specific force of O (Q = rigid_pivot_degree). The gyro
+// is not clipped in a maximal kick (±4000 deg/s, peak ~2700) and gives M_k; the
+// 3 (L + 1) + 3 (Q + 1) unknowns θ = (r0, r1, c_0..c_Q) are fitted to every
+// unclipped accelerometer axis sample of the window [a − C, b + C]
+// (C = rigid_context_samples; a, b the first and last sample of a cluster of
+// clipped accelerometer samples, runs closer than C merged), including the
+// unclipped axes inside the cluster, with every clipped axis sample constrained
+// to at least its clip level,
+//
+//   θ = argmin Σ_i w_i (A_i θ − x_i)²   subject to   s_k A_k θ >= |x_k| (clipped k),
+//
+// an inequality-constrained least squares solved by an active-set method
+// (constrained_lsq.hpp). A ball impact inside the window is an outlier of the
+// model: the fit is iteratively reweighted with Huber weights (Huber 1964),
+// w_i = min(1, k σ / |e_i|), k = 2, σ = max(1.4826 · median|e|, 1 m/s²),
+// `rigid_robust_iterations` passes. The model is exact for a point at
+// r0 + r1 τ from O, polynomial c, and ω quadratic in time.
+//
+// Uncertainty: Σ_θ = σ² (Aᵀ W A)⁺ from the residual scatter σ. The errors of
+// one run's bridged values are one error of θ, so they are correlated; the
+// filter takes white noise per sample, so each sample of a run gets the
+// variance var_k = Σ_kk · (1ᵀ Σ_run 1) / tr Σ_run (the run's sum then has the
+// variance of the correlated sum), plus σ² for what the model misses at that
+// sample: BridgedValue::sigma, which the smoothed method scales into its
+// process noise (SmoothedNoise::saturation_bridged_sigma_scale).
 //
 // Both models then clamp on the clipped samples:
 //
@@ -85,6 +99,9 @@ struct SaturationBridgeSettings {
   int rigid_context_samples = 12;
   /// Rigid-body model: degree Q of the pivot's specific force c(τ).
   int rigid_pivot_degree = 1;
+  /// Lever-arm model: degree L of the lever arm r(τ): 1 = r0 + r1 τ with the
+  /// Coriolis term (a whipping leg), 0 = constant r (one rigid body).
+  int rigid_lever_degree = 1;
   /// Rigid-body model: reweighted least-squares passes (1 = plain least squares).
   int rigid_robust_iterations = 5;
   /// Longer runs (and rigid-body clusters) are not bridged by that model: at 100 Hz, 0.12 s.
@@ -98,29 +115,30 @@ struct SaturationBridgeSettings {
   void validate() const;
 };
 
-/// One replaced value: sample index, axis (0-2 accel x,y,z; 3-5 gyro x,y,z), bridged value (SI).
+/// One replaced value: sample index, channel (SaturationMask's: 0-2 accel, 3-5 gyro), bridged value (SI).
 struct BridgedValue {
   std::size_t sample = 0;
   int axis = 0;
   double value = 0.0;
+  double sigma = 0.0;  ///< 1-sigma of the value from the fit (lever-arm model; 0: not estimated)
 };
 
 struct SaturationBridgeResult {
   std::vector<BridgedValue> values;
-  /// Per sample, the mask bits (saturation.hpp layout) that were bridged;
+  /// Per sample, the channels that were bridged;
   /// empty when nothing was bridged.
-  std::vector<std::uint8_t> bridged;
+  std::vector<SaturationMask> bridged;
   std::size_t runs_bridged = 0;        ///< clipped runs (per axis) replaced by a fit
   std::size_t runs_rigid_body = 0;     ///< ... of which by the rigid-body model
   std::size_t runs_left = 0;           ///< clipped runs left as recorded (too long, or no context)
   std::size_t samples_left = 0;        ///< axis samples in those runs
 };
 
-/// Bridges every clipped run of `rec` marked in `saturated` (detect_saturation's
-/// bit mask: bits 0-2 accel x,y,z; 3-5 gyro x,y,z). The full scales per axis
+/// Bridges every clipped run of `rec` marked in `saturated` (detect_saturation).
+/// The full scales per axis
 /// bound the bridged values (see above). Pure: `rec` is not changed.
 /// Throws kt::InputError if the mask's size differs from the recording's.
-SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vector<std::uint8_t>& saturated,
+SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vector<SaturationMask>& saturated,
                                          const Vec3& accel_full_scale_mps2, const Vec3& gyro_full_scale_radps,
                                          const SaturationBridgeSettings& settings = {});
 

@@ -11,7 +11,7 @@
 #include "calib_test_util.hpp"
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/error.hpp"
-#include "kicktrack/motion/saturation.hpp"
+#include "kicktrack/sensor/saturation.hpp"
 
 namespace kt::calib {
 namespace {

@@ -78,9 +78,19 @@ TEST(ReadSettingsValidate, RejectsEachBadField) {
   };
   for (const int g : {4, 8, 16, 30}) EXPECT_NO_THROW(with([&](ReadSettings& r) { r.accel_range_g = g; }).validate());
   for (const int d : {500, 1000, 2000, 4000}) EXPECT_NO_THROW(with([&](ReadSettings& r) { r.gyro_range_dps = d; }).validate());
-  rejects(with([](ReadSettings& r) { r.accel_range_g = 2; }), "--accel-range-g 2");
-  rejects(with([](ReadSettings& r) { r.accel_range_g = 32; }), "4, 8, 16 or 30 g");
-  rejects(with([](ReadSettings& r) { r.gyro_range_dps = 250; }), "--gyro-range-dps 250");
+  // Hex input knows only the ICM-20649's ranges; CSV input takes any positive range.
+  auto hex = [](ReadSettings r) {
+    r.format = kt::io::Format::Icm20649Hex;
+    return r;
+  };
+  rejects(hex(with([](ReadSettings& r) { r.accel_range_g = 2; })), "--accel-range-g 2");
+  rejects(hex(with([](ReadSettings& r) { r.accel_range_g = 32; })), "4, 8, 16 or 30 g");
+  rejects(hex(with([](ReadSettings& r) { r.gyro_range_dps = 250; })), "--gyro-range-dps 250");
+  EXPECT_NO_THROW(with([](ReadSettings& r) { r.accel_range_g = 2; }).validate());
+  EXPECT_NO_THROW(with([](ReadSettings& r) { r.gyro_range_dps = 245; }).validate());
+  rejects(with([](ReadSettings& r) { r.accel_range_g = -30; }), "positive range");
+  rejects(with([](ReadSettings& r) { r.high_g_range_g = 0; }), "--high-g-range-g");
+  rejects(with([](ReadSettings& r) { r.sensor_delay_s = -0.01; }), "--sensor-delay-s");
   rejects(with([](ReadSettings& r) { r.rate_hz = 0.0; }), "--rate-hz 0");
   rejects(with([](ReadSettings& r) { r.rate_hz = -100.0; }), "positive sample rate");
   rejects(with([](ReadSettings& r) { r.rate_hz = std::numeric_limits<double>::quiet_NaN(); }), "positive sample rate");

@@ -41,6 +41,9 @@ struct AnalyticMotion {
   /// true: a sample averages [t_k - dt/2, t_k + dt/2] (as the simulator);
   /// false: (t_{k-1}, t_k].
   bool centred = true;
+  /// The sensor's output delay: sample k describes the interval above moved
+  /// this much earlier (a filter's group delay); record() states it, and the timing.
+  double delay_s = 0.0;
 
   double t0() const { return still_before_s; }
   double duration() const { return still_before_s + motion_s + still_after_s; }
@@ -76,6 +79,8 @@ struct AnalyticMotion {
     // like saturation plateaus to kt::detect_saturation.
     rec.accel_full_scale_mps2 = 1000.0;
     rec.gyro_full_scale_radps = 100.0;
+    rec.sample_timing = centred ? SampleTiming::Instant : SampleTiming::IntervalEnd;
+    rec.sensor_delay_s = delay_s;
     const auto n = static_cast<std::size_t>(std::lround(duration() * rate_hz)) + 1;
     const double dt = 1.0 / rate_hz;
     static const double gx[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
@@ -83,7 +88,7 @@ struct AnalyticMotion {
     for (std::size_t k = 0; k < n; ++k) {
       const double t = static_cast<double>(k) * dt;
       rec.t_s.push_back(t);
-      const double ta = centred ? t - 0.5 * dt : t - dt;
+      const double ta = (centred ? t - 0.5 * dt : t - dt) - delay_s;
       Vec3 f = Vec3::Zero();
       for (int i = 0; i < 5; ++i) {
         const double tt = ta + 0.5 * dt * (1 + gx[i]);

@@ -56,14 +56,32 @@ TEST(SmoothedMethod, NoiseFreeFastKickAt100HzIsReproduced) {
 TEST(SmoothedMethod, SamplesClosingTheirIntervalAreReproducedToo) {
   AnalyticMotion m;
   m.centred = false;
-  SmoothedSettings s;
-  s.sample_interval = SampleInterval::Ending;
-  const Errors e = compare(m, reconstruct_smoothed(m.record(), s));
+  const Errors e = compare(m, reconstruct_smoothed(m.record(), SmoothedSettings{}));
   EXPECT_LT(e.p_max, 0.005);
   EXPECT_LT(e.v_max, 0.02);
   // The wrong assumption costs half a sample of time: centimetres at 100 Hz.
-  const Errors wrong = compare(m, reconstruct_smoothed(m.record(), SmoothedSettings{}));
+  ImuRecording taken_as_instants = m.record();
+  taken_as_instants.sample_timing = SampleTiming::Instant;
+  const Errors wrong = compare(m, reconstruct_smoothed(taken_as_instants, SmoothedSettings{}));
   EXPECT_GT(wrong.p_max, 3.0 * e.p_max);
+}
+
+// A sensor whose output lags by a filter's group delay (here 2.5 samples, interval-end
+// and instant samples): with the delay stated, every output refers to the true instant of
+// its time stamp; without it the whole reconstruction is late by the delay.
+TEST(SmoothedMethod, AStatedSensorDelayPutsTheOutputsAtTheTrueInstants) {
+  for (const bool centred : {false, true}) {
+    AnalyticMotion m;
+    m.centred = centred;
+    m.delay_s = 0.025;
+    const Errors e = compare(m, reconstruct_smoothed(m.record(), SmoothedSettings{}));
+    EXPECT_LT(e.p_max, 0.005) << "centred " << centred;
+    EXPECT_LT(e.v_max, 0.02) << "centred " << centred;
+    ImuRecording undelayed = m.record();
+    undelayed.sensor_delay_s = 0.0;
+    const Errors wrong = compare(m, reconstruct_smoothed(undelayed, SmoothedSettings{}));
+    EXPECT_GT(wrong.v_max, 10.0 * e.v_max) << "centred " << centred;
+  }
 }
 
 TEST(SmoothedMethod, NoiseFreeAt1kHzIsReproducedToAMillimetre) {

@@ -5,7 +5,8 @@
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/method.hpp"
 #include "kicktrack/motion/paper/paper_stages.hpp"
-#include "kicktrack/motion/saturation.hpp"
+#include "kicktrack/motion/sample_timing.hpp"
+#include "kicktrack/sensor/saturation.hpp"
 
 namespace kt {
 
@@ -75,6 +76,10 @@ Reconstruction reconstruct_paper(const ImuRecording& rec, const PaperSettings& s
   out.trajectory.q_world_sensor = std::move(q_init_sensor);
   out.stationary = std::move(integ.stationary);
   out.saturated = detect_saturation(rec);
+  // Each sample taken as the instant it describes (sample_timing.hpp): t_k - delay,
+  // half a sample earlier still for interval-end samples.
+  const double half_period_s = rec.nominal_rate_hz > 0.0 ? 0.5 / rec.nominal_rate_hz : 0.0;
+  advance_trajectory(out.trajectory, rec.sensor_delay_s + (rec.sample_timing == SampleTiming::IntervalEnd ? half_period_s : 0.0));
   return out;
 }
 

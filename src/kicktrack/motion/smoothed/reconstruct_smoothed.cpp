@@ -8,13 +8,15 @@
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/method.hpp"
-#include "kicktrack/motion/saturation.hpp"
+#include "kicktrack/motion/sample_timing.hpp"
+#include "kicktrack/motion/high_g_fill.hpp"
 #include "kicktrack/motion/saturation_bridge.hpp"
 #include "kicktrack/motion/smoothed/eskf_smoother.hpp"
 #include "kicktrack/motion/smoothed/initial_alignment.hpp"
 #include "kicktrack/motion/smoothed/output_frame.hpp"
 #include "kicktrack/motion/stationary/gravity_check.hpp"
 #include "kicktrack/motion/stationary/shoe_detector.hpp"
+#include "kicktrack/sensor/saturation.hpp"
 
 namespace kt {
 
@@ -50,6 +52,7 @@ void SmoothedNoise::validate() const {
   non_negative(saturation_excess_fraction, "saturation_excess_fraction");
   non_negative(saturation_bridged_excess_fraction, "saturation_bridged_excess_fraction");
   non_negative(saturation_bridged_relative, "saturation_bridged_relative");
+  non_negative(saturation_bridged_sigma_scale, "saturation_bridged_sigma_scale");
   non_negative(level_ground_sigma_m, "level_ground_sigma_m");
   if (velocity_noise_batch < 0) throw InputError({}, "smoothed method: velocity_noise_batch must be >= 0");
   if (!(velocity_noise_min_scale > 0.0) || !(velocity_noise_max_scale >= velocity_noise_min_scale) || !std::isfinite(velocity_noise_max_scale))
@@ -63,6 +66,7 @@ void SmoothedSettings::validate() const {
   gravity_check.validate();
   noise.validate();
   saturation_bridge.validate();
+  high_g.validate();
   auto positive = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v)) throw InputError({}, std::string("smoothed method: ") + name + " must be > 0");
   };
@@ -105,23 +109,29 @@ FullScale full_scale_of(const ImuRecording& rec) {
 }
 
 /// The filter's noise on each bridged sample (smoothed_settings.hpp, saturation_bridged_*):
-/// sigma = hypot(fraction x full scale, relative x |bridged - recorded|), sorted by sample.
-std::vector<BridgedNoise> bridged_noise(const ImuRecording& rec, const SaturationBridgeResult& bridge, const FullScale& fs,
-                                        const SmoothedNoise& nz) {
+/// the lever-arm fit's sigma x saturation_bridged_sigma_scale where it has one, else
+/// sigma = hypot(fraction x full scale, relative x |bridged - recorded|); a value from the
+/// high-g accelerometer keeps its own sigma (high_g_fill.hpp). Sorted by sample.
+std::vector<BridgedNoise> bridged_noise(const ImuRecording& rec, const SaturationBridgeResult& bridge, const HighGFill& high_g,
+                                        const FullScale& fs, const SmoothedNoise& nz) {
   std::vector<BridgedNoise> out;
-  out.reserve(bridge.values.size());
+  out.reserve(bridge.values.size() + high_g.values.size());
   for (const BridgedValue& b : bridge.values) {
     const bool accel = b.axis < 3;
     const double recorded = accel ? rec.accel_mps2[b.sample][b.axis] : rec.gyro_radps[b.sample][b.axis - 3];
     const double scale = accel ? fs.accel_mps2[b.axis] : fs.gyro_radps[b.axis - 3];
-    out.push_back({b.sample, b.axis,
-                   std::hypot(nz.saturation_bridged_excess_fraction * scale, nz.saturation_bridged_relative * std::abs(b.value - recorded))});
+    const double sigma = b.sigma > 0.0 ? nz.saturation_bridged_sigma_scale * b.sigma
+                                       : std::hypot(nz.saturation_bridged_excess_fraction * scale,
+                                                    nz.saturation_bridged_relative * std::abs(b.value - recorded));
+    out.push_back({b.sample, b.axis, sigma});
   }
+  for (const BridgedValue& h : high_g.values) out.push_back({h.sample, h.axis, h.sigma});
   std::stable_sort(out.begin(), out.end(), [](const BridgedNoise& a, const BridgedNoise& b) { return a.sample < b.sample; });
   return out;
 }
 
-Warning saturation_warning(const ImuRecording& rec, const std::vector<std::uint8_t>& saturated, const SaturationBridgeResult& bridge) {
+Warning saturation_warning(const ImuRecording& rec, const std::vector<SaturationMask>& saturated, const SaturationBridgeResult& bridge,
+                           const HighGFill& high_g) {
   std::size_t count = 0, first = 0;
   int axes = 0;
   for (std::size_t i = 0; i < saturated.size(); ++i) {
@@ -136,7 +146,8 @@ Warning saturation_warning(const ImuRecording& rec, const std::vector<std::uint8
     if (axes & (1 << a)) names += std::string(names.empty() ? "" : ", ") + axis_names[a];
   return {"saturation",
           std::to_string(count) + " samples saturated (" + names + "), first at t = " + std::to_string(rec.t_s[first]) +
-              " s; " + std::to_string(bridge.runs_bridged) + " clipped runs reconstructed from their neighbours" +
+              " s; " + (high_g.values.empty() ? std::string() : std::to_string(high_g.values.size()) + " axis samples taken from the high-g accelerometer, ") +
+              std::to_string(bridge.runs_bridged) + " clipped runs reconstructed from their neighbours" +
               (bridge.runs_left ? ", " + std::to_string(bridge.runs_left) + " runs (" + std::to_string(bridge.samples_left) +
                                       " axis samples) too long or at an end, left as recorded"
                                 : std::string()) +
@@ -156,9 +167,19 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   out.saturated = detect_saturation(rec);
   // Clipped runs reconstructed from their neighbours (saturation_bridge.hpp); `imu` is what the filter sees.
   const FullScale full_scale = full_scale_of(rec);
-  const SaturationBridgeResult bridge = bridge_saturation(rec, out.saturated, full_scale.accel_mps2, full_scale.gyro_radps, settings.saturation_bridge);
-  const ImuRecording bridged_rec = bridge.values.empty() ? ImuRecording{} : apply_bridge(rec, bridge);
-  const ImuRecording& imu = bridge.values.empty() ? rec : bridged_rec;
+  // A high-g accelerometer's values first where it is not saturated itself (high_g_fill.hpp);
+  // they then count as measured for the bridge, which fills what is left.
+  const HighGFill high_g = fill_from_high_g(rec, out.saturated, settings.high_g);
+  std::vector<SaturationMask> unfilled = out.saturated;
+  SaturationBridgeResult high_g_values;
+  high_g_values.values = high_g.values;
+  for (std::size_t k = 0; k < high_g.filled.size(); ++k) unfilled[k] &= static_cast<SaturationMask>(~high_g.filled[k]);
+  const ImuRecording filled_rec = high_g.values.empty() ? ImuRecording{} : apply_bridge(rec, high_g_values);
+  const ImuRecording& measured = high_g.values.empty() ? rec : filled_rec;
+  const SaturationBridgeResult bridge =
+      bridge_saturation(measured, unfilled, full_scale.accel_mps2, full_scale.gyro_radps, settings.saturation_bridge);
+  const ImuRecording bridged_rec = bridge.values.empty() ? ImuRecording{} : apply_bridge(measured, bridge);
+  const ImuRecording& imu = bridge.values.empty() ? measured : bridged_rec;
   const ShoeResult shoe = detect_stationary(imu, rate_hz, out.saturated, settings.stationary);
   const auto min_still = static_cast<std::size_t>(std::lround(settings.min_initial_still_s * rate_hz));
   const auto fallback = static_cast<std::size_t>(std::lround(settings.fallback_initial_s * rate_hz));
@@ -176,8 +197,11 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   const GravityCheckResult still = gravity_check(imu, shoe.stationary, alignment.q_world_sensor, alignment.gyro_bias_radps, alignment.gravity_mps2,
                                                  shoe.accel_sigma_mps2, settings.stationary.false_alarm_z, settings.gravity_check);
   SmoothedTrack track = eskf_smooth(imu, still.stationary, out.saturated, full_scale, alignment, rate_hz, settings,
-                                    bridged_noise(rec, bridge, full_scale, settings.noise));
-  if (settings.sample_interval == SampleInterval::Centred) to_sample_instants(track.trajectory);
+                                    bridged_noise(rec, bridge, high_g, full_scale, settings.noise));
+  // The state at each sample's true instant (sample_timing.hpp): the integration ends each
+  // interval at its time stamp, the centre of an instant sample's interval is half a sample earlier.
+  if (rec.sample_timing == SampleTiming::Instant) to_sample_instants(track.trajectory);
+  advance_trajectory(track.trajectory, rec.sensor_delay_s, &track.speed_sigma_mps, &track.p_sigma_m);
   anchor_output_frame(track.trajectory);
 
   out.trajectory = std::move(track.trajectory);
@@ -206,7 +230,7 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   if (std::none_of(out.stationary.begin(), out.stationary.end(), [](std::uint8_t s) { return s != 0; }))
     out.warnings.push_back({"no_still_phase", "no still phase found: no zero-velocity update possible, the trajectory drifts", {}});
   if (std::any_of(out.saturated.begin(), out.saturated.end(), [](std::uint8_t s) { return s != 0; }))
-    out.warnings.push_back(saturation_warning(rec, out.saturated, bridge));
+    out.warnings.push_back(saturation_warning(rec, out.saturated, bridge, high_g));
   return out;
 }
 

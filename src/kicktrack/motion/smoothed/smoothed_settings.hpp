@@ -2,6 +2,7 @@
 // Settings of the default method (error-state Kalman filter with zero-velocity
 // updates and a Rauch-Tung-Striebel smoother). See docs/method-smoothed.md for
 // the maths and for where each default comes from.
+#include "kicktrack/motion/high_g_fill.hpp"
 #include "kicktrack/motion/saturation_bridge.hpp"
 #include "kicktrack/motion/stationary/gravity_check.hpp"
 #include "kicktrack/motion/stationary/shoe_detector.hpp"
@@ -96,6 +97,10 @@ struct SmoothedNoise {
   /// 2500-2599 (bench_saturation --seed-offset 500, docs/method-smoothed.md §5).
   double saturation_bridged_excess_fraction = 0.5;
   double saturation_bridged_relative = 0.5;
+  /// A sample bridged by the lever-arm model carries the fit's own 1-sigma
+  /// (BridgedValue::sigma: the scatter of the unclipped samples about the model,
+  /// carried to the run, saturation_bridge.hpp); the filter uses this multiple of it.
+  double saturation_bridged_sigma_scale = 1.0;
   /// Level ground: at the first block of every still phase the sensor's height
   /// is measured to be the height of the first rest, with this 1-sigma (0 turns
   /// it off). A football pitch (and a level floor) is flat: a foot that is flat
@@ -125,16 +130,11 @@ struct SmoothedNoise {
   void validate() const;
 };
 
-/// Which interval a sample averages (the sensor's anti-alias filter).
-enum class SampleInterval {
-  Centred,  ///< [t_k - dt/2, t_k + dt/2]: a box filter centred on the time stamp (the simulator's, docs/simulator.md)
-  Ending,   ///< (t_{k-1}, t_k]: the sample closes its interval (a causal averaging filter)
-};
-
+/// The samples' timing is the recording's (ImuRecording::sample_timing,
+/// sensor_delay_s): the integration runs on interval ends; Instant samples are
+/// moved back to their time stamps (output_frame.hpp, to_sample_instants) and
+/// every output forward by the delay (sample_timing.hpp).
 struct SmoothedSettings {
-  /// Centred: the integration runs on interval ends and the output is moved
-  /// back to the sample instants (output_frame.hpp, to_sample_instants).
-  SampleInterval sample_interval = SampleInterval::Centred;
   ShoeSettings stationary;
   /// World-frame check of each candidate still phase (stationary/gravity_check.hpp).
   GravityCheckSettings gravity_check;
@@ -142,6 +142,9 @@ struct SmoothedSettings {
   /// Clipped runs are reconstructed from their neighbours before the filter
   /// (saturation_bridge.hpp); max_run_samples = 0 bridges nothing.
   SaturationBridgeSettings saturation_bridge;
+  /// Where the main accelerometer saturates and a high-g one is recorded, its
+  /// values are used first (high_g_fill.hpp); the bridge fills the rest.
+  HighGSettings high_g;
   /// Covariance propagation and pseudo-measurements happen once per block of
   /// samples of about this length (the nominal state is integrated at every
   /// sample). 0.02 s = every 2nd sample at 100 Hz, every 20th at 1 kHz. 0.01 s

@@ -1,5 +1,5 @@
-// detect_saturation (motion/saturation.hpp) without a known full scale: runs of
-// >= min_run samples at an axis's recording-wide extreme are saturated.
+// detect_saturation (sensor/saturation.hpp): plateaus without a known full scale (runs of
+// >= min_run samples at an axis's recording-wide extreme), the full-scale rule, and rail touches.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "kicktrack/motion/saturation.hpp"
+#include "kicktrack/sensor/saturation.hpp"
 
 namespace {
 
@@ -119,6 +119,8 @@ TEST(Saturation, EqualsTheRunByRunDefinitionOnClippedNoise) {
     kt::SaturationSettings s;
     s.min_run = min_run;
     s.min_plateau_accel_mps2 = s.min_plateau_gyro_radps = 0.0;  // the run logic, at any level
+    s.standard_accel_ranges_g.clear();  // the plateau rule alone (no rail touches)
+    s.standard_gyro_ranges_dps.clear();
     const auto got = kt::detect_saturation(rec, s);
     const auto want = reference(rec, s);
     std::size_t marked = 0;
@@ -180,6 +182,8 @@ TEST(Saturation, EqualsTheRunByRunDefinitionOnSparseAndDensePlateaus) {
         kt::SaturationSettings s;
         s.plateau_rel_tol = tol;
         s.min_run = min_run;
+        s.standard_accel_ranges_g.clear();  // the plateau rule alone (no rail touches)
+        s.standard_gyro_ranges_dps.clear();
         const auto got = kt::detect_saturation(cases[i], s);
         const auto want = reference(cases[i], s);
         std::size_t marked = 0;
@@ -197,7 +201,7 @@ TEST(Saturation, AKnownFullScaleMarksEverySampleBeyondItsFraction) {
   ImuRecording rec = recording_of(10);
   rec.accel_full_scale_mps2 = 100.0;
   rec.accel_mps2[3].y() = -99.95;  // >= 0.999 * 100
-  rec.accel_mps2[4].y() = 99.8;    // below
+  rec.accel_mps2[4].y() = 96.0;    // below, and not within 3 % of the full scale (a rail touch)
   const auto mask = kt::detect_saturation(rec, {});
   EXPECT_EQ(mask[3] & 0x7, 1u << 1);
   EXPECT_EQ(mask[4] & 0x7, 0);
@@ -205,6 +209,74 @@ TEST(Saturation, AKnownFullScaleMarksEverySampleBeyondItsFraction) {
   // the gyro (no full scale) still by plateaus: a constant x at a plausible clip level
   for (std::size_t k = 0; k < rec.size(); ++k) rec.gyro_radps[k].x() = 35.0;
   EXPECT_NE(kt::detect_saturation(rec, {})[0] & (1u << 3), 0);
+}
+
+// Rail touches (rule 2 of sensor/saturation.hpp): a fast peak clipped for a single sample.
+// A Gaussian pulse of the given peak (g) on accel x, sampled at 100 Hz, clipped at `clip_g`
+// after an averaging stage (the touch comes out a little below the rail), or digitally.
+ImuRecording pulse(double peak_g, double clip_g, bool analogue) {
+  constexpr double g = 9.80665;
+  ImuRecording rec = recording_of(200);
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    double mean = 0.0;  // interval mean of the clipped signal over 8 sub-samples
+    for (int j = 0; j < 8; ++j) {
+      const double t = 0.01 * (static_cast<double>(k) - 1.0 + (j + 0.5) / 8.0);
+      const double f = peak_g * std::exp(-0.5 * std::pow((t - 1.0037) / 0.012, 2));
+      mean += (analogue ? std::min(f, clip_g) : f) / 8.0;
+    }
+    rec.accel_mps2[k].x() = (analogue ? mean : std::min(mean, clip_g)) * g;
+  }
+  return rec;
+}
+
+std::size_t marked_x(const std::vector<kt::SaturationMask>& m) {
+  return static_cast<std::size_t>(std::count_if(m.begin(), m.end(), [](kt::SaturationMask b) { return b & 1u; }));
+}
+
+TEST(Saturation, ASingleSampleAtAPlausibleRailIsClippedWithoutAKnownRange) {
+  // Analogue clip at 30 g, the peak 31.5 g: the rail is touched by one sample, below 30 g.
+  ImuRecording rec = pulse(31.5, 30.0, true);
+  double top = 0.0;
+  std::size_t at_top = 0;
+  for (std::size_t k = 0; k < rec.size(); ++k)
+    if (rec.accel_mps2[k].x() > top) top = rec.accel_mps2[k].x(), at_top = k;
+  ASSERT_LT(top, 30.0 * 9.80665);  // the touch is below the rail ...
+  ASSERT_GT(top, 0.97 * 30.0 * 9.80665);
+  const auto mask = kt::detect_saturation(rec, {});
+  EXPECT_NE(mask[at_top] & 1u, 0) << "the single-sample touch";
+  EXPECT_GE(marked_x(mask), 1u);
+  EXPECT_LE(marked_x(mask), 3u);
+  // ... and the plateau rule alone misses it
+  kt::SaturationSettings plateau_only;
+  plateau_only.standard_accel_ranges_g.clear();
+  EXPECT_EQ(marked_x(kt::detect_saturation(rec, plateau_only)), 0u);
+  // A digital clip at 32 g (the ICM-20649's 16-bit rail at +-30 g), one sample.
+  const auto digital = kt::detect_saturation(pulse(40.0, 32.0, false), {});
+  EXPECT_GE(marked_x(digital), 1u);
+}
+
+TEST(Saturation, AGenuinePeakAwayFromEveryStandardRangeIsNotClipped) {
+  // 27 g and 20 g peaks (sampled a little lower): not within 3 % of 24 or 30 g (nor 16 g)
+  for (const double peak : {27.0, 20.0}) EXPECT_EQ(marked_x(kt::detect_saturation(pulse(peak, 1e9, false), {})), 0u) << peak;
+  // a peak sampled within 3 % of 24 g (BMI088) is taken for a rail, by design
+  EXPECT_GE(marked_x(kt::detect_saturation(pulse(25.0, 1e9, false), {})), 1u);  // sampled at ~24.6 g
+}
+
+TEST(Saturation, AKnownRangeGivesTheRailItsOwnLevel) {
+  constexpr double g = 9.80665;
+  // CSV with --accel-range-g 30 and an analogue clip at 30 g: the touch below 0.999 x 30 g is found.
+  ImuRecording rec = pulse(31.5, 30.0, true);
+  rec.accel_full_scale_mps2 = 30.0 * g;
+  EXPECT_GE(marked_x(kt::detect_saturation(rec, {})), 1u);
+  // Hex at +-30 g (digital full scale 32 g): an analogue clip at 30 g is found too ...
+  rec.accel_full_scale_mps2 = 32767.0 / 1024.0 * g;
+  EXPECT_GE(marked_x(kt::detect_saturation(rec, {})), 1u);
+  // ... a 25 g peak is not, and a range of 100 g makes a 30 g touch an ordinary value.
+  ImuRecording gentle = pulse(27.0, 1e9, false);
+  gentle.accel_full_scale_mps2 = 32767.0 / 1024.0 * g;
+  EXPECT_EQ(marked_x(kt::detect_saturation(gentle, {})), 0u);
+  rec.accel_full_scale_mps2 = 100.0 * g;
+  EXPECT_EQ(marked_x(kt::detect_saturation(rec, {})), 0u);
 }
 
 }  // namespace

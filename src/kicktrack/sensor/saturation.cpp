@@ -1,7 +1,10 @@
-#include "kicktrack/motion/saturation.hpp"
+#include "kicktrack/sensor/saturation.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+
+#include "kicktrack/core/units.hpp"
 
 namespace kt {
 
@@ -87,7 +90,7 @@ void mark_runs(const std::vector<Vec3>& x, std::size_t count, Index index, const
 /// large share of the recording), or r is outside {0} u [1e-12, 1/4] or an extreme is tiny, the runs
 /// are found by a second pass over all samples instead. The result is the same either way.
 void mark_plateaus(const std::vector<Vec3>& x, const SaturationSettings& s, double min_level, std::uint8_t first_bit,
-                   std::vector<std::uint8_t>& mask) {
+                   std::vector<std::uint8_t>& mask, Vec3& hi_out, Vec3& lo_out) {
   if (x.empty()) return;
   const double r = s.plateau_rel_tol;
   const bool candidates_ok = r == 0.0 || (r >= 1e-12 && r <= 0.25);  // (no underflow in |M| 2r, see above)
@@ -118,6 +121,8 @@ void mark_plateaus(const std::vector<Vec3>& x, const SaturationSettings& s, doub
       }
     }
   }
+  hi_out = hi;
+  lo_out = lo;
   const PlateauLevels levels = plateau_levels(hi, lo, s, min_level);
   for (int c = 0; c < 6; ++c)  // (away from underflow, where the rounding argument above holds)
     if (levels.tol[c] >= 0.0 && std::abs(levels.extreme[c]) < 1e-250) use_candidates = false;
@@ -129,27 +134,73 @@ void mark_plateaus(const std::vector<Vec3>& x, const SaturationSettings& s, doub
     mark_runs(x, x.size(), [](std::size_t i) { return i; }, levels, min_run, first_bit, mask);
 }
 
+/// The per-axis maximum and minimum of x (x not empty).
+void extremes(const std::vector<Vec3>& x, Vec3& hi, Vec3& lo) {
+  hi = lo = x[0];
+  for (const Vec3& v : x) {
+    hi = hi.cwiseMax(v);
+    lo = lo.cwiseMin(v);
+  }
+}
+
+/// Rule 2 of the header: rail touches. `candidates`: the plausible full scales (SI);
+/// `digital_limit`: fraction * the known full scale (channels that reach it are left to rule 1), or +inf.
+void mark_rail_touches(const std::vector<Vec3>& x, const Vec3& hi, const Vec3& lo, const std::vector<double>& candidates,
+                       double digital_limit, const SaturationSettings& s, int first_channel, std::vector<SaturationMask>& mask) {
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double sign : {1.0, -1.0}) {
+      const double e = sign > 0.0 ? hi[axis] : -lo[axis];  // |E| when E has this sign
+      if (!(e > 0.0) || e >= digital_limit) continue;
+      const bool rail = std::any_of(candidates.begin(), candidates.end(), [&](double f) {
+        return e >= f * (1.0 - s.rail_tolerance_fraction) && e <= f * (1.0 + s.rail_tolerance_fraction);
+      });
+      if (!rail) continue;
+      const double level = e * (1.0 - s.rail_band_fraction);
+      const SaturationMask bit = saturation_bit(first_channel + axis);
+      for (std::size_t k = 0; k < x.size(); ++k)
+        if (sign * x[k][axis] >= level) mask[k] |= bit;
+    }
+  }
+}
+
+/// The plausible full scales of rule 2 (SI): with a known full scale F, F and the
+/// standard ranges in [0.9 F, F]; else every standard range.
+std::vector<double> rail_candidates(const std::optional<double>& full_scale, const std::vector<double>& standard, double si_per_unit) {
+  std::vector<double> out;
+  if (full_scale) out.push_back(*full_scale);
+  for (const double r : standard) {
+    const double f = r * si_per_unit;
+    if (!full_scale || (f >= 0.9 * *full_scale && f <= *full_scale)) out.push_back(f);
+  }
+  return out;
+}
+
+/// All three rules for one sensor (accelerometer: first_channel 0, gyroscope: 3).
+void detect_sensor(const std::vector<Vec3>& x, const std::optional<double>& full_scale, const std::vector<double>& standard,
+                   double si_per_unit, double min_plateau, int first_channel, const SaturationSettings& s,
+                   std::vector<SaturationMask>& mask) {
+  if (x.empty()) return;
+  Vec3 hi, lo;
+  double digital_limit = HUGE_VAL;
+  if (full_scale) {
+    digital_limit = s.full_scale_fraction * *full_scale;
+    for (int axis = 0; axis < 3; ++axis) mark_full_scale(x, axis, digital_limit, saturation_bit(first_channel + axis), mask);
+    extremes(x, hi, lo);
+  } else {
+    mark_plateaus(x, s, min_plateau, saturation_bit(first_channel), mask, hi, lo);
+  }
+  mark_rail_touches(x, hi, lo, rail_candidates(full_scale, standard, si_per_unit), digital_limit, s, first_channel, mask);
+}
+
 }  // namespace
 
-std::vector<std::uint8_t> detect_saturation(const ImuRecording& rec, const SaturationSettings& s) {
+std::vector<SaturationMask> detect_saturation(const ImuRecording& rec, const SaturationSettings& s) {
   // A calibrated recording carries the raw sensor's mask: after the scale and
   // cross-axis correction a clipped axis no longer sits at one level.
   if (!rec.saturated_mask.empty() && rec.saturated_mask.size() == rec.size()) return rec.saturated_mask;
-  std::vector<std::uint8_t> mask(rec.size(), 0);
-  if (rec.accel_full_scale_mps2) {
-    for (int axis = 0; axis < 3; ++axis)
-      mark_full_scale(rec.accel_mps2, axis, s.full_scale_fraction * *rec.accel_full_scale_mps2,
-                      static_cast<std::uint8_t>(1u << axis), mask);
-  } else {
-    mark_plateaus(rec.accel_mps2, s, s.min_plateau_accel_mps2, 1u, mask);  // bits 0-2
-  }
-  if (rec.gyro_full_scale_radps) {
-    for (int axis = 0; axis < 3; ++axis)
-      mark_full_scale(rec.gyro_radps, axis, s.full_scale_fraction * *rec.gyro_full_scale_radps,
-                      static_cast<std::uint8_t>(1u << (axis + 3)), mask);
-  } else {
-    mark_plateaus(rec.gyro_radps, s, s.min_plateau_gyro_radps, 1u << 3, mask);  // bits 3-5
-  }
+  std::vector<SaturationMask> mask(rec.size(), 0);
+  detect_sensor(rec.accel_mps2, rec.accel_full_scale_mps2, s.standard_accel_ranges_g, kStandardGravity_mps2, s.min_plateau_accel_mps2, 0, s, mask);
+  detect_sensor(rec.gyro_radps, rec.gyro_full_scale_radps, s.standard_gyro_ranges_dps, kDegToRad, s.min_plateau_gyro_radps, 3, s, mask);
   return mask;
 }
 

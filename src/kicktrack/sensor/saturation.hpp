@@ -1,0 +1,67 @@
+#pragma once
+// Per-axis saturation detection (SaturationMask, core/types.hpp). Three rules,
+// each for the accelerometer and the gyroscope separately:
+//
+//  1. Full scale known (hex input: its range setting's 32767 LSB; CSV: the range
+//     given with --accel-range-g / --gyro-range-dps): |x| >= full_scale_fraction * F.
+//  2. Rail touch. A sensor's output filter (or its analogue front end) lets a
+//     fast peak touch the rail for a single sample, a little below it. For each
+//     axis and sign the recording's extreme E is a rail when it lies within
+//     rail_tolerance_fraction of a plausible full scale F_c,
+//       |E| in [F_c (1 - tol), F_c (1 + tol)],
+//     and then every sample of that axis and sign within rail_band_fraction of E,
+//     s x >= |E| (1 - band), is saturated. The plausible full scales F_c: with a
+//     known full scale F, F itself and the standard ranges in [0.9 F, F] (a part
+//     whose digital full scale exceeds its analogue range: the ICM-20649 at
+//     +-30 g reads 1024 LSB/g, digital full scale 32 g); without one, the
+//     standard ranges of MEMS parts (below). A channel that reaches
+//     full_scale_fraction * F is clipped digitally and left to rule 1.
+//  3. Full scale unknown: a plateau, runs of >= min_run samples at the axis's
+//     recording-wide extreme (a clipped ADC repeats its rail value).
+//
+// The tolerance of rule 2 (3 %) covers a part's sensitivity tolerance (ICM-20649
+// +-0.5 % accelerometer, +-1 % gyroscope at 25 C; 1-3 % for most consumer MEMS)
+// and the scale correction a logger applies before it writes calibrated values
+// (x-io's exports; typically < 2 %). The band (1 %) keeps the samples next to the
+// rail whose interval was mostly clipped. A genuine peak that happens to end within
+// 3 % of a standard range is taken for a clip: the bridge then constrains it to at
+// least its recorded value and fits it from its neighbours, so such a false mark
+// costs one sample's exactness, while a missed clip hides up to several m/s.
+#include <vector>
+
+#include "kicktrack/core/types.hpp"
+
+namespace kt {
+
+struct SaturationSettings {
+  /// Rule 1: a sample is saturated on an axis when |value| >= fraction * full scale
+  /// (full scale known); the last LSB step of a 16-bit ADC is 0.99997.
+  double full_scale_fraction = 0.999;
+  /// Rule 2: the recording's extreme counts as a rail within this relative
+  /// distance of a plausible full scale ...
+  double rail_tolerance_fraction = 0.03;
+  /// ... and the samples within this fraction of that extreme are saturated.
+  double rail_band_fraction = 0.01;
+  /// Standard full-scale ranges of MEMS accelerometers (g) and gyroscopes (deg/s):
+  /// +-2/4/8/16 g (MPU-6050, BMI160, LSM6DSO, ICM-42688), 3/6/12/24 g (BMI088),
+  /// 30 g and its digital 32 g (ICM-20649), 32/64 g (KX134, LSM6DSO32), 100/200/400 g
+  /// (H3LIS331, ADXL375); 125/250/500/1000/2000/4000 deg/s and 245 (LSM6DS) and 300 (ADXRS).
+  std::vector<double> standard_accel_ranges_g = {2, 3, 4, 6, 8, 12, 16, 24, 30, 32, 64, 100, 200, 400};
+  std::vector<double> standard_gyro_ranges_dps = {125, 245, 250, 300, 500, 1000, 2000, 4000};
+  /// Rule 3: without a known full scale, an axis is saturated where it sits at
+  /// its recording-wide extreme value (within this relative tolerance) for at
+  /// least `min_run` consecutive samples.
+  double plateau_rel_tol = 1e-6;
+  int min_run = 3;  // 3: duplicated rows (repeated time stamps) must not look like a plateau
+  /// ... and that extreme is at least this large: no accelerometer has a range
+  /// below +-2 g and no gyro one below +-125 deg/s, so a plateau below 95 % of
+  /// those is a still axis of noise-free or coarsely rounded data, not a clip.
+  double min_plateau_accel_mps2 = 0.95 * 2.0 * 9.80665;
+  double min_plateau_gyro_radps = 0.95 * 125.0 * 0.017453292519943295;
+};
+
+/// The saturated axes of every sample of `rec` (its saturated_mask when it
+/// carries one of the right size, else the rules above).
+std::vector<SaturationMask> detect_saturation(const ImuRecording& rec, const SaturationSettings& settings = {});
+
+}  // namespace kt
