@@ -2,7 +2,8 @@
 // on the simulator's `hard` scenario (or another), against the unclipped truth.
 //
 //   bench_saturation [--scenario NAME --base-seed S] [--recordings N] [--seed-offset K]
-//                    [--model rigid-body|polynomial] [--rigid-context C] [--pivot-degree Q] ...
+//                    [--model rigid-body|polynomial] [--rigid-context C] [--pivot-degree Q] [--lever-degree L]
+//                    [--bridged-sigma-scale S] ...
 //                    [--bridged-excess F] [--bridged-relative K] [--dump FILE] [--dump-windows FILE] [--json FILE]
 //
 // Recordings are simulated from the accuracy benchmark's seeds (hard: 2000 + K + i).
@@ -61,6 +62,7 @@ struct Options {
   double bridged_excess = SmoothedNoise{}.saturation_bridged_excess_fraction;
   double excess = SmoothedNoise{}.saturation_excess_fraction;
   double bridged_relative = SmoothedNoise{}.saturation_bridged_relative;
+  double bridged_sigma_scale = SmoothedNoise{}.saturation_bridged_sigma_scale;
   bool calibrated = false;  ///< analyse after calib::apply_calibration (bench_accuracy's +calib rows)
   std::string windows_path;
   std::string dump_path, json_path = "bench_saturation.json";
@@ -101,7 +103,7 @@ RecordingResult run_recording(std::uint64_t seed, const sim::SimulationSettings&
   const ImuRecording& rec = sim.recording;
   RecordingResult r;
   for (const sim::Segment& seg : sim.plan.segments) r.impact = r.impact || seg.motion.impact.enabled;
-  const std::vector<std::uint8_t> sat = detect_saturation(rec);
+  const std::vector<SaturationMask> sat = detect_saturation(rec);
   const Vec3 fa = Vec3::Constant(settings.sensor.accel_full_scale_mps2());
   const Vec3 fg = Vec3::Constant(settings.sensor.gyro_full_scale_radps());
   const SaturationBridgeResult bridge = bridge_saturation(rec, sat, fa, fg, o.bridge);
@@ -169,11 +171,12 @@ RecordingResult run_recording(std::uint64_t seed, const sim::SimulationSettings&
   on.noise.saturation_excess_fraction = o.excess;
   on.noise.saturation_bridged_excess_fraction = o.bridged_excess;
   on.noise.saturation_bridged_relative = o.bridged_relative;
+  on.noise.saturation_bridged_sigma_scale = o.bridged_sigma_scale;
   if (o.calibrated) {
     const SharedCalibration cal = calibrate_like(sim);
     if (!cal.calibration) throw InputError({}, "seed " + std::to_string(seed) + ": calibration failed: " + cal.failure);
     const ImuRecording corrected = calib::apply_calibration(rec, *cal.calibration);
-    const std::vector<std::uint8_t> sat_c = detect_saturation(corrected);
+    const std::vector<SaturationMask> sat_c = detect_saturation(corrected);
     for (std::size_t k = 0; k < rec.size(); ++k)
       for (int axis = 0; axis < 6; ++axis) {
         const bool a = sat[k] & (1u << axis), b = sat_c[k] & (1u << axis);
@@ -210,6 +213,11 @@ int main(int argc, char** argv) {
   app.add_option("--model", model, "Accelerometer model: rigid-body or polynomial")->capture_default_str();
   app.add_option("--rigid-context", o.bridge.rigid_context_samples, "SaturationBridgeSettings::rigid_context_samples")->capture_default_str();
   app.add_option("--pivot-degree", o.bridge.rigid_pivot_degree, "SaturationBridgeSettings::rigid_pivot_degree")->capture_default_str();
+  app.add_option("--lever-degree", o.bridge.rigid_lever_degree,
+                 "SaturationBridgeSettings::rigid_lever_degree (1: lever r0 + r1 tau with the Coriolis term; 0: rigid body)")
+      ->capture_default_str();
+  app.add_option("--bridged-sigma-scale", o.bridged_sigma_scale, "SmoothedNoise::saturation_bridged_sigma_scale (lever-arm fit's sigma)")
+      ->capture_default_str();
   app.add_option("--robust", o.bridge.rigid_robust_iterations, "SaturationBridgeSettings::rigid_robust_iterations")->capture_default_str();
   app.add_option("--context", o.bridge.context_samples, "SaturationBridgeSettings::context_samples")->capture_default_str();
   app.add_option("--degree", o.bridge.polynomial_degree, "SaturationBridgeSettings::polynomial_degree")->capture_default_str();
@@ -320,6 +328,7 @@ int main(int argc, char** argv) {
                            {{"accel_model", model},
                             {"rigid_context_samples", o.bridge.rigid_context_samples},
                             {"rigid_pivot_degree", o.bridge.rigid_pivot_degree},
+                            {"rigid_lever_degree", o.bridge.rigid_lever_degree},
                             {"rigid_robust_iterations", o.bridge.rigid_robust_iterations},
                             {"context_samples", o.bridge.context_samples},
                             {"polynomial_degree", o.bridge.polynomial_degree},
@@ -329,6 +338,7 @@ int main(int argc, char** argv) {
                           {"saturation_excess_fraction", o.excess},
                           {"saturation_bridged_excess_fraction", o.bridged_excess},
                           {"saturation_bridged_relative", o.bridged_relative},
+                          {"saturation_bridged_sigma_scale", o.bridged_sigma_scale},
                           {"runs_bridged", bridged_runs},
                           {"runs_left", left_runs},
                           {"runs_rigid_body", rigid_runs},
