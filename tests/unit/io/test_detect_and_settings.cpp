@@ -117,3 +117,45 @@ TEST(ColumnSpec, SkipsAndDefaults) {
 
 }  // namespace
 }  // namespace kt::io
+
+namespace kt::io {
+namespace {
+
+// The high-g columns, their unit and range, the CSV ranges and the sample timing per format.
+TEST(ReadSettings, HighGColumnsRangesAndTiming) {
+  const std::string csv = "t,ax,ay,az,gx,gy,gz,hax,hay,haz\n0,0,0,1,0,0,0,0.1,0,1.1\n0.01,0,0,1,0,0,0,45,-3,1\n0.02,0,0,1,0,0,0,0,0,1\n";
+  ReadSettings s;
+  s.format = Format::Csv;
+  s.columns = "t,ax,ay,az,gx,gy,gz,hax,hay,haz";
+  s.accel_unit = AccelUnit::G;
+  s.gyro_unit = GyroUnit::Dps;
+  s.accel_range_g = 30.0;
+  s.high_g_range_g = 200.0;
+  const ImuRecording rec = parse_recording(csv, "highg", s);
+  ASSERT_EQ(rec.high_g_accel_mps2.size(), 3u);
+  EXPECT_NEAR(rec.high_g_accel_mps2[1].x(), 45.0 * 9.80665, 1e-9);  // in the accelerometer's unit (g) by default
+  EXPECT_NEAR(*rec.high_g_full_scale_mps2, 200.0 * 9.80665, 1e-9);
+  EXPECT_NEAR(*rec.accel_full_scale_mps2, 30.0 * 9.80665, 1e-9);
+  EXPECT_FALSE(rec.gyro_full_scale_radps.has_value());  // not given: unknown
+  EXPECT_EQ(rec.sample_timing, SampleTiming::Instant);  // generic CSV's default
+  s.high_g_unit = AccelUnit::Mps2;
+  s.sample_timing = SampleTiming::IntervalEnd;
+  s.sensor_delay_s = 0.004;
+  const ImuRecording si = parse_recording(csv, "highg", s);
+  EXPECT_NEAR(si.high_g_accel_mps2[1].x(), 45.0, 1e-12);
+  EXPECT_EQ(si.sample_timing, SampleTiming::IntervalEnd);
+  EXPECT_DOUBLE_EQ(si.sensor_delay_s, 0.004);
+  // hax without hay, haz is an error naming the option
+  s.columns = "t,ax,ay,az,gx,gy,gz,hax,-,-";
+  test::expect_input_error([&] { (void)parse_recording(csv, "highg", s); }, "", 0, "hax, hay, haz");
+  // hex and x-io default to interval-end samples
+  ReadSettings h;
+  EXPECT_EQ(parse_recording("0000 0000 0400 0000 0000 0000\n0000 0000 0400 0000 0000 0000\n", "hex", h).sample_timing,
+            SampleTiming::IntervalEnd);
+  EXPECT_EQ(default_sample_timing(Format::XioCsv), SampleTiming::IntervalEnd);
+  EXPECT_EQ(parse_sample_timing("interval-end"), SampleTiming::IntervalEnd);
+  EXPECT_EQ(to_string(SampleTiming::Instant), "instant");
+}
+
+}  // namespace
+}  // namespace kt::io

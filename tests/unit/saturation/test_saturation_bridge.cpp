@@ -9,6 +9,8 @@
 #include <functional>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/motion/constrained_lsq.hpp"
+#include "kicktrack/motion/high_g_fill.hpp"
 #include "kicktrack/motion/saturation_bridge.hpp"
 
 namespace kt {
@@ -114,6 +116,109 @@ TEST(SaturationBridge, RigidBodyIsExactForAQuadraticRateAboutAFixedPivot) {
   EXPECT_EQ(res.runs_left, 0u);
   const ImuRecording b = apply_bridge(c.rec, res);
   for (std::size_t k = 0; k < b.size(); ++k) EXPECT_LT((b.accel_mps2[k] - c.truth.accel_mps2[k]).norm(), 1e-7) << k;
+}
+
+// A whipping leg: the lever arm grows through the clip, r(t) = r0 + r1 t (0.45 -> 0.7 m over
+// the 0.5 s window), with the Coriolis term 2 w x r'. The lever-arm model (the default, degree 1)
+// is exact for it; the rigid body (degree 0) is not, and leaves a large part of the clip wrong.
+TEST(SaturationBridge, LeverArmModelIsExactForAnExtendingLeg) {
+  const Vec3 r0(0.35, 0.1, -0.3), r1(0.4, 0.05, -0.2);
+  const Vec3 c0(1.0, -2.0, 9.8), c1(8.0, 3.0, -5.0);
+  auto w = [](double t) { const double u = (t - 0.25) / 0.25; return Vec3(1.0 + 2.0 * u, 35.0 * (1.0 - u * u), -3.0 * u); };
+  auto wdot = [](double t) { const double u = (t - 0.25) / 0.25; return Vec3(2.0 / 0.25, -70.0 * u / 0.25, -3.0 / 0.25); };
+  auto f = [&](double t) {
+    const Vec3 r = r0 + r1 * t;
+    return Vec3(c0 + c1 * t + wdot(t).cross(r) + w(t).cross(w(t).cross(r)) + 2.0 * w(t).cross(r1));
+  };
+  const Clipped c = make(51, f, w, 330.0, 1e9);
+  ASSERT_GE(clipped_samples(c, 0) + clipped_samples(c, 2), 6u);
+  SaturationBridgeSettings s;
+  s.max_run_samples = 30;
+  const SaturationBridgeResult res = bridge_saturation(c.rec, c.mask, kBigScale, kBigScale, s);
+  ASSERT_GE(res.runs_rigid_body, 1u);
+  EXPECT_EQ(res.runs_rigid_body, res.runs_bridged);
+  const ImuRecording b = apply_bridge(c.rec, res);
+  double missing = 0.0;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    EXPECT_LT((b.accel_mps2[k] - c.truth.accel_mps2[k]).norm(), 1e-6) << k;
+    missing = std::max(missing, (c.rec.accel_mps2[k] - c.truth.accel_mps2[k]).norm());
+  }
+  for (const BridgedValue& v : res.values) EXPECT_GT(v.sigma, 0.0);  // the fit's sigma (at the 1 m/s^2 floor here)
+  s.rigid_lever_degree = 0;
+  const ImuRecording rigid = apply_bridge(c.rec, bridge_saturation(c.rec, c.mask, kBigScale, kBigScale, s));
+  double worst_rigid = 0.0;
+  for (std::size_t k = 0; k < b.size(); ++k) worst_rigid = std::max(worst_rigid, (rigid.accel_mps2[k] - c.truth.accel_mps2[k]).norm());
+  EXPECT_GT(worst_rigid, 0.05 * missing) << "the constant lever cannot follow the extension";
+}
+
+// The active-set solver against the analytic solution of min |x - b|^2 s.t. x >= d
+// (A = I: x = max(b, d) elementwise), and on a random instance against the KKT conditions.
+TEST(ConstrainedLsq, MeetsTheKktConditions) {
+  Eigen::VectorXd b(4), d(4);
+  b << 1.0, -2.0, 3.0, 0.5;
+  d << 0.0, 0.0, 4.0, -1.0;
+  const ConstrainedLsq box = solve_constrained_lsq(Eigen::MatrixXd::Identity(4, 4), b, Eigen::MatrixXd::Identity(4, 4), d);
+  ASSERT_TRUE(box.converged);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(box.x(i), std::max(b(i), d(i)), 1e-12);
+  EXPECT_TRUE(box.active[1] && box.active[2] && !box.active[0] && !box.active[3]);
+  std::srand(3);
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Random(30, 6), C = Eigen::MatrixXd::Random(8, 6);
+  const Eigen::VectorXd y = Eigen::VectorXd::Random(30) * 3.0, lim = Eigen::VectorXd::Random(8) + Eigen::VectorXd::Constant(8, 1.0);
+  const ConstrainedLsq r = solve_constrained_lsq(A, y, C, lim);
+  ASSERT_TRUE(r.converged);
+  const Eigen::VectorXd slack = C * r.x - lim;
+  EXPECT_GE(slack.minCoeff(), -1e-9);  // feasible
+  // stationarity with non-negative multipliers on the active rows: A^T (A x - y) = C_a^T l, l >= 0
+  std::vector<Eigen::Index> act;
+  for (Eigen::Index i = 0; i < 8; ++i)
+    if (r.active[static_cast<std::size_t>(i)]) act.push_back(i);
+  Eigen::MatrixXd Ca(static_cast<Eigen::Index>(act.size()), 6);
+  for (std::size_t i = 0; i < act.size(); ++i) Ca.row(static_cast<Eigen::Index>(i)) = C.row(act[i]);
+  const Eigen::VectorXd grad = A.transpose() * (A * r.x - y);
+  if (!act.empty()) {
+    const Eigen::VectorXd l = Ca.transpose().completeOrthogonalDecomposition().solve(grad);
+    EXPECT_LT((Ca.transpose() * l - grad).norm(), 1e-8);
+    EXPECT_GE(l.minCoeff(), -1e-9);
+  } else {
+    EXPECT_LT(grad.norm(), 1e-8);
+  }
+  // and no better feasible point nearby
+  const double f0 = (A * r.x - y).squaredNorm();
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::VectorXd x = r.x + 0.05 * Eigen::VectorXd::Random(6);
+    if ((C * x - lim).minCoeff() >= 0.0) {
+      EXPECT_GE((A * x - y).squaredNorm(), f0 - 1e-9);
+    }
+  }
+}
+
+// A high-g channel with a 5 % scale error and an offset fills the clipped samples: its
+// scale and offset are fitted against the unclipped main accelerometer, so the filled values
+// are the truth (to rounding here, no noise), and a sample where it is clipped too stays unfilled.
+TEST(HighGFill, ClippedSamplesTakeTheCorrectedHighGValues) {
+  auto accel = [](double t) { return Vec3(400.0 * std::sin(6.0 * t), 150.0 * std::cos(5.0 * t), 9.8); };
+  auto gyro = [](double) { return Vec3::Zero().eval(); };
+  Clipped c = make(200, accel, gyro, 300.0, 1e9);
+  c.rec.high_g_accel_mps2.resize(c.rec.size());
+  for (std::size_t k = 0; k < c.rec.size(); ++k)
+    c.rec.high_g_accel_mps2[k] = 1.05 * c.truth.accel_mps2[k] + Vec3(0.3, -0.2, 0.1);
+  c.rec.high_g_full_scale_mps2 = 395.0;  // clipped itself near the top of the sine
+  const HighGFill fill = fill_from_high_g(c.rec, c.mask, {});
+  EXPECT_NEAR(fill.scale_error.x(), 0.05, 1e-9);
+  EXPECT_NEAR(fill.offset_mps2.x(), 0.3, 1e-6);
+  std::size_t filled = 0, left = 0;
+  for (std::size_t k = 0; k < c.rec.size(); ++k) {
+    if (!(c.mask[k] & 1u)) continue;
+    const bool high_g_clipped = std::abs(c.rec.high_g_accel_mps2[k].x()) >= 0.999 * 395.0;
+    (high_g_clipped ? left : filled) += 1;
+    EXPECT_EQ(!fill.filled.empty() && (fill.filled[k] & 1u), !high_g_clipped) << k;
+  }
+  EXPECT_GT(filled, 5u);
+  EXPECT_GT(left, 0u);
+  for (const BridgedValue& v : fill.values) {
+    EXPECT_NEAR(v.value, c.truth.accel_mps2[v.sample][v.axis], 1e-6);
+    EXPECT_GT(v.sigma, 0.1);  // the part's noise and LSB at least (~0.5 m/s^2 at 100 Hz)
+  }
 }
 
 // Not exact: the rate is a Gaussian pulse, so the central difference errs by
