@@ -55,6 +55,7 @@ ImuRecording through_file(const sim::Simulation& sim, const std::string& input, 
     rs.gyro_unit = io::GyroUnit::Dps;
     rs.accel_range_g = sim.settings.sensor.accel_range_g;
     set_high_g_range(rs, sim.settings.high_g.range_g);
+    rs.sample_timing = SampleTiming::IntervalEnd;  // the simulator's causal samples (generic CSV's default is instant)
   } else {
     throw std::logic_error("through_file: unknown input " + input);
   }

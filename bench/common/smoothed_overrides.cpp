@@ -31,12 +31,17 @@ void set_noise(SmoothedSettings& s, double v) {
   s.noise.*Member = static_cast<std::remove_reference_t<decltype(s.noise.*Member)>>(v);
 }
 template <auto Member>
+void set_bridge(SmoothedSettings& s, double v) {
+  s.saturation_bridge.*Member = static_cast<int>(v);
+}
+template <auto Member>
 void set_top(SmoothedSettings& s, double v) {
   s.*Member = v;
 }
 // The name is the member's own (no second spelling to drift apart).
 #define KT_NOISE_FIELD(f) Field{#f, std::is_integral_v<decltype(SmoothedNoise::f)>, &set_noise<&SmoothedNoise::f>}
 #define KT_TOP_FIELD(f) Field{#f, false, &set_top<&SmoothedSettings::f>}
+#define KT_BRIDGE_FIELD(f) Field{#f, true, &set_bridge<&SaturationBridgeSettings::f>}
 const Field kFields[] = {
     KT_NOISE_FIELD(accel_noise_density_mps2_per_sqrthz),
     KT_NOISE_FIELD(gyro_noise_density_radps_per_sqrthz),
@@ -60,6 +65,14 @@ const Field kFields[] = {
     KT_NOISE_FIELD(velocity_noise_batch),
     KT_NOISE_FIELD(velocity_noise_max_scale),
     KT_NOISE_FIELD(velocity_noise_min_scale),
+    KT_NOISE_FIELD(saturation_excess_fraction),
+    KT_NOISE_FIELD(saturation_bridged_excess_fraction),
+    KT_NOISE_FIELD(saturation_bridged_relative),
+    KT_NOISE_FIELD(saturation_bridged_sigma_scale),
+    KT_BRIDGE_FIELD(rigid_lever_degree),
+    KT_BRIDGE_FIELD(rigid_pivot_degree),
+    KT_BRIDGE_FIELD(rigid_context_samples),
+    KT_BRIDGE_FIELD(max_run_samples),
     KT_TOP_FIELD(covariance_step_s),
     KT_TOP_FIELD(transition_substep_s),
     KT_TOP_FIELD(still_covariance_step_s),
@@ -68,6 +81,7 @@ const Field kFields[] = {
 };
 #undef KT_NOISE_FIELD
 #undef KT_TOP_FIELD
+#undef KT_BRIDGE_FIELD
 
 }  // namespace
 

@@ -147,10 +147,12 @@ void extremes(const std::vector<Vec3>& x, Vec3& hi, Vec3& lo) {
 /// `digital_limit`: fraction * the known full scale (channels that reach it are left to rule 1), or +inf.
 void mark_rail_touches(const std::vector<Vec3>& x, const Vec3& hi, const Vec3& lo, const std::vector<double>& candidates,
                        double digital_limit, const SaturationSettings& s, int first_channel, std::vector<SaturationMask>& mask) {
+  // One range for all axes: a rail is never below what another axis (or sign) reached.
+  const double sensor_max = std::max(hi.cwiseAbs().maxCoeff(), lo.cwiseAbs().maxCoeff());
   for (int axis = 0; axis < 3; ++axis) {
     for (const double sign : {1.0, -1.0}) {
       const double e = sign > 0.0 ? hi[axis] : -lo[axis];  // |E| when E has this sign
-      if (!(e > 0.0) || e >= digital_limit) continue;
+      if (!(e > 0.0) || e >= digital_limit || e < sensor_max * (1.0 - s.rail_tolerance_fraction)) continue;
       const bool rail = std::any_of(candidates.begin(), candidates.end(), [&](double f) {
         return e >= f * (1.0 - s.rail_tolerance_fraction) && e <= f * (1.0 + s.rail_tolerance_fraction);
       });

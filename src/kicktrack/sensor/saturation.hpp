@@ -9,6 +9,8 @@
 //     axis and sign the recording's extreme E is a rail when it lies within
 //     rail_tolerance_fraction of a plausible full scale F_c,
 //       |E| in [F_c (1 - tol), F_c (1 + tol)],
+//     and |E| is within tol of the largest |value| on any axis of that sensor
+//     (the axes share one range: a level another axis exceeds is no rail),
 //     and then every sample of that axis and sign within rail_band_fraction of E,
 //     s x >= |E| (1 - band), is saturated. The plausible full scales F_c: with a
 //     known full scale F, F itself and the standard ranges in [0.9 F, F] (a part
@@ -22,8 +24,11 @@
 // The tolerance of rule 2 (3 %) covers a part's sensitivity tolerance (ICM-20649
 // +-0.5 % accelerometer, +-1 % gyroscope at 25 C; 1-3 % for most consumer MEMS)
 // and the scale correction a logger applies before it writes calibrated values
-// (x-io's exports; typically < 2 %). The band (1 %) keeps the samples next to the
-// rail whose interval was mostly clipped. A genuine peak that happens to end within
+// (x-io's exports; typically < 2 %). The band (5 %) keeps the samples next to the
+// rail whose interval was partly clipped by an analogue clip before the averaging
+// (they read below the rail but are not the true value; taken as exact they pull
+// the bridge's fit low: hard scenario through x-io, median peak-speed error 5.1 %
+// with a 1 % band, 4.3 % with 5 %, bench_accuracy --seed-offset 500). A genuine peak that happens to end within
 // 3 % of a standard range is taken for a clip: the bridge then constrains it to at
 // least its recorded value and fits it from its neighbours, so such a false mark
 // costs one sample's exactness, while a missed clip hides up to several m/s.
@@ -41,13 +46,15 @@ struct SaturationSettings {
   /// distance of a plausible full scale ...
   double rail_tolerance_fraction = 0.03;
   /// ... and the samples within this fraction of that extreme are saturated.
-  double rail_band_fraction = 0.01;
+  double rail_band_fraction = 0.05;
   /// Standard full-scale ranges of MEMS accelerometers (g) and gyroscopes (deg/s):
-  /// +-2/4/8/16 g (MPU-6050, BMI160, LSM6DSO, ICM-42688), 3/6/12/24 g (BMI088),
-  /// 30 g and its digital 32 g (ICM-20649), 32/64 g (KX134, LSM6DSO32), 100/200/400 g
-  /// (H3LIS331, ADXL375); 125/250/500/1000/2000/4000 deg/s and 245 (LSM6DS) and 300 (ADXRS).
-  std::vector<double> standard_accel_ranges_g = {2, 3, 4, 6, 8, 12, 16, 24, 30, 32, 64, 100, 200, 400};
-  std::vector<double> standard_gyro_ranges_dps = {125, 245, 250, 300, 500, 1000, 2000, 4000};
+  /// +-2/4/8/16 g (MPU-6050, BMI160, LSM6DSO, ICM-42688), 30 g and its digital 32 g
+  /// (ICM-20649), 32/64 g (KX134, LSM6DSO32), 100/200/400 g (H3LIS331, ADXL375);
+  /// 125/250/500/1000/2000/4000 deg/s. Rarer ranges (BMI088's 3/6/12/24 g, 245 or
+  /// 300 deg/s) are left out: every level added is a band where a genuine peak of a
+  /// walk is taken for a clip; give such a sensor's range with --accel-range-g.
+  std::vector<double> standard_accel_ranges_g = {2, 4, 8, 16, 30, 32, 64, 100, 200, 400};
+  std::vector<double> standard_gyro_ranges_dps = {125, 250, 500, 1000, 2000, 4000};
   /// Rule 3: without a known full scale, an axis is saturated where it sits at
   /// its recording-wide extreme value (within this relative tolerance) for at
   /// least `min_run` consecutive samples.

@@ -256,10 +256,14 @@ TEST(Saturation, ASingleSampleAtAPlausibleRailIsClippedWithoutAKnownRange) {
 }
 
 TEST(Saturation, AGenuinePeakAwayFromEveryStandardRangeIsNotClipped) {
-  // 27 g and 20 g peaks (sampled a little lower): not within 3 % of 24 or 30 g (nor 16 g)
-  for (const double peak : {27.0, 20.0}) EXPECT_EQ(marked_x(kt::detect_saturation(pulse(peak, 1e9, false), {})), 0u) << peak;
-  // a peak sampled within 3 % of 24 g (BMI088) is taken for a rail, by design
-  EXPECT_GE(marked_x(kt::detect_saturation(pulse(25.0, 1e9, false), {})), 1u);  // sampled at ~24.6 g
+  // 27 g, 24 g and 20 g peaks (sampled a little lower): not within 3 % of 16 or 30 g
+  for (const double peak : {27.0, 24.0, 20.0}) EXPECT_EQ(marked_x(kt::detect_saturation(pulse(peak, 1e9, false), {})), 0u) << peak;
+  // a peak sampled within 3 % of 16 g is taken for a rail, by design ...
+  EXPECT_GE(marked_x(kt::detect_saturation(pulse(16.3, 1e9, false), {})), 1u);
+  // ... unless another axis of the same sensor went beyond it (one range for all axes)
+  ImuRecording two = pulse(16.3, 1e9, false);
+  two.accel_mps2[150].y() = -22.0 * 9.80665;
+  EXPECT_EQ(marked_x(kt::detect_saturation(two, {})), 0u);
 }
 
 TEST(Saturation, AKnownRangeGivesTheRailItsOwnLevel) {

@@ -109,8 +109,9 @@ FullScale full_scale_of(const ImuRecording& rec) {
 }
 
 /// The filter's noise on each bridged sample (smoothed_settings.hpp, saturation_bridged_*):
-/// the lever-arm fit's sigma x saturation_bridged_sigma_scale where it has one, else
-/// sigma = hypot(fraction x full scale, relative x |bridged - recorded|); a value from the
+/// sigma = hypot(saturation_bridged_sigma_scale x the lever-arm fit's sigma, relative x |bridged - recorded|)
+/// where the fit gives one, else hypot(fraction x full scale, relative x |bridged - recorded|): what the
+/// model may miss grows with what it adds to the clipped value, the clipped area. A value from the
 /// high-g accelerometer keeps its own sigma (high_g_fill.hpp). Sorted by sample.
 std::vector<BridgedNoise> bridged_noise(const ImuRecording& rec, const SaturationBridgeResult& bridge, const HighGFill& high_g,
                                         const FullScale& fs, const SmoothedNoise& nz) {
@@ -120,9 +121,9 @@ std::vector<BridgedNoise> bridged_noise(const ImuRecording& rec, const Saturatio
     const bool accel = b.axis < 3;
     const double recorded = accel ? rec.accel_mps2[b.sample][b.axis] : rec.gyro_radps[b.sample][b.axis - 3];
     const double scale = accel ? fs.accel_mps2[b.axis] : fs.gyro_radps[b.axis - 3];
-    const double sigma = b.sigma > 0.0 ? nz.saturation_bridged_sigma_scale * b.sigma
-                                       : std::hypot(nz.saturation_bridged_excess_fraction * scale,
-                                                    nz.saturation_bridged_relative * std::abs(b.value - recorded));
+    const double added = nz.saturation_bridged_relative * std::abs(b.value - recorded);
+    const double sigma = b.sigma > 0.0 ? std::hypot(nz.saturation_bridged_sigma_scale * b.sigma, added)
+                                       : std::hypot(nz.saturation_bridged_excess_fraction * scale, added);
     out.push_back({b.sample, b.axis, sigma});
   }
   for (const BridgedValue& h : high_g.values) out.push_back({h.sample, h.axis, h.sigma});

@@ -99,7 +99,8 @@ struct SmoothedNoise {
   double saturation_bridged_relative = 0.5;
   /// A sample bridged by the lever-arm model carries the fit's own 1-sigma
   /// (BridgedValue::sigma: the scatter of the unclipped samples about the model,
-  /// carried to the run, saturation_bridge.hpp); the filter uses this multiple of it.
+  /// carried to the run, saturation_bridge.hpp); the filter uses
+  /// hypot(this x that sigma, saturation_bridged_relative x |bridged - recorded|).
   double saturation_bridged_sigma_scale = 1.0;
   /// Level ground: at the first block of every still phase the sensor's height
   /// is measured to be the height of the first rest, with this 1-sigma (0 turns
