@@ -183,12 +183,17 @@ TEST(Apply, SaturationMaskOfTheRawSensorGoesAlong) {
   c.accel.misalignment = Vec3(0.015, -0.01, 0.02);
   const ImuRecording fixed = apply_calibration(rec, c);
   EXPECT_EQ(detect_saturation(fixed), raw);
-  // Without the mask the corrected values do not show them: the cross-axis
-  // term t_yx k_x a_x (-1.5 m/s^2 here) pulls y below the corrected full scale.
+  // Without the mask the corrected values are off the full scale: the cross-axis
+  // term t_yx k_x a_x (-1.5 m/s^2 here) pulls y below it, so only the rail-touch
+  // rule (within 3 % of the full scale, sensor/saturation.hpp) finds them, and
+  // only while the correction stays that small; the mask makes it exact.
   ImuRecording values_only = fixed;
   values_only.saturated_mask.clear();
   const std::vector<std::uint8_t> from_values = detect_saturation(values_only);
-  EXPECT_LT(std::count(from_values.begin(), from_values.end(), 2), clipped);
+  EXPECT_LE(std::count(from_values.begin(), from_values.end(), 2), clipped);
+  values_only.accel_full_scale_mps2 = 60.0 * kG;  // a range the clip is far from: found by nothing
+  const std::vector<std::uint8_t> far = detect_saturation(values_only);
+  EXPECT_EQ(std::count(far.begin(), far.end(), 2), 0);
 }
 
 TEST(Json, RoundTripThroughFile) {

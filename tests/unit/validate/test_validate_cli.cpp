@@ -26,10 +26,11 @@ namespace {
 
 constexpr double kFrame = 1.0 / 240.0;
 // The simulated samples are means over the interval ending at their stamp
-// (docs/simulator.md, "Sample timing"), so they describe the foot half a
-// sample (5 ms at 100 Hz) before it; analyzed as instants, the IMU's time axis
-// runs that much late against the video, and the offset found is that much lower.
-constexpr double kInstantTimingLag_s = 0.5 / 100.0;
+// (docs/simulator.md, "Sample timing"); the hex reader takes them so by default
+// (docs/clipping-and-timing.md), so the IMU's outputs refer to the true instants and
+// the offset found is the video's own. (Read as instants they would run half a
+// sample, 5 ms at 100 Hz, late.)
+constexpr double kInstantTimingLag_s = 0.0;
 
 class ValidateCli : public ::testing::Test {
  protected:

@@ -79,7 +79,12 @@ Reconstruction reconstruct_paper(const ImuRecording& rec, const PaperSettings& s
   // Each sample taken as the instant it describes (sample_timing.hpp): t_k - delay,
   // half a sample earlier still for interval-end samples.
   const double half_period_s = rec.nominal_rate_hz > 0.0 ? 0.5 / rec.nominal_rate_hz : 0.0;
-  advance_trajectory(out.trajectory, rec.sensor_delay_s + (rec.sample_timing == SampleTiming::IntervalEnd ? half_period_s : 0.0));
+  const double advance_s = rec.sensor_delay_s + (rec.sample_timing == SampleTiming::IntervalEnd ? half_period_s : 0.0);
+  if (advance_s > 0.0) {
+    advance_trajectory(out.trajectory, advance_s);
+    const Vec3 p0 = out.trajectory.p_world_m.front();  // the origin stays the sensor at the first row
+    for (Vec3& p : out.trajectory.p_world_m) p -= p0;
+  }
   return out;
 }
 
