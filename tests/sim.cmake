@@ -1,4 +1,4 @@
-# Simulator tests (issue 3): building blocks against analytic truth, the
+# Simulator tests: building blocks against analytic truth, the
 # sensor model's statistics, physical ranges, and the ideal-IMU round trip.
 kicktrack_test(sim_tests
   SOURCES
@@ -7,6 +7,7 @@ kicktrack_test(sim_tests
     scenario/sim/test_ideal_integration.cpp
     scenario/sim/test_kick_ranges.cpp
     scenario/sim/test_sim_files.cpp
+    scenario/sim/test_run_scenarios.cpp
     scenario/sim/test_sample_timing.cpp
     scenario/sim/test_whip_kicks.cpp
     scenario/sim/test_high_g.cpp
@@ -17,7 +18,9 @@ kicktrack_test(sim_tests
 kicktrack_test(bench_scoring_tests
   SOURCES
     unit/sim/test_bench_scoring.cpp
+    unit/sim/test_bench_through_files.cpp
     ${PROJECT_SOURCE_DIR}/bench/accuracy/scoring.cpp
     ${PROJECT_SOURCE_DIR}/bench/accuracy/summary.cpp
+    ${PROJECT_SOURCE_DIR}/bench/accuracy/through_files.cpp
   DEPS nlohmann_json::nlohmann_json fmt::fmt)
 target_include_directories(bench_scoring_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/accuracy)

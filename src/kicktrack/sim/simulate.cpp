@@ -11,13 +11,6 @@ namespace {
 
 const Vec3 kGravity_world_mps2(0.0, 0.0, -kStandardGravity_mps2);
 
-/// Is the foot still during the whole of [a, b]?
-bool still_over(const MotionPlan& plan, double a, double b) {
-  for (const Segment& s : plan.segments)
-    if (s.t0_s < b && s.end_s() > a) return false;
-  return true;
-}
-
 using Node = Eigen::Matrix<double, 9, 1>;  // clipped f, f, ω
 
 }  // namespace
@@ -32,7 +25,7 @@ SampledSignals sampled_signals(const MotionPlan& plan, double t_s, const CausalS
   };
   SampledSignals out;
   Node n;
-  if (still_over(plan, t_s - sampling.support_s(), t_s))
+  if (plan.still_over(t_s - sampling.support_s(), t_s))
     n = node(t_s);  // constant over the kernel's support
   else
     n = causal_sample(node, t_s, sampling, Node::Zero().eval());
@@ -112,7 +105,6 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
   const Mat3 R_out_world = Eigen::AngleAxisd(-yaw0, Vec3::UnitZ()).toRotationMatrix();
   const Vec3 p0 = first.p_world_m.v;
   Reconstruction& truth = sim.truth;
-  truth.method = "truth";
   Trajectory& traj = truth.trajectory;
   const std::size_t m = sensed.kept.size();
   traj.t_s.resize(m);
@@ -131,7 +123,7 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
     traj.p_world_m[i] = R_out_world * (j.p_world_m.v - p0);
     traj.v_world_mps[i] = R_out_world * j.p_world_m.d;
     traj.q_world_sensor[i] = Quat(R_out_world * j.R_world_sensor.v).normalized();
-    truth.stationary[i] = plan.moving_segment(t) == nullptr ? 1 : 0;
+    truth.stationary[i] = plan.moving(t) ? 0 : 1;
     if (!ideal)
       for (int a = 0; a < 3; ++a) {
         truth.saturated[i] |= analog_clipped[sensed.kept[i]] & (1u << a);
@@ -144,9 +136,10 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
   for (const Segment& s : plan.segments) {
     if (s.kind != SegmentKind::Kick) continue;
     TrueKick k;
-    k.start_s = s.t0_s;
+    k.start_s = s.truth_start_s >= 0.0 ? s.truth_start_s : s.t0_s;
     k.end_s = s.end_s();
     k.target_peak_speed_mps = s.target_peak_speed_mps;
+    k.approach = s.approach;
     const auto first_after = std::upper_bound(sim.truth_t_s.begin(), sim.truth_t_s.end(), k.start_s);
     k.start_index = first_after == sim.truth_t_s.begin() ? 0 : static_cast<std::size_t>(first_after - sim.truth_t_s.begin()) - 1;
     const auto end_it = std::lower_bound(sim.truth_t_s.begin(), sim.truth_t_s.end(), k.end_s);
