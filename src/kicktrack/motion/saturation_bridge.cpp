@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "kicktrack/core/error.hpp"
@@ -38,11 +39,22 @@ double value_of(const ImuRecording& rec, std::size_t k, int axis) {
 
 /// Clamps a fitted value onto the clipped run and records it (header: x̂_k).
 void store(const ImuRecording& rec, std::size_t k, int axis, double fitted, double full_scale, const SaturationBridgeSettings& s,
-           SaturationBridgeResult& out, double sigma = 0.0) {
+           SaturationBridgeResult& out, double sigma = 0.0, bool truncate = false) {
   const double recorded = value_of(rec, k, axis);
   const double sign = recorded >= 0.0 ? 1.0 : -1.0;
   const double cap = std::max(s.max_full_scales * full_scale, std::abs(recorded));
-  out.values.push_back({k, axis, sign * std::min(std::max(sign * fitted, std::abs(recorded)), cap), sigma});
+  // The fit is N(fitted, sigma^2); the truth is at least the clip level: the value and sigma
+  // are the mean and deviation of that normal truncated at |recorded| (header), where the
+  // residuals exceed the floor of sigma (an exact fit stays exact).
+  double level = sign * fitted;
+  if (truncate && sigma > 0.0) {
+    const double alpha = (std::abs(recorded) - level) / sigma;
+    const double tail = 0.5 * std::erfc(alpha / std::sqrt(2.0));
+    const double lambda = tail > 1e-300 ? std::exp(-0.5 * alpha * alpha) / std::sqrt(2.0 * std::numbers::pi) / tail : alpha + 1.0 / alpha;
+    level += sigma * lambda;
+    sigma *= std::sqrt(std::max(1.0 + alpha * lambda - lambda * lambda, 0.0));
+  }
+  out.values.push_back({k, axis, sign * std::min(std::max(level, std::abs(recorded)), cap), sigma});
   if (out.bridged.empty()) out.bridged.assign(rec.size(), 0);
   out.bridged[k] |= saturation_bit(axis);
 }
@@ -220,7 +232,8 @@ bool rigid_body_cluster(const ImuRecording& rec, const std::vector<SaturationMas
       for (std::size_t k = ra; k <= rb; ++k) {
         const auto i = static_cast<Eigen::Index>(k - ra);
         const double var = marginal_sum > 0.0 ? run_cov(i, i) * std::max(sum_var, 0.0) / marginal_sum : 0.0;
-        store(rec, k, axis, B.row(i).dot(theta), full_scale[axis], s, out, std::hypot(std::sqrt(var), sigma));
+        store(rec, k, axis, B.row(i).dot(theta), full_scale[axis], s, out, std::hypot(std::sqrt(var), sigma),
+              sigma > kRobustSigmaFloorMps2);
       }
       ++out.runs_bridged;
       ++out.runs_rigid_body;

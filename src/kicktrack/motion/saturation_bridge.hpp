@@ -53,8 +53,15 @@
 // filter takes white noise per sample, so each sample of a run gets the
 // variance var_k = Σ_kk · (1ᵀ Σ_run 1) / tr Σ_run (the run's sum then has the
 // variance of the correlated sum), plus σ² for what the model misses at that
-// sample: BridgedValue::sigma, which the smoothed method scales into its
-// process noise (SmoothedNoise::saturation_bridged_sigma_scale).
+// sample. The truth is at least the clip level |x_k|, so the fitted value p_k with that
+// sigma σ_k is read as a normal truncated there (Johnson, Kotz & Balakrishnan 1994, §10.1):
+// α = (|x_k| − s p_k) / σ_k, λ = φ(α) / (1 − Φ(α)),
+//   s x̂_k = s p_k + σ_k λ,   σ̂_k = σ_k √(1 + α λ − λ²),
+// unchanged where the fit is well above the clip (α → −∞), and the value a little above
+// the clip level with a smaller sigma where the fit dips to or below it (a rail touch the
+// model does not explain, e.g. a heel strike); only where the residual scatter exceeds its floor,
+// so that an exact model stays exact. σ̂_k is BridgedValue::sigma, which the
+// smoothed method scales into its process noise (SmoothedNoise::saturation_bridged_sigma_scale).
 //
 // Both models then clamp on the clipped samples:
 //

@@ -196,6 +196,26 @@ void detect_sensor(const std::vector<Vec3>& x, const std::optional<double>& full
 
 }  // namespace
 
+std::vector<SaturationMask> partly_clipped(const ImuRecording& rec, const std::vector<SaturationMask>& clipped, const SaturationSettings& s) {
+  const std::vector<Vec3>& x = rec.accel_mps2;
+  std::vector<SaturationMask> add(x.size(), 0);
+  if (!(s.partial_interval_fraction > 0.0) || clipped.size() != x.size()) return add;
+  const SaturationMask bits = 0x7u;
+  double rail = 0.0;
+  for (std::size_t k = 0; k < x.size(); ++k)
+    for (int a = 0; a < 3; ++a)
+      if (clipped[k] & saturation_bit(a)) rail = std::max(rail, std::abs(x[k][a]));
+  if (!(rail > 0.0)) return add;
+  const double level = s.partial_interval_fraction * rail;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const bool near = (clipped[k] & bits) || (k > 0 && (clipped[k - 1] & bits)) || (k + 1 < x.size() && (clipped[k + 1] & bits));
+    if (!near) continue;
+    for (int a = 0; a < 3; ++a)
+      if (!(clipped[k] & saturation_bit(a)) && std::abs(x[k][a]) >= level) add[k] |= saturation_bit(a);
+  }
+  return add;
+}
+
 std::vector<SaturationMask> detect_saturation(const ImuRecording& rec, const SaturationSettings& s) {
   // A calibrated recording carries the raw sensor's mask: after the scale and
   // cross-axis correction a clipped axis no longer sits at one level.

@@ -1,5 +1,5 @@
 #pragma once
-// Per-axis saturation detection (SaturationMask, core/types.hpp). Three rules,
+// Per-axis saturation detection (SaturationMask, core/types.hpp). Four rules,
 // each for the accelerometer and the gyroscope separately:
 //
 //  1. Full scale known (hex input: its range setting's 32767 LSB; CSV: the range
@@ -20,6 +20,14 @@
 //     full_scale_fraction * F is clipped digitally and left to rule 1.
 //  3. Full scale unknown: a plateau, runs of >= min_run samples at the axis's
 //     recording-wide extreme (a clipped ADC repeats its rail value).
+//  4. Partly clipped intervals (partly_clipped, separate from the mask): a decimating
+//     sensor averages its fast internal samples after the analogue clip, so a sample
+//     next to a clipped one, or another axis of a clipped sample, can read well
+//     below the rail while its interval held a clip (a ball impact of a few ms:
+//     -19 g recorded where the interval's true mean is -71 g). Such axes, with
+//     |x| >= partial_interval_fraction x the largest clipped value, are candidates
+//     that only a high-g channel can settle (the smoothed method takes its values there).
+//     In the hard scenario 34 % of the truly clipped axis samples are of this kind.
 //
 // The tolerance of rule 2 (3 %) covers a part's sensitivity tolerance (ICM-20649
 // +-0.5 % accelerometer, +-1 % gyroscope at 25 C; 1-3 % for most consumer MEMS)
@@ -65,10 +73,19 @@ struct SaturationSettings {
   /// those is a still axis of noise-free or coarsely rounded data, not a clip.
   double min_plateau_accel_mps2 = 0.95 * 2.0 * 9.80665;
   double min_plateau_gyro_radps = 0.95 * 125.0 * 0.017453292519943295;
+  /// Rule 4 (partly_clipped): an accelerometer axis of a sample at or next to a clipped
+  /// one may hide a clip inside its interval where |value| >= this fraction of the
+  /// clip level (0: never).
+  double partial_interval_fraction = 0.3;
 };
 
 /// The saturated axes of every sample of `rec` (its saturated_mask when it
 /// carries one of the right size, else the rules above).
 std::vector<SaturationMask> detect_saturation(const ImuRecording& rec, const SaturationSettings& settings = {});
+
+/// Rule 4: the accelerometer axes, not in `clipped`, of the samples at or next to a clipped
+/// accelerometer sample with |value| >= partial_interval_fraction x the clip level.
+std::vector<SaturationMask> partly_clipped(const ImuRecording& rec, const std::vector<SaturationMask>& clipped,
+                                           const SaturationSettings& settings = {});
 
 }  // namespace kt

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/constrained_lsq.hpp"
@@ -322,6 +323,35 @@ TEST(SaturationBridge, NeverBelowTheClipNorBeyondTheCap) {
     lowest = std::min(lowest, b.value);
   }
   EXPECT_DOUBLE_EQ(lowest, -120.0);
+}
+
+// A rail touch the model does not explain (an impact spike on a noisy swing): the fit stays
+// below the clip level, the truth is above it. The constrained fit then sits on the level
+// (alpha = 0), and the value is the mean of its normal truncated there: the level +
+// sigma_in lambda(0), lambda(0) = sqrt(2 / pi), with sigma_out = sigma_in sqrt(1 - 2 / pi).
+TEST(SaturationBridge, AFitBelowTheClipGivesTheTruncatedMeanAboveIt) {
+  const Vec3 r(0.35, 0.1, -0.3);
+  auto w = [](double t) { const double u = (t - 0.25) / 0.25; return Vec3(1.0 + 2.0 * u, 20.0 * (1.0 - u * u), -3.0 * u); };
+  auto wdot = [](double t) { const double u = (t - 0.25) / 0.25; return Vec3(2.0 / 0.25, -40.0 * u / 0.25, -3.0 / 0.25); };
+  auto f = [&](double t) {
+    const auto k = static_cast<int>(std::lround(t / kDt));
+    const double noise = 6.0 * std::sin(1.7 * k) * std::cos(0.37 * k * k);  // deterministic, |.| <= 6 m/s^2
+    Vec3 a = Vec3(1.0, -2.0, 9.8) + wdot(t).cross(r) + w(t).cross(w(t).cross(r)) + Vec3::Constant(noise);
+    if (k == 25) a.z() = 400.0;  // the impact
+    return a;
+  };
+  const Clipped c = make(51, f, w, 250.0, 1e9);
+  ASSERT_EQ(clipped_samples(c, 2), 1u);
+  ASSERT_EQ(clipped_samples(c, 0) + clipped_samples(c, 1), 0u);
+  const SaturationBridgeResult res = bridge_saturation(c.rec, c.mask, kBigScale, kBigScale, {});
+  ASSERT_EQ(res.runs_rigid_body, 1u);
+  ASSERT_EQ(res.values.size(), 1u);
+  const BridgedValue& b = res.values[0];
+  EXPECT_EQ(b.sample, 25u);
+  ASSERT_GT(b.sigma, 0.0);
+  EXPECT_GT(b.value, 250.0);
+  const double lambda0 = std::sqrt(2.0 / std::numbers::pi);
+  EXPECT_NEAR((b.value - 250.0) / b.sigma, lambda0 / std::sqrt(1.0 - lambda0 * lambda0), 1e-6);
 }
 
 TEST(SaturationBridge, NothingSaturatedNothingChanged) {

@@ -157,8 +157,15 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   const FullScale full_scale = full_scale_of(rec);
   // A high-g accelerometer's values first where it is not saturated itself (high_g_fill.hpp);
   // they then count as measured for the bridge, which fills what is left.
-  const HighGFill high_g = fill_from_high_g(rec, out.saturated, settings.high_g);
-  std::vector<SaturationMask> unfilled = out.saturated;
+  // With a high-g channel, the samples that may hide a clip inside their interval
+  // (sensor/saturation.hpp, rule 4) take its values too; without one, they stay as recorded.
+  std::vector<SaturationMask> to_fill = out.saturated;
+  if (!rec.high_g_accel_mps2.empty()) {
+    const std::vector<SaturationMask> partial = partly_clipped(rec, out.saturated);
+    for (std::size_t k = 0; k < partial.size(); ++k) to_fill[k] |= partial[k];
+  }
+  const HighGFill high_g = fill_from_high_g(rec, to_fill, settings.high_g);
+  std::vector<SaturationMask> unfilled = to_fill;
   SaturationBridgeResult high_g_values;
   high_g_values.values = high_g.values;
   for (std::size_t k = 0; k < high_g.filled.size(); ++k) unfilled[k] &= static_cast<SaturationMask>(~high_g.filled[k]);
@@ -188,7 +195,7 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   const GravityCheckResult still = gravity_check(imu, shoe.stationary, alignment.q_world_sensor, alignment.gyro_bias_radps, alignment.gravity_mps2,
                                                  shoe.accel_sigma_mps2, shoe.stance_accel_sigma_mps2, settings.stationary.false_alarm_z,
                                                  settings.gravity_check);
-  SmoothedTrack track = eskf_smooth(imu, still.stationary, out.saturated, full_scale, alignment, rate_hz, settings,
+  SmoothedTrack track = eskf_smooth(imu, still.stationary, to_fill, full_scale, alignment, rate_hz, settings,
                                     bridged_noise(rec, bridge, high_g, full_scale, settings.noise));
   // The state at each sample's true instant (sample_timing.hpp): the integration ends each
   // interval at its time stamp, the centre of an instant sample's interval is half a sample earlier.
