@@ -63,6 +63,7 @@ const std::vector<BenchScenario>& bench_scenarios() {
       {"paper", "paper", 0.0, 1000},          {"hard", "hard", 0.0, 2000, true},
       {"fast-rate@400Hz", "fast-rate", 400.0, 3000}, {"fast-rate@1000Hz", "fast-rate", 1000.0, 3000},
       {"any-mount", "any-mount", 0.0, 4000},  {"session", "session", 0.0, 5000},
+      {"runup", "runup", 0.0, 6000},          {"training", "training", 0.0, 7000},
   };
   return table;
 }
@@ -358,7 +359,7 @@ int main(int argc, char** argv) {
   app.add_option("--kicks", o.kicks, "True kicks per scenario (at least)")->capture_default_str();
   app.add_option("--scenario", o.scenarios,
                  "Scenario (repeatable): paper, hard, fast-rate (both rates), fast-rate@400Hz, fast-rate@1000Hz, "
-                 "any-mount, session; default all");
+                 "any-mount, session, runup, training; default all");
   app.add_option("--method", o.methods, "Method (repeatable); default all");
   app.add_option("--json", o.json_path, "JSON results file ('' for none)")->capture_default_str();
   app.add_flag("--quick", o.quick, "Quick mode: at most 20 kicks per scenario");

@@ -87,7 +87,8 @@ struct Gait {
   ImuRecording rec;
   std::vector<std::pair<double, double>> stances;
 };
-Gait make_gait(double rate_hz, int strides, double swing_s, double stance_s, double roll_radps, double stance_accel_noise) {
+Gait make_gait(double rate_hz, int strides, double swing_s, double stance_s, double roll_radps, double stance_accel_noise,
+               double still_middle_s = 0.0) {
   std::mt19937 rng(11);
   std::normal_distribution<double> n01(0.0, 1.0);
   Gait g;
@@ -103,6 +104,7 @@ Gait make_gait(double rate_hz, int strides, double swing_s, double stance_s, dou
         const double ph = 3.14159265358979 * s / swing_s;
         w += Vec3(0.5, 8.0 * std::sin(2 * ph), 0.3);
         a += Vec3(25.0 * std::sin(ph), 0.0, 15.0 * std::cos(ph));
+      } else if (std::abs(s - swing_s - 0.5 * stance_s) < 0.5 * still_middle_s) {  // a still moment mid-stance
       } else {  // stance: the foot rolls heel to toe
         w += Vec3(0.1 * n01(rng), roll_radps + 0.1 * n01(rng), 0.1 * n01(rng));
         a += stance_accel_noise * Vec3(n01(rng), n01(rng), n01(rng));
@@ -155,6 +157,33 @@ TEST(ShoeDetector, FindsEveryStanceOfARunningFootAsACandidate) {
     }
     EXPECT_EQ(f.swing_marked, 0) << rate << " Hz";
     EXPECT_EQ(r.stationary[0], kStill);
+  }
+}
+
+// A running stance whose middle 40 ms is planted (still samples): the candidate
+// around that short still run is the stance, its still samples stay still, at
+// 100 Hz and 1 kHz; the swing is never marked.
+TEST(ShoeDetector, AShortStillMomentOfARunningStanceKeepsItsCandidate) {
+  for (double rate : {100.0, 1000.0}) {
+    const Gait g = make_gait(rate, 10, 0.4, 0.16, 0.7, 1.5, 0.04);
+    const ShoeResult r = detect_stationary(g.rec, rate, {}, ShoeSettings{});
+    const Found f = count(g, r);
+    int with_still = 0;
+    for (std::size_t i = 0; i + 1 < g.stances.size(); ++i) {
+      EXPECT_GT(f.candidate[i], 0) << rate << " Hz, stance " << i;
+      EXPECT_LT(f.still[i], 0.05 * rate) << rate << " Hz, stance " << i;
+      with_still += f.still[i] > 0;
+    }
+    EXPECT_GT(with_still, 0) << rate << " Hz: the still moments must be still samples for this test";
+    EXPECT_EQ(f.swing_marked, 0) << rate << " Hz";
+    // Were every still run to exclude the candidates around it, those stances would be lost.
+    ShoeSettings every_run;
+    every_run.stance_min_still_run_s = 0.0;
+    const Found lost = count(g, detect_stationary(g.rec, rate, {}, every_run));
+    for (std::size_t i = 0; i + 1 < g.stances.size(); ++i)
+      if (lost.still[i] > 0) {
+        EXPECT_EQ(lost.candidate[i], 0) << rate << " Hz, stance " << i;
+      }
   }
 }
 

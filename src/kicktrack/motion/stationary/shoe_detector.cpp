@@ -24,6 +24,7 @@ void ShoeSettings::validate() const {
   require_non_negative(stance_gyro_tolerance_radps, what, "stance_gyro_tolerance_radps");
   require_positive(stance_half_stride_s, what, "stance_half_stride_s");
   require_non_negative(stance_exclusion_s, what, "stance_exclusion_s");
+  require_non_negative(stance_min_still_run_s, what, "stance_min_still_run_s");
   require(stance_relative_threshold >= 1.0 && std::isfinite(stance_relative_threshold), what, "stance_relative_threshold must be >= 1");
   require(stance_max_threshold >= 1.0 && std::isfinite(stance_max_threshold), what, "stance_max_threshold must be >= 1");
 }
@@ -62,21 +63,30 @@ InitialStats initial_stats(const ImuRecording& rec, std::size_t n) {
 }
 
 /// Marks the candidate stances: maximal runs of T'_k below the stride's own
-/// threshold (not saturated) that hold no still sample. The threshold of
+/// threshold (not saturated) that come no closer than `exclusion` to a still
+/// run of at least min_still_run samples (their still samples stay still). The threshold of
 /// sample k is c m_k within [gamma, gamma_max], m_k the smallest T' within
 /// +-half_stride samples: each stride's stillest window and what is nearly as
 /// still around it.
 void mark_candidate_stances(ShoeResult& out, const std::vector<std::uint8_t>& saturated, std::size_t half_stride, double c,
-                            double gamma_max, std::size_t exclusion) {
+                            double gamma_max, std::size_t exclusion, std::size_t min_still_run) {
   const std::size_t n = out.stationary.size();
-  // Distance (samples) to the nearest still sample, capped at exclusion + 1.
+  // The still samples of runs of at least min_still_run samples.
+  std::vector<std::uint8_t> long_still(n, 0);
+  for (std::size_t k = 0; k < n;) {
+    std::size_t e = k;
+    while (e < n && out.stationary[e] == kStill) ++e;
+    if (e - k >= std::max<std::size_t>(min_still_run, 1)) std::fill(long_still.begin() + k, long_still.begin() + e, 1);
+    k = e == k ? k + 1 : e;
+  }
+  // Distance (samples) to the nearest of them, capped at exclusion + 1.
   std::vector<std::size_t> to_still(n, exclusion + 1);
   for (std::size_t k = 0, d = exclusion + 1; k < n; ++k) {
-    d = out.stationary[k] == kStill ? 0 : std::min(d + 1, exclusion + 1);
+    d = long_still[k] ? 0 : std::min(d + 1, exclusion + 1);
     to_still[k] = d;
   }
   for (std::size_t k = n, d = exclusion + 1; k-- > 0;) {
-    d = out.stationary[k] == kStill ? 0 : std::min(d + 1, exclusion + 1);
+    d = long_still[k] ? 0 : std::min(d + 1, exclusion + 1);
     to_still[k] = std::min(to_still[k], d);
   }
   std::vector<float> local_min(n);
@@ -105,7 +115,8 @@ void mark_candidate_stances(ShoeResult& out, const std::vector<std::uint8_t>& sa
     bool near_still = false;
     while (e < n && loose(e)) near_still |= to_still[e++] <= exclusion;
     if (!near_still)
-      for (std::size_t i = k; i < e; ++i) out.stationary[i] = kCandidateStance;
+      for (std::size_t i = k; i < e; ++i)
+        if (out.stationary[i] != kStill) out.stationary[i] = kCandidateStance;
     k = e;
   }
 }
@@ -189,8 +200,9 @@ ShoeResult detect_stationary(const ImuRecording& rec, double rate_hz, const std:
   if (stances) {
     const auto half_stride = static_cast<std::size_t>(std::lround(settings.stance_half_stride_s * rate_hz));
     const auto exclusion = static_cast<std::size_t>(std::lround(settings.stance_exclusion_s * rate_hz));
+    const auto min_still_run = static_cast<std::size_t>(std::lround(settings.stance_min_still_run_s * rate_hz));
     mark_candidate_stances(out, saturated, half_stride, settings.stance_relative_threshold, settings.stance_max_threshold * out.threshold,
-                           exclusion);
+                           exclusion, min_still_run);
   }
   return out;
 }

@@ -30,7 +30,8 @@
 // running-stance tolerances (stance_*_tolerance), judged against the stillest
 // window of the stride around it, marks a candidate stance: a maximal run of
 //   T'_k < clamp(c min_{|j-k| <= H} T'_j, gamma, gamma_max)
-// that comes no closer than stance_exclusion_s to a still sample (a walk's
+// that comes no closer than stance_exclusion_s to a still run of at least
+// stance_min_still_run_s (shorter ones are the stillest moment of a running stance; a walk's
 // stance is found by T_k and is not widened by T'_k). A candidate is
 // only what the sensor alone cannot tell from a slow foot in the air (the top
 // of a follow-through): the reconstruction accepts it as a stance only when
@@ -66,6 +67,10 @@ struct ShoeSettings {
   /// that stride's stance was found (the slow foot just before heel strike
   /// and just after toe-off of a walk is in the air).
   double stance_exclusion_s = 0.25;
+  /// ... where that still sample belongs to a still run at least this long (s): a
+  /// shorter one is the stillest moment of a running stance, and the candidate
+  /// around it is the stance (its still samples stay still).
+  double stance_min_still_run_s = 0.05;
   /// One-sided normal quantile of the false-alarm rate of the test (2.33 = 1 %).
   double false_alarm_z = 2.33;
   /// Length of the start of the recording used to estimate noise, gravity and
