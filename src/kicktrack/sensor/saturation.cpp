@@ -201,14 +201,29 @@ std::vector<SaturationMask> partly_clipped(const ImuRecording& rec, const std::v
   std::vector<SaturationMask> add(x.size(), 0);
   if (!(s.partial_interval_fraction > 0.0) || clipped.size() != x.size()) return add;
   const SaturationMask bits = 0x7u;
+  // The clipped samples in runs of at least partial_min_run samples on their axis (the
+  // band of rule 2 may hold a genuine peak of one or two samples).
+  const std::size_t n = x.size();
+  std::vector<SaturationMask> runs(n, 0);
+  const auto min_run = static_cast<std::size_t>(std::max(1, s.partial_min_run));
+  for (int a = 0; a < 3; ++a) {
+    const SaturationMask bit = saturation_bit(a);
+    for (std::size_t k = 0; k < n;) {
+      std::size_t e = k;
+      while (e < n && (clipped[e] & bit)) ++e;
+      if (e - k >= min_run)
+        for (std::size_t i = k; i < e; ++i) runs[i] |= bit;
+      k = e == k ? k + 1 : e;
+    }
+  }
   double rail = 0.0;
-  for (std::size_t k = 0; k < x.size(); ++k)
+  for (std::size_t k = 0; k < n; ++k)
     for (int a = 0; a < 3; ++a)
-      if (clipped[k] & saturation_bit(a)) rail = std::max(rail, std::abs(x[k][a]));
+      if (runs[k] & saturation_bit(a)) rail = std::max(rail, std::abs(x[k][a]));
   if (!(rail > 0.0)) return add;
   const double level = s.partial_interval_fraction * rail;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    const bool near = (clipped[k] & bits) || (k > 0 && (clipped[k - 1] & bits)) || (k + 1 < x.size() && (clipped[k + 1] & bits));
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool near = (runs[k] & bits) || (k > 0 && (runs[k - 1] & bits)) || (k + 1 < n && (runs[k + 1] & bits));
     if (!near) continue;
     for (int a = 0; a < 3; ++a)
       if (!(clipped[k] & saturation_bit(a)) && std::abs(x[k][a]) >= level) add[k] |= saturation_bit(a);

@@ -25,8 +25,10 @@
 //     next to a clipped one, or another axis of a clipped sample, can read well
 //     below the rail while its interval held a clip (a ball impact of a few ms:
 //     -19 g recorded where the interval's true mean is -71 g). Such axes, with
-//     |x| >= partial_interval_fraction x the largest clipped value, are candidates
-//     that only a high-g channel can settle (the smoothed method takes its values there).
+//     |x| >= partial_interval_fraction x the largest clipped value, next to a clipped run
+//     of at least partial_min_run samples, are candidates that only a high-g channel
+//     can settle (the smoothed method takes its values there; without one it keeps them
+//     with the noise of a clip, SmoothedSettings::partial_clip_noise_fraction).
 //     In the hard scenario 34 % of the truly clipped axis samples are of this kind.
 //
 // The tolerance of rule 2 (3 %) covers a part's sensitivity tolerance (ICM-20649
@@ -77,6 +79,9 @@ struct SaturationSettings {
   /// one may hide a clip inside its interval where |value| >= this fraction of the
   /// clip level (0: never).
   double partial_interval_fraction = 0.3;
+  /// ... next to a clipped run of at least this many samples on its axis (the band
+  /// of rule 2 may hold a genuine peak of one or two samples).
+  int partial_min_run = 3;
 };
 
 /// The saturated axes of every sample of `rec` (its saturated_mask when it
@@ -84,7 +89,8 @@ struct SaturationSettings {
 std::vector<SaturationMask> detect_saturation(const ImuRecording& rec, const SaturationSettings& settings = {});
 
 /// Rule 4: the accelerometer axes, not in `clipped`, of the samples at or next to a clipped
-/// accelerometer sample with |value| >= partial_interval_fraction x the clip level.
+/// run (>= partial_min_run samples on its axis) with |value| >=
+/// partial_interval_fraction x the largest value of those runs.
 std::vector<SaturationMask> partly_clipped(const ImuRecording& rec, const std::vector<SaturationMask>& clipped,
                                            const SaturationSettings& settings = {});
 

@@ -287,29 +287,32 @@ TEST(Saturation, AKnownRangeGivesTheRailItsOwnLevel) {
 
 namespace {
 
-// A ball impact at 100 Hz on a +-30 g part: x at the rail for two samples; the sample
+// A ball impact at 100 Hz on a +-30 g part: x at the rail for three samples; the sample
 // after them reads -19 g on z (its interval held a clip), the sample before 27 g on x.
 TEST(PartlyClipped, MarksTheAxesNextToAClipThatReachAShareOfItsLevel) {
-  ImuRecording rec = recording_of(10);
+  ImuRecording rec = recording_of(12);
   const double g = 9.80665;
   rec.accel_mps2[3] = Vec3(27.0 * g, 2.0 * g, 5.0 * g);
   rec.accel_mps2[4] = Vec3(30.0 * g, 1.0 * g, 4.0 * g);
   rec.accel_mps2[5] = Vec3(30.0 * g, 12.0 * g, 3.0 * g);
-  rec.accel_mps2[6] = Vec3(8.0 * g, 0.5 * g, -19.0 * g);
-  rec.accel_mps2[8] = Vec3(20.0 * g, 0.0, 0.0);  // far from the clip: left alone
+  rec.accel_mps2[6] = Vec3(30.0 * g, 2.0 * g, 2.0 * g);
+  rec.accel_mps2[7] = Vec3(8.0 * g, 0.5 * g, -19.0 * g);
+  rec.accel_mps2[10] = Vec3(20.0 * g, 0.0, 0.0);  // far from the clip: left alone
   std::vector<kt::SaturationMask> clipped(rec.size(), 0);
-  clipped[4] = clipped[5] = kt::saturation_bit(0);
+  clipped[4] = clipped[5] = clipped[6] = kt::saturation_bit(0);
   const auto partial = kt::partly_clipped(rec, clipped);  // default: 0.3 x 30 g = 9 g
   ASSERT_EQ(partial.size(), rec.size());
   EXPECT_EQ(partial[3], kt::saturation_bit(0));  // 27 g on x before the run
   EXPECT_EQ(partial[4], 0);                      // 1 g and 4 g: too small
   EXPECT_EQ(partial[5], kt::saturation_bit(1));  // 12 g on y inside the run; x is clipped already
-  EXPECT_EQ(partial[6], kt::saturation_bit(2));  // -19 g on z after the run; 8 g on x is below 9 g
-  EXPECT_EQ(partial[8], 0);
-  for (std::size_t k : {0u, 1u, 2u, 7u, 9u}) EXPECT_EQ(partial[k], 0) << k;
+  EXPECT_EQ(partial[7], kt::saturation_bit(2));  // -19 g on z after the run; 8 g on x is below 9 g
+  for (std::size_t k : {0u, 1u, 2u, 6u, 8u, 9u, 10u, 11u}) EXPECT_EQ(partial[k], 0) << k;
   kt::SaturationSettings off;
   off.partial_interval_fraction = 0.0;
   for (kt::SaturationMask m : kt::partly_clipped(rec, clipped, off)) EXPECT_EQ(m, 0);
+  // A run shorter than partial_min_run (a rail touch of rule 2 may be a genuine peak): nothing.
+  clipped[6] = 0;
+  for (kt::SaturationMask m : kt::partly_clipped(rec, clipped)) EXPECT_EQ(m, 0);
   // Nothing clipped, nothing partly clipped.
   for (kt::SaturationMask m : kt::partly_clipped(rec, std::vector<kt::SaturationMask>(rec.size(), 0))) EXPECT_EQ(m, 0);
 }

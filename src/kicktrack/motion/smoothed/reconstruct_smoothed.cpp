@@ -67,6 +67,8 @@ void SmoothedSettings::validate() const {
   noise.validate();
   saturation_bridge.validate();
   high_g.validate();
+  if (!(partial_clip_noise_fraction >= 0.0 && partial_clip_noise_fraction <= 1.0))
+    throw InputError({}, "smoothed method: partial_clip_noise_fraction must be within 0..1");
   require_positive(covariance_step_s, kSettingsName, "covariance_step_s");
   require_positive(still_covariance_step_s, kSettingsName, "still_covariance_step_s");
   require_positive(max_window_s, kSettingsName, "max_window_s");
@@ -157,12 +159,19 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   const FullScale full_scale = full_scale_of(rec);
   // A high-g accelerometer's values first where it is not saturated itself (high_g_fill.hpp);
   // they then count as measured for the bridge, which fills what is left.
-  // With a high-g channel, the samples that may hide a clip inside their interval
-  // (sensor/saturation.hpp, rule 4) take its values too; without one, they stay as recorded.
+  // The axes that may hide a clip inside their interval (sensor/saturation.hpp, rule 4):
+  // with a high-g channel they take its values; without one, they stay as recorded
+  // with the noise of a clip (partial_clip_noise_fraction) where a sample is the mean of
+  // its interval (instant samples have no partly clipped interval).
   std::vector<SaturationMask> to_fill = out.saturated;
+  std::vector<SaturationMask> noisy_only;
   if (!rec.high_g_accel_mps2.empty()) {
     const std::vector<SaturationMask> partial = partly_clipped(rec, out.saturated);
     for (std::size_t k = 0; k < partial.size(); ++k) to_fill[k] |= partial[k];
+  } else if (settings.partial_clip_noise_fraction > 0.0 && rec.sample_timing == SampleTiming::IntervalEnd) {
+    SaturationSettings partial_settings;
+    partial_settings.partial_interval_fraction = settings.partial_clip_noise_fraction;
+    noisy_only = partly_clipped(rec, out.saturated, partial_settings);
   }
   const HighGFill high_g = fill_from_high_g(rec, to_fill, settings.high_g);
   std::vector<SaturationMask> unfilled = to_fill;
@@ -195,7 +204,9 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   const GravityCheckResult still = gravity_check(imu, shoe.stationary, alignment.q_world_sensor, alignment.gyro_bias_radps, alignment.gravity_mps2,
                                                  shoe.accel_sigma_mps2, shoe.stance_accel_sigma_mps2, settings.stationary.false_alarm_z,
                                                  settings.gravity_check);
-  SmoothedTrack track = eskf_smooth(imu, still.stationary, to_fill, full_scale, alignment, rate_hz, settings,
+  std::vector<SaturationMask> noisy = to_fill;
+  for (std::size_t k = 0; k < noisy_only.size(); ++k) noisy[k] |= noisy_only[k];
+  SmoothedTrack track = eskf_smooth(imu, still.stationary, noisy, full_scale, alignment, rate_hz, settings,
                                     bridged_noise(rec, bridge, high_g, full_scale, settings.noise));
   // The state at each sample's true instant (sample_timing.hpp): the integration ends each
   // interval at its time stamp, the centre of an instant sample's interval is half a sample earlier.

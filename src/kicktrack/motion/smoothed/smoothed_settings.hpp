@@ -116,6 +116,12 @@ struct SmoothedSettings {
   /// Where the main accelerometer saturates and a high-g one is recorded, its
   /// values are used first (high_g_fill.hpp); the bridge fills the rest.
   HighGSettings high_g;
+  /// Axes next to a clip that may hide one inside their interval (sensor/saturation.hpp,
+  /// rule 4): with a high-g channel they take its values; without one, those with
+  /// |value| >= this fraction of the clip level keep the recorded value with the
+  /// process noise of a clip left as recorded (SmoothedNoise::saturation_excess_fraction),
+  /// where the samples are interval means (SampleTiming::IntervalEnd). 0: none.
+  double partial_clip_noise_fraction = 0.5;
   /// Length of a block, s: covariance propagation and pseudo-measurements
   /// happen once per block (the nominal state is integrated at every sample).
   double covariance_step_s = 0.02;
