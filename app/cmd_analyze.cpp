@@ -242,6 +242,10 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_option("--kick-min-backswing-height-m", k.min_backswing_height_m,
                   "... and its backswing lifts the foot this high above the rest height")
       ->capture_default_str()->group(kg);
+  cmd->add_option("--kick-min-peak-to-mean-speed", k.min_peak_to_mean_speed,
+                  "... and its peak speed is this many times the foot's mean horizontal speed over it (a running "
+                  "stride: 2-3.4)")
+      ->capture_default_str()->group(kg);
   cmd->add_option("--kick-min-backswing-m", k.min_backswing_retreat_m,
                   "... and the foot first moves back by this (0: not required)")
       ->capture_default_str()->group(kg);

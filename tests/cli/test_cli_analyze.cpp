@@ -236,3 +236,25 @@ TEST(CliAnalyze, LevelGroundPriorCanBeTurnedOff) {
 }
 
 }  // namespace
+
+namespace {
+
+// The running-stride rule from the command line: the example's kick peaks at far more than
+// 4x the foot's mean horizontal speed, never at 1000x; a negative ratio is refused.
+TEST(CliAnalyze, PeakToMeanSpeedRuleFromTheCommandLine) {
+  const fs::path out = fresh_dir("ratio") / "r";
+  const auto r = run_cli("analyze " + kExample + " -q --kick-min-peak-to-mean-speed 1000 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(slurp(out / "kicks.json"));
+  EXPECT_EQ(j["kicks"].size(), 0u);
+  bool stride = false;
+  for (const auto& w : j["warnings"]) stride |= w["code"] == "no_kick" && w["message"].get<std::string>().find("strid") != std::string::npos;
+  EXPECT_TRUE(stride) << j.dump(2);
+  const fs::path bad = fresh_dir("ratio-bad") / "r";
+  const auto b = run_cli("analyze " + kExample + " --kick-min-peak-to-mean-speed -1 --out " + bad.string());
+  EXPECT_NE(b.status, 0);
+  EXPECT_NE(b.out.find("min_peak_to_mean_speed"), std::string::npos) << b.out;
+  EXPECT_FALSE(fs::exists(bad));
+}
+
+}  // namespace
