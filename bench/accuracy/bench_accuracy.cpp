@@ -64,6 +64,7 @@ const std::vector<BenchScenario>& bench_scenarios() {
       {"fast-rate@400Hz", "fast-rate", 400.0, 3000}, {"fast-rate@1000Hz", "fast-rate", 1000.0, 3000},
       {"any-mount", "any-mount", 0.0, 4000},  {"session", "session", 0.0, 5000},
       {"runup", "runup", 0.0, 6000},          {"training", "training", 0.0, 7000},
+      {"hard@1000Hz", "hard", 1000.0, 2000, true},
   };
   return table;
 }

@@ -35,6 +35,10 @@ void set_bridge(SmoothedSettings& s, double v) {
   s.saturation_bridge.*Member = static_cast<int>(v);
 }
 template <auto Member>
+void set_bridge_duration(SmoothedSettings& s, double v) {
+  s.saturation_bridge.*Member = v;
+}
+template <auto Member>
 void set_top(SmoothedSettings& s, double v) {
   s.*Member = v;
 }
@@ -42,6 +46,7 @@ void set_top(SmoothedSettings& s, double v) {
 #define KT_NOISE_FIELD(f) Field{#f, std::is_integral_v<decltype(SmoothedNoise::f)>, &set_noise<&SmoothedNoise::f>}
 #define KT_TOP_FIELD(f) Field{#f, false, &set_top<&SmoothedSettings::f>}
 #define KT_BRIDGE_FIELD(f) Field{#f, true, &set_bridge<&SaturationBridgeSettings::f>}
+#define KT_BRIDGE_DURATION(f) Field{#f, false, &set_bridge_duration<&SaturationBridgeSettings::f>}
 const Field kFields[] = {
     KT_NOISE_FIELD(accel_noise_density_mps2_per_sqrthz),
     KT_NOISE_FIELD(gyro_noise_density_radps_per_sqrthz),
@@ -71,8 +76,8 @@ const Field kFields[] = {
     KT_NOISE_FIELD(saturation_bridged_sigma_scale),
     KT_BRIDGE_FIELD(rigid_lever_degree),
     KT_BRIDGE_FIELD(rigid_pivot_degree),
-    KT_BRIDGE_FIELD(rigid_context_samples),
-    KT_BRIDGE_FIELD(max_run_samples),
+    KT_BRIDGE_DURATION(rigid_context_s),
+    KT_BRIDGE_DURATION(max_run_s),
     KT_TOP_FIELD(covariance_step_s),
     KT_TOP_FIELD(transition_substep_s),
     KT_TOP_FIELD(still_covariance_step_s),
@@ -82,6 +87,7 @@ const Field kFields[] = {
 #undef KT_NOISE_FIELD
 #undef KT_TOP_FIELD
 #undef KT_BRIDGE_FIELD
+#undef KT_BRIDGE_DURATION
 
 }  // namespace
 

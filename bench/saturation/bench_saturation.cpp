@@ -164,7 +164,7 @@ RecordingResult run_recording(std::uint64_t seed, const sim::SimulationSettings&
     }
   }
   SmoothedSettings off;
-  off.saturation_bridge.max_run_samples = 0;
+  off.saturation_bridge.max_run_s = 0.0;
   off.noise.saturation_excess_fraction = o.excess;
   SmoothedSettings on;
   on.saturation_bridge = o.bridge;
@@ -211,7 +211,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.threads, "Worker threads");
   std::string model = "rigid-body";
   app.add_option("--model", model, "Accelerometer model: rigid-body or polynomial")->capture_default_str();
-  app.add_option("--rigid-context", o.bridge.rigid_context_samples, "SaturationBridgeSettings::rigid_context_samples")->capture_default_str();
+  app.add_option("--rigid-context", o.bridge.rigid_context_s, "SaturationBridgeSettings::rigid_context_s")->capture_default_str();
   app.add_option("--pivot-degree", o.bridge.rigid_pivot_degree, "SaturationBridgeSettings::rigid_pivot_degree")->capture_default_str();
   app.add_option("--lever-degree", o.bridge.rigid_lever_degree,
                  "SaturationBridgeSettings::rigid_lever_degree (1: lever r0 + r1 tau with the Coriolis term; 0: rigid body)")
@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
   app.add_option("--robust", o.bridge.rigid_robust_iterations, "SaturationBridgeSettings::rigid_robust_iterations")->capture_default_str();
   app.add_option("--context", o.bridge.context_samples, "SaturationBridgeSettings::context_samples")->capture_default_str();
   app.add_option("--degree", o.bridge.polynomial_degree, "SaturationBridgeSettings::polynomial_degree")->capture_default_str();
-  app.add_option("--max-run", o.bridge.max_run_samples, "SaturationBridgeSettings::max_run_samples")->capture_default_str();
+  app.add_option("--max-run", o.bridge.max_run_s, "SaturationBridgeSettings::max_run_s")->capture_default_str();
   app.add_option("--min-context", o.bridge.min_context_samples, "SaturationBridgeSettings::min_context_samples")->capture_default_str();
   app.add_option("--max-full-scales", o.bridge.max_full_scales, "SaturationBridgeSettings::max_full_scales")->capture_default_str();
   app.add_option("--bridged-excess", o.bridged_excess, "SmoothedNoise::saturation_bridged_excess_fraction")->capture_default_str();
@@ -272,7 +272,7 @@ int main(int argc, char** argv) {
     fmt::print("bench_saturation: {} scenario, {} recordings, seeds {}..{}; bridge: accel {} (context {}, pivot degree {}, {} passes), "
                "polynomial context {}, degree {}, max run {}, min context {}, cap {:g} full scales; noise: excess {:g}, bridged {:g} (+ {:g} x added)\n",
                o.scenario, o.recordings, o.base_seed + o.seed_offset, o.base_seed + o.seed_offset + o.recordings - 1, model,
-               o.bridge.rigid_context_samples, o.bridge.rigid_pivot_degree, o.bridge.rigid_robust_iterations, o.bridge.context_samples, o.bridge.polynomial_degree, o.bridge.max_run_samples, o.bridge.min_context_samples,
+               o.bridge.rigid_context_s, o.bridge.rigid_pivot_degree, o.bridge.rigid_robust_iterations, o.bridge.context_samples, o.bridge.polynomial_degree, o.bridge.max_run_s, o.bridge.min_context_samples,
                o.bridge.max_full_scales, o.excess, o.bridged_excess, o.bridged_relative);
     fmt::print("declip: runs bridged {} (rigid body {}), left {}; |x̂ − x| / |x − clip| over clipped samples: accel n={} med {:.3f} p95 {:.3f}; "
                "gyro n={} med {:.3f} p95 {:.3f}\n",
@@ -326,13 +326,13 @@ int main(int argc, char** argv) {
                           {"seeds", {o.base_seed + o.seed_offset, o.base_seed + o.seed_offset + o.recordings - 1}},
                           {"bridge",
                            {{"accel_model", model},
-                            {"rigid_context_samples", o.bridge.rigid_context_samples},
+                            {"rigid_context_s", o.bridge.rigid_context_s},
                             {"rigid_pivot_degree", o.bridge.rigid_pivot_degree},
                             {"rigid_lever_degree", o.bridge.rigid_lever_degree},
                             {"rigid_robust_iterations", o.bridge.rigid_robust_iterations},
                             {"context_samples", o.bridge.context_samples},
                             {"polynomial_degree", o.bridge.polynomial_degree},
-                            {"max_run_samples", o.bridge.max_run_samples},
+                            {"max_run_s", o.bridge.max_run_s},
                             {"min_context_samples", o.bridge.min_context_samples},
                             {"max_full_scales", o.bridge.max_full_scales}}},
                           {"saturation_excess_fraction", o.excess},

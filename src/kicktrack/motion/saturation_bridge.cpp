@@ -17,11 +17,11 @@ void SaturationBridgeSettings::validate() const {
   auto fail = [](const std::string& what) { throw InputError({}, "saturation bridge: " + what); };
   if (context_samples < 1) fail("context_samples must be >= 1");
   if (polynomial_degree < 0 || polynomial_degree > 6) fail("polynomial_degree must be in 0..6");
-  if (rigid_context_samples < 2) fail("rigid_context_samples must be >= 2");
+  if (!(rigid_context_s > 0.0) || !std::isfinite(rigid_context_s)) fail("rigid_context_s must be > 0");
   if (rigid_pivot_degree < 0 || rigid_pivot_degree > 3) fail("rigid_pivot_degree must be in 0..3");
   if (rigid_lever_degree < 0 || rigid_lever_degree > 1) fail("rigid_lever_degree must be 0 or 1");
   if (rigid_robust_iterations < 1) fail("rigid_robust_iterations must be >= 1");
-  if (max_run_samples < 0) fail("max_run_samples must be >= 0 (0: bridge nothing)");
+  if (!(max_run_s >= 0.0) || !std::isfinite(max_run_s)) fail("max_run_s must be >= 0 (0: bridge nothing)");
   if (min_context_samples < 1 || min_context_samples > 2 * context_samples)
     fail("min_context_samples must be in 1..2*context_samples");
   if (!(max_full_scales >= 1.0) || !std::isfinite(max_full_scales)) fail("max_full_scales must be >= 1");
@@ -31,6 +31,23 @@ namespace {
 
 constexpr double kHuberK = 2.0;               // Huber threshold, in robust sigmas
 constexpr double kRobustSigmaFloorMps2 = 1.0;  // below the model error of any real kick
+
+/// The settings' durations in samples of the recording.
+struct Limits {
+  std::size_t rigid_context = 2;  ///< >= 2
+  std::size_t max_run = 0;
+};
+
+Limits limits_of(const ImuRecording& rec, const SaturationBridgeSettings& s) {
+  const double span = rec.size() > 1 ? rec.t_s.back() - rec.t_s.front() : 0.0;
+  const double rate = rec.nominal_rate_hz > 0.0 ? rec.nominal_rate_hz
+                      : span > 0.0             ? static_cast<double>(rec.size() - 1) / span
+                                               : 100.0;
+  Limits l;
+  l.rigid_context = static_cast<std::size_t>(std::max(2.0, std::round(s.rigid_context_s * rate)));
+  l.max_run = static_cast<std::size_t>(std::max(0.0, std::round(s.max_run_s * rate)));
+  return l;
+}
 
 /// The value of axis `axis` (0-5) of sample k.
 double value_of(const ImuRecording& rec, std::size_t k, int axis) {
@@ -93,7 +110,7 @@ bool fit_polynomial(const ImuRecording& rec, int axis, const std::vector<std::si
 
 /// Bridges the run a..b of one axis with the polynomial model, or counts it as left.
 void polynomial_run(const ImuRecording& rec, const std::vector<SaturationMask>& saturated, int axis, std::size_t a, std::size_t b,
-                    double full_scale, const SaturationBridgeSettings& s, SaturationBridgeResult& out) {
+                    double full_scale, const SaturationBridgeSettings& s, const Limits& lim, SaturationBridgeResult& out) {
   const std::size_t n = rec.size(), run = b - a + 1;
   const SaturationMask bit = saturation_bit(axis);
   const auto c = static_cast<std::size_t>(s.context_samples);
@@ -103,7 +120,7 @@ void polynomial_run(const ImuRecording& rec, const std::vector<SaturationMask>& 
   for (std::size_t i = b + 1; i < n && right < c && !(saturated[i] & bit); ++i, ++right) context.push_back(i);
   const int degree = std::min(s.polynomial_degree, static_cast<int>(context.size()) - 1);
   std::vector<double> fitted;
-  const bool usable = run <= static_cast<std::size_t>(s.max_run_samples) && left > 0 && right > 0 &&
+  const bool usable = run <= lim.max_run && left > 0 && right > 0 &&
                       context.size() >= static_cast<std::size_t>(s.min_context_samples) && degree >= 0;
   if (!usable || !fit_polynomial(rec, axis, context, a, b, degree, fitted)) {
     ++out.runs_left;
@@ -163,10 +180,10 @@ struct LeverModel {
 /// (nothing stored) when the model cannot be used there.
 bool rigid_body_cluster(const ImuRecording& rec, const std::vector<SaturationMask>& saturated, std::size_t a, std::size_t b,
                         const std::vector<BridgedValue>& gyro_values, const std::vector<SaturationMask>& gyro_bridged,
-                        const Vec3& full_scale, const SaturationBridgeSettings& s, SaturationBridgeResult& out) {
+                        const Vec3& full_scale, const SaturationBridgeSettings& s, const Limits& lim, SaturationBridgeResult& out) {
   const std::size_t n = rec.size();
-  const auto C = static_cast<std::size_t>(s.rigid_context_samples);
-  if (b - a + 1 > static_cast<std::size_t>(s.max_run_samples) || a < C + 1 || b + C + 2 > n) return false;
+  const std::size_t C = lim.rigid_context;
+  if (b - a + 1 > lim.max_run || a < C + 1 || b + C + 2 > n) return false;
   const std::size_t w0 = a - C, w1 = b + C;
   for (std::size_t k = w0 - 1; k <= w1 + 1; ++k) {
     const auto gyro_clipped = static_cast<SaturationMask>(saturated[k] & kGyroSaturationBits);
@@ -254,17 +271,18 @@ SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vec
   SaturationBridgeResult out;
   const std::size_t n = rec.size();
   if (std::none_of(saturated.begin(), saturated.end(), [](SaturationMask m) { return m != 0; })) return out;
+  const Limits lim = limits_of(rec, s);
   // Gyro first: the rigid-body accelerometer model uses the bridged gyro.
   for (int c = 0; c < 3; ++c)
     for_each_run(saturated, saturation_bit(c + 3), 0, n - 1, [&](std::size_t a, std::size_t b) {
-      polynomial_run(rec, saturated, c + 3, a, b, gyro_full_scale_radps[c], s, out);
+      polynomial_run(rec, saturated, c + 3, a, b, gyro_full_scale_radps[c], s, lim, out);
     });
   const std::vector<BridgedValue> gyro_values = out.values;
   const std::vector<SaturationMask> gyro_bridged = out.bridged;
   auto polynomial_accel = [&](std::size_t from, std::size_t to) {
     for (int c = 0; c < 3; ++c)
       for_each_run(saturated, saturation_bit(c), from, to, [&](std::size_t a, std::size_t b) {
-        polynomial_run(rec, saturated, c, a, b, accel_full_scale_mps2[c], s, out);
+        polynomial_run(rec, saturated, c, a, b, accel_full_scale_mps2[c], s, lim, out);
       });
   };
   if (s.accel_model == AccelBridgeModel::Polynomial) {
@@ -272,7 +290,7 @@ SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vec
     return out;
   }
   // Clusters of clipped accelerometer samples (any axis), runs closer than C merged.
-  const auto C = static_cast<std::size_t>(s.rigid_context_samples);
+  const std::size_t C = lim.rigid_context;
   std::size_t k = 0;
   while (k < n) {
     if (!(saturated[k] & kAccelSaturationBits)) {
@@ -283,7 +301,7 @@ SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vec
     std::size_t b = k;
     for (++k; k < n && k <= b + C; ++k)
       if (saturated[k] & kAccelSaturationBits) b = k;
-    if (!rigid_body_cluster(rec, saturated, a, b, gyro_values, gyro_bridged, accel_full_scale_mps2, s, out)) polynomial_accel(a, b);
+    if (!rigid_body_cluster(rec, saturated, a, b, gyro_values, gyro_bridged, accel_full_scale_mps2, s, lim, out)) polynomial_accel(a, b);
   }
   return out;
 }

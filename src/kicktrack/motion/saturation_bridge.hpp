@@ -34,7 +34,7 @@
 // is not clipped in a maximal kick (±4000 deg/s, peak ~2700) and gives M_k; the
 // 3 (L + 1) + 3 (Q + 1) unknowns θ = (r0, r1, c_0..c_Q) are fitted to every
 // unclipped accelerometer axis sample of the window [a − C, b + C]
-// (C = rigid_context_samples; a, b the first and last sample of a cluster of
+// (C = rigid_context_s in samples; a, b the first and last sample of a cluster of
 // clipped accelerometer samples, runs closer than C merged), including the
 // unclipped axes inside the cluster, with every clipped axis sample constrained
 // to at least its clip level,
@@ -72,7 +72,7 @@
 // extrapolation that runs away (F = full scale of the axis, m = max_full_scales).
 //
 // A run is left as it is (and counted in `runs_left`) when it is longer than
-// `max_run_samples`, when a side has no context (a clip at the first or last
+// `max_run_s`, when a side has no context (a clip at the first or last
 // sample), or when the context holds fewer than `min_context_samples`. The
 // rigid-body model falls back to the polynomial when its window reaches an end
 // of the recording, holds a gyro sample that is clipped and not bridged, or
@@ -101,9 +101,9 @@ struct SaturationBridgeSettings {
   int context_samples = 3;
   /// Polynomial model: degree (lowered when the context is short).
   int polynomial_degree = 2;
-  /// Rigid-body model: samples on each side of a cluster of clipped samples
-  /// (at 100 Hz, 0.12 s: the downswing's rise into the clip).
-  int rigid_context_samples = 12;
+  /// Rigid-body model: the window on each side of a cluster of clipped samples, s
+  /// (the downswing's rise into the clip), in samples of the recording's rate (at least 2).
+  double rigid_context_s = 0.12;
   /// Rigid-body model: degree Q of the pivot's specific force c(τ).
   int rigid_pivot_degree = 1;
   /// Lever-arm model: degree L of the lever arm r(τ): 1 = r0 + r1 τ with the
@@ -111,8 +111,8 @@ struct SaturationBridgeSettings {
   int rigid_lever_degree = 1;
   /// Rigid-body model: reweighted least-squares passes (1 = plain least squares).
   int rigid_robust_iterations = 5;
-  /// Longer runs (and rigid-body clusters) are not bridged by that model: at 100 Hz, 0.12 s.
-  int max_run_samples = 12;
+  /// Longer runs (and rigid-body clusters), s, are not bridged by that model (0: none is bridged).
+  double max_run_s = 0.12;
   /// Polynomial runs with fewer context samples (both sides together) are not bridged.
   int min_context_samples = 3;
   /// The bridged value never exceeds this many full scales of its axis.

@@ -111,7 +111,7 @@ TEST(SaturationBridge, RigidBodyIsExactForAQuadraticRateAboutAFixedPivot) {
   ASSERT_GE(clipped_samples(c, 0), 3u);
   ASSERT_GE(clipped_samples(c, 2), 3u);
   SaturationBridgeSettings s;  // defaults (rigid body, pivot degree 1) but a longer cluster (18 samples here)
-  s.max_run_samples = 20;
+  s.max_run_s = 0.20;
   const SaturationBridgeResult res = bridge_saturation(c.rec, c.mask, kBigScale, kBigScale, s);
   EXPECT_EQ(res.runs_rigid_body, res.runs_bridged);
   EXPECT_EQ(res.runs_left, 0u);
@@ -134,7 +134,7 @@ TEST(SaturationBridge, LeverArmModelIsExactForAnExtendingLeg) {
   const Clipped c = make(51, f, w, 330.0, 1e9);
   ASSERT_GE(clipped_samples(c, 0) + clipped_samples(c, 2), 6u);
   SaturationBridgeSettings s;
-  s.max_run_samples = 30;
+  s.max_run_s = 0.30;
   const SaturationBridgeResult res = bridge_saturation(c.rec, c.mask, kBigScale, kBigScale, s);
   ASSERT_GE(res.runs_rigid_body, 1u);
   EXPECT_EQ(res.runs_rigid_body, res.runs_bridged);
@@ -282,18 +282,18 @@ TEST(SaturationBridge, RunsAtTheEndsAreLeftAsRecorded) {
   }
 }
 
-// A run longer than max_run_samples is left as recorded, a shorter one is bridged.
+// A run longer than max_run_s is left as recorded, a shorter one is bridged.
 TEST(SaturationBridge, ARunTooLongIsLeftAsRecorded) {
   auto q = [](double t) { return Vec3(parabola(t, 0.3), 0.0, 9.8); };
   const Clipped c = make(61, q, [](double) { return Vec3::Zero().eval(); }, 100.0, 1e9);
   const std::size_t run = clipped_samples(c, 0);
   SaturationBridgeSettings s = polynomial_settings();
-  s.max_run_samples = static_cast<int>(run) - 1;
+  s.max_run_s = (static_cast<double>(run) - 1.0) / kRateHz;
   SaturationBridgeResult r = bridge_saturation(c.rec, c.mask, kBigScale, kBigScale, s);
   EXPECT_EQ(r.runs_left, 1u);
   EXPECT_EQ(r.samples_left, run);
   EXPECT_TRUE(r.values.empty());
-  s.max_run_samples = static_cast<int>(run);
+  s.max_run_s = static_cast<double>(run) / kRateHz;
   r = bridge_saturation(c.rec, c.mask, kBigScale, kBigScale, s);
   EXPECT_EQ(r.runs_bridged, 1u);
   EXPECT_EQ(r.values.size(), run);

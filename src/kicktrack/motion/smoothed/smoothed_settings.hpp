@@ -111,7 +111,7 @@ struct SmoothedSettings {
   double stance_gate_height_sigmas = 1.0;
   SmoothedNoise noise;
   /// Clipped runs are reconstructed from their neighbours before the filter
-  /// (saturation_bridge.hpp); max_run_samples = 0 bridges nothing.
+  /// (saturation_bridge.hpp); max_run_s = 0 bridges nothing.
   SaturationBridgeSettings saturation_bridge;
   /// Where the main accelerometer saturates and a high-g one is recorded, its
   /// values are used first (high_g_fill.hpp); the bridge fills the rest.
