@@ -37,21 +37,24 @@ PyRecording recording_argument(const py::object& obj, Keywords& kw, std::vector<
     const auto array = [&](const char* key) -> py::object {
       py::object a = get(key);
       if (a.is_none() && std::string(key) != "high_g_accel_mps2")
-        throw InputError({"arrays", {}, {}}, std::string("the mapping has no '") + key +
-                                                 "'; keys t_s, accel_mps2, gyro_radps (and high_g_accel_mps2) expected");
+        throw InputError({"arrays", {}, {}},
+                         std::string("the mapping has no '") + key +
+                             "'; keys t_s, accel_mps2, gyro_radps (and high_g_accel_mps2) expected");
       return a;
     };
     ArrayOptions o;
     o.read = take_array_settings(kw);
     accepted.insert(accepted.end(), array_option_names().begin(), array_option_names().end());
     PyRecording r;
-    r.rec = recording_from_arrays(array("t_s"), array("accel_mps2"), array("gyro_radps"), array("high_g_accel_mps2"), o);
+    r.rec =
+        recording_from_arrays(array("t_s"), array("accel_mps2"), array("gyro_radps"), array("high_g_accel_mps2"), o);
     r.read = o.read;
     return r;
   }
-  throw py::type_error("analyze(): the recording must be a kicktrack.Recording, a path, or a mapping of arrays "
-                       "t_s, accel_mps2, gyro_radps; got " +
-                       py::repr(py::type::of(obj)).cast<std::string>());
+  throw py::type_error(
+      "analyze(): the recording must be a kicktrack.Recording, a path, or a mapping of arrays "
+      "t_s, accel_mps2, gyro_radps; got " +
+      py::repr(py::type::of(obj)).cast<std::string>());
 }
 
 /// The calibration keyword: a path to a `kicktrack calibrate` file or a

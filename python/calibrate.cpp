@@ -47,7 +47,10 @@ void bind_calibrate(py::module_& m) {
 Made by kicktrack.calibrate(...) or Calibration.load(path) (a `kicktrack calibrate`
 file); used by kicktrack.analyze(..., calibration=cal).)")
       .def_static(
-          "load", [](const py::object& path) { return calib::load_calibration(py::str(path).cast<std::string>()); },
+          "load",
+          [](const py::object& path) {
+            return calib::load_calibration(py::module_::import("os").attr("fspath")(path).cast<std::string>());
+          },
           py::arg("path"), "Reads a calibration file written by `kicktrack calibrate` (or Calibration.write).")
       .def_property_readonly(
           "model", [](const calib::Calibration& c) { return c.model; }, "'paper' or 'full'")

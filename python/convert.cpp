@@ -1,5 +1,7 @@
 #include "convert.hpp"
 
+#include <pybind11/stl.h>
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -77,7 +79,9 @@ namespace {
 /// The array `obj` as C-contiguous float64 with `cols` columns (0: 1-D), or InputError.
 py::array_t<double, py::array::c_style> checked_array(py::handle obj, const char* name, std::size_t cols,
                                                       const std::string& source) {
-  const auto fail = [&](const std::string& what) { throw InputError({source, {}, {}}, fmt::format("{}: {}", name, what)); };
+  const auto fail = [&](const std::string& what) {
+    throw InputError({source, {}, {}}, fmt::format("{}: {}", name, what));
+  };
   const std::string shape_text = cols ? "(N, 3)" : "(N,)";
   py::array a;
   try {
@@ -114,8 +118,8 @@ std::vector<Vec3> copy_vec3(const py::array_t<double, py::array::c_style>& a, co
         throw InputError({source, {}, i}, fmt::format("{}[{}, {}] is {}; finite values expected", name, i, c, x));
       if (std::abs(x) > max_abs)
         throw InputError({source, {}, i}, fmt::format("{}[{}, {}] = {} {} is beyond any MEMS sensor's range (|x| <= {} "
-                                                       "{}); are the values in SI units?",
-                                                       name, i, c, x, unit, max_abs, unit));
+                                                      "{}); are the values in SI units?",
+                                                      name, i, c, x, unit, max_abs, unit));
       out[i][c] = x;
     }
   }
@@ -139,7 +143,8 @@ ImuRecording recording_from_arrays(py::handle t_obj, py::handle accel_obj, py::h
   };
   same_length(accel, "accel_mps2");
   same_length(gyro, "gyro_radps");
-  if (n < 2) throw InputError({src, {}, {}}, fmt::format("{} sample(s); a recording of at least two samples expected", n));
+  if (n < 2)
+    throw InputError({src, {}, {}}, fmt::format("{} sample(s); a recording of at least two samples expected", n));
 
   ImuRecording rec;
   rec.source = src;
@@ -149,8 +154,9 @@ ImuRecording recording_from_arrays(py::handle t_obj, py::handle accel_obj, py::h
     if (!std::isfinite(rec.t_s[i]))
       throw InputError({src, {}, i}, fmt::format("t_s[{}] is {}; finite times in s expected", i, rec.t_s[i]));
     if (i > 0 && rec.t_s[i] < rec.t_s[i - 1])
-      throw InputError({src, {}, i}, fmt::format("t_s[{}] = {} s is before t_s[{}] = {} s; non-decreasing times expected",
-                                                 i, rec.t_s[i], i - 1, rec.t_s[i - 1]));
+      throw InputError({src, {}, i},
+                       fmt::format("t_s[{}] = {} s is before t_s[{}] = {} s; non-decreasing times expected", i,
+                                   rec.t_s[i], i - 1, rec.t_s[i - 1]));
   }
   const double max_accel = io::detail::kMaxPlausibleAccel_g * kStandardGravity_mps2;
   const double max_gyro = io::detail::kMaxPlausibleGyro_dps * kDegToRad;

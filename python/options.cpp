@@ -96,9 +96,11 @@ std::optional<std::string> Keywords::path(const char* name) {
 void Keywords::finish(const std::string& function, const std::vector<std::string>& accepted) const {
   if (left_.empty()) return;
   std::string unknown, names;
-  for (const auto& item : left_) unknown += fmt::format("{}{}", unknown.empty() ? "" : ", ", py::str(item.first).cast<std::string>());
+  for (const auto& item : left_)
+    unknown += fmt::format("{}{}", unknown.empty() ? "" : ", ", py::str(item.first).cast<std::string>());
   for (const std::string& a : accepted) names += fmt::format("{}{}", names.empty() ? "" : ", ", a);
-  throw py::type_error(fmt::format("{}() got unexpected keyword argument(s) {}; it accepts {}", function, unknown, names));
+  throw py::type_error(
+      fmt::format("{}() got unexpected keyword argument(s) {}; it accepts {}", function, unknown, names));
 }
 
 namespace {
@@ -128,9 +130,9 @@ io::ReadSettings take_read_settings(Keywords& kw) {
 }
 
 const std::vector<std::string>& read_option_names() {
-  static const std::vector<std::string> names{"format",        "accel_range_g", "gyro_range_dps", "sample_timing",
-                                              "sensor_delay_s", "rate_hz",      "columns",        "accel_unit",
-                                              "gyro_unit",      "time_unit",    "high_g_unit",    "high_g_range_g"};
+  static const std::vector<std::string> names{"format",         "accel_range_g", "gyro_range_dps", "sample_timing",
+                                              "sensor_delay_s", "rate_hz",       "columns",        "accel_unit",
+                                              "gyro_unit",      "time_unit",     "high_g_unit",    "high_g_range_g"};
   return names;
 }
 
@@ -151,7 +153,8 @@ AnalyzeSettings take_analyze_settings(Keywords& kw, const std::string& method) {
   AnalyzeSettings s;
   s.method.method = parse_method(method);
   if (auto f = kw.text("frame"))
-    s.frame = choice("frame", *f, std::array{std::pair{"world", OutputFrame::World}, std::pair{"kick", OutputFrame::Kick}});
+    s.frame =
+        choice("frame", *f, std::array{std::pair{"world", OutputFrame::World}, std::pair{"kick", OutputFrame::Kick}});
   // the paper method's attitude per sample is only kept when asked for (analyze --attitude)
   s.method.paper.attitude_per_sample = kw.flag("attitude").value_or(false);
 
@@ -159,8 +162,9 @@ AnalyzeSettings take_analyze_settings(Keywords& kw, const std::string& method) {
   if (auto v = kw.number("paper_gravity_window_s")) p.gravity_window_s = *v;
   if (auto v = kw.number("paper_accel_deadband_mps2")) p.accel_deadband_mps2 = *v;
   if (auto v = kw.text("paper_deadband_mode"))
-    p.deadband_mode = choice("paper_deadband_mode", *v,
-                             std::array{std::pair{"per-axis", ThresholdMode::PerAxis}, std::pair{"norm", ThresholdMode::Norm}});
+    p.deadband_mode =
+        choice("paper_deadband_mode", *v,
+               std::array{std::pair{"per-axis", ThresholdMode::PerAxis}, std::pair{"norm", ThresholdMode::Norm}});
   if (auto v = kw.integer("paper_reset_samples")) p.reset_after_zero_samples = *v;
   if (auto v = kw.number("paper_velocity_threshold_mps")) p.velocity_threshold_mps = *v;
   if (auto v = kw.text("paper_velocity_threshold_use"))
@@ -169,8 +173,9 @@ AnalyzeSettings take_analyze_settings(Keywords& kw, const std::string& method) {
                                                  std::pair{"velocity", VelocityThresholdUse::VelocityState},
                                                  std::pair{"off", VelocityThresholdUse::Off}});
   if (auto v = kw.text("paper_levelling"))
-    p.levelling = choice("paper_levelling", *v,
-                         std::array{std::pair{"exact", LevellingFormula::Exact}, std::pair{"paper", LevellingFormula::PaperEq8}});
+    p.levelling =
+        choice("paper_levelling", *v,
+               std::array{std::pair{"exact", LevellingFormula::Exact}, std::pair{"paper", LevellingFormula::PaperEq8}});
 
   if (auto v = kw.number("smoothed_level_ground_sigma_m")) s.method.smoothed.noise.level_ground_sigma_m = *v;
 

@@ -42,7 +42,8 @@ py::object to_pandas(const py::object& self) {
   for (int c = 0; c < 3; ++c) columns[fmt::format("g{}_radps", axes[c]).c_str()] = g[py::make_tuple(py::ellipsis(), c)];
   if (!rec.high_g_accel_mps2.empty()) {
     const py::array h = view_of(rec.high_g_accel_mps2, self);
-    for (int c = 0; c < 3; ++c) columns[fmt::format("ha{}_mps2", axes[c]).c_str()] = h[py::make_tuple(py::ellipsis(), c)];
+    for (int c = 0; c < 3; ++c)
+      columns[fmt::format("ha{}_mps2", axes[c]).c_str()] = h[py::make_tuple(py::ellipsis(), c)];
   }
   return py::module_::import("pandas").attr("DataFrame")(columns);
 }
@@ -115,8 +116,8 @@ The array attributes are read-only views of the library's data (no copy).)")
       .def("__repr__", [](const PyRecording& r) {
         const ImuRecording& rec = r.rec;
         const double dur = rec.size() ? rec.t_s.back() - rec.t_s.front() : 0.0;
-        return fmt::format("<kicktrack.Recording '{}' ({}): {} samples at {:g} Hz, {:.2f} s, {} warning(s)>", rec.source,
-                           rec.format, rec.size(), rec.nominal_rate_hz, dur, rec.warnings.size());
+        return fmt::format("<kicktrack.Recording '{}' ({}): {} samples at {:g} Hz, {:.2f} s, {} warning(s)>",
+                           rec.source, rec.format, rec.size(), rec.nominal_rate_hz, dur, rec.warnings.size());
       });
 
   m.def(

@@ -83,8 +83,7 @@ py::object kicks_frame(const PyResult& r) {
     const py::str name(item.first);
     if (py::isinstance<py::float_>(item.second))
       df[name] = pd.attr("to_numeric")(df[name], py::arg("errors") = "coerce").attr("astype")("float64");
-    else if (py::isinstance<py::int_>(item.second))
-      df[name] = df[name].attr("astype")("int64");
+    else if (py::isinstance<py::int_>(item.second)) df[name] = df[name].attr("astype")("int64");
   }
   return df;
 }
@@ -101,7 +100,8 @@ void write(const PyResult& r, const py::object& dir, bool attitude, bool signals
 }  // namespace
 
 void bind_result(py::module_& m) {
-  py::class_<PyResult, ResultPtr>(m, "Result", R"(The analysis of one recording (kicktrack.analyze), or the simulator's truth.
+  py::class_<PyResult, ResultPtr>(m, "Result",
+                                  R"(The analysis of one recording (kicktrack.analyze), or the simulator's truth.
 
 Holds what `kicktrack analyze` writes: .kicks (kicks.json), .trajectory
 (trajectory.csv), .warnings, and the per-sample masks. Array attributes are
@@ -117,14 +117,17 @@ read-only views of this object's memory (their .base is the Result).)")
                              "(N,) structured array with the fields of trajectory.csv: t_s, x_m, y_m, z_m, vx_mps, "
                              "vy_mps, vz_mps (m, m/s, output frame); one record per input sample")
       .def(
-          "to_pandas", [](py::object self) { return py::module_::import("pandas").attr("DataFrame")(trajectory(self)); },
+          "to_pandas",
+          [](py::object self) { return py::module_::import("pandas").attr("DataFrame")(trajectory(self)); },
           "The trajectory as a DataFrame with the columns of trajectory.csv (a copy).")
       .def_property_readonly("attitude", &attitude,
                              "(N,) structured array qw, qx, qy, qz: the sensor-to-world rotation per sample "
                              "(Hamilton), or None when the method gives none (paper method without attitude=True)")
       .def_property_readonly(
           "t_s",
-          [](py::object self) { return view_of(self.cast<const PyResult&>().analysis.reconstruction.trajectory.t_s, self); },
+          [](py::object self) {
+            return view_of(self.cast<const PyResult&>().analysis.reconstruction.trajectory.t_s, self);
+          },
           "(N,) sample times, s")
       .def_property_readonly(
           "p_world_m",
@@ -148,7 +151,9 @@ read-only views of this object's memory (their .base is the Result).)")
           "(N,) 1-sigma of the speed, m/s, or None when the method gives none")
       .def_property_readonly(
           "stationary",
-          [](py::object self) { return view_of(self.cast<const PyResult&>().analysis.reconstruction.stationary, self); },
+          [](py::object self) {
+            return view_of(self.cast<const PyResult&>().analysis.reconstruction.stationary, self);
+          },
           "(N,) uint8: 1 where the method judged the sensor still, 2 on a running stance, 0 otherwise")
       .def_property_readonly(
           "saturated",
@@ -158,7 +163,7 @@ read-only views of this object's memory (their .base is the Result).)")
           "kicks", [](const PyResult& r) { return kicks_frame(r); },
           "DataFrame, one row per kick, the columns of kicks.json (docs/kick-metrics.md); vectors as 3-lists")
       .def_property_readonly(
-          "warnings", [](const PyResult& r) { return from_json(r.json)["warnings"]; },
+          "warnings", [](const PyResult& r) -> py::object { return from_json(r.json)["warnings"]; },
           "all warnings (reader, method, kick detection): dicts {code, message, time_s} as in kicks.json")
       .def(
           "kicks_json", [](const PyResult& r) { return r.json; },
@@ -169,7 +174,8 @@ read-only views of this object's memory (their .base is the Result).)")
       .def("__len__", [](const PyResult& r) { return r.analysis.reconstruction.trajectory.size(); })
       .def("__repr__", [](const PyResult& r) {
         return fmt::format("<kicktrack.Result {} ({} frame): {} samples, {} kick(s), {} warning(s)>", r.method, r.frame,
-                           r.analysis.reconstruction.trajectory.size(), r.analysis.kicks.size(), r.analysis.warnings.size());
+                           r.analysis.reconstruction.trajectory.size(), r.analysis.kicks.size(),
+                           r.analysis.warnings.size());
       });
 }
 

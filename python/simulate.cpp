@@ -16,8 +16,9 @@ namespace {
 /// The scenario's settings with the command line's overrides (app/cmd_simulate.cpp).
 sim::SimulationSettings simulation_settings(const std::string& scenario, Keywords& kw) {
   if (scenario == "calibration")
-    throw InputError({}, "the calibration scenario is not available here; use `kicktrack simulate --scenario "
-                         "calibration` and kicktrack.calibrate on its recording");
+    throw InputError({},
+                     "the calibration scenario is not available here; use `kicktrack simulate --scenario "
+                     "calibration` and kicktrack.calibrate on its recording");
   sim::SimulationSettings s = sim::scenario_settings(scenario);
   if (auto v = kw.number("rate_hz")) s.sensor.rate_hz = *v;
   if (auto v = kw.integer("accel_range_g")) s.sensor.accel_range_g = *v;

@@ -43,10 +43,10 @@ struct ValidateCall {
 
   explicit ValidateCall(Keywords& kw) {
     ValidationSettings& s = settings;
-    s.time_alignment = choice("time_align", kw.text("time_align"), s.time_alignment,
-                              std::array{std::pair{"speed-correlation", TimeAlignment::speed_correlation},
-                                         std::pair{"motion-start", TimeAlignment::motion_start},
-                                         std::pair{"fixed", TimeAlignment::fixed}});
+    s.time_alignment = choice(
+        "time_align", kw.text("time_align"), s.time_alignment,
+        std::array{std::pair{"speed-correlation", TimeAlignment::speed_correlation},
+                   std::pair{"motion-start", TimeAlignment::motion_start}, std::pair{"fixed", TimeAlignment::fixed}});
     s.fixed_offset_s = kw.number("time_offset_s").value_or(s.fixed_offset_s);
     s.motion_threshold_mps = kw.number("motion_threshold_mps").value_or(s.motion_threshold_mps);
     s.min_correlation = kw.number("min_correlation").value_or(s.min_correlation);
@@ -67,8 +67,9 @@ struct ValidateCall {
 
     views.side = parse_view_mapping(kw.text("side_axes").value_or("+x,+z"));
     views.front = parse_view_mapping(kw.text("front_axes").value_or("+y,+z"));
-    views.sync = choice("view_sync", kw.text("view_sync"), views.sync,
-                        std::array{std::pair{"common-axis", ViewSync::common_axis}, std::pair{"fixed", ViewSync::fixed}});
+    views.sync =
+        choice("view_sync", kw.text("view_sync"), views.sync,
+               std::array{std::pair{"common-axis", ViewSync::common_axis}, std::pair{"fixed", ViewSync::fixed}});
     views.front_minus_side_s = kw.number("front_minus_side_s").value_or(views.front_minus_side_s);
     views.max_common_axis_rms_m = kw.number("max_height_rms_m").value_or(views.max_common_axis_rms_m);
     views.max_gap_s = kw.number("max_gap_s").value_or(views.max_gap_s);
@@ -87,10 +88,11 @@ struct ValidateCall {
 };
 
 const std::vector<std::string> kValidateOptions{
-    "kick",      "time_align",  "time_offset_s", "motion_threshold_mps", "min_correlation",    "origin",
-    "fit_window", "fit_after_peak_s", "rest_window_s", "cutoff_hz", "side_axes", "front_axes", "view_sync",
-    "front_minus_side_s", "max_height_rms_m", "max_gap_s", "side_track", "front_track", "side_scale",
-    "front_scale", "delimiter", "decimal"};
+    "kick",      "time_align", "time_offset_s",    "motion_threshold_mps", "min_correlation",
+    "origin",    "fit_window", "fit_after_peak_s", "rest_window_s",        "cutoff_hz",
+    "side_axes", "front_axes", "view_sync",        "front_minus_side_s",   "max_height_rms_m",
+    "max_gap_s", "side_track", "front_track",      "side_scale",           "front_scale",
+    "delimiter", "decimal"};
 
 /// A temporary folder, removed with everything in it on destruction.
 class TempDir {
@@ -127,8 +129,7 @@ py::dict validate_call(const py::object& imu, const py::object& side, const py::
     if (py::isinstance<PyResult>(imu)) {
       tmp.emplace();
       imu_dir = (tmp->path() / "analysis").string();
-      written = analysis_result(imu.cast<const PyResult&>());
-      written.write_signals = true;  // as `analyze --report`: the masks go with it
+      written = analysis_result(imu.cast<const PyResult&>());  // the files of `kicktrack analyze`
     } else {
       imu_dir = fspath(imu);
     }

@@ -8,7 +8,7 @@ cd "$root"
 clang_format="${CLANG_FORMAT:-clang-format}"
 command -v "$clang_format" >/dev/null || { echo "check-format: $clang_format not found (apt-get install clang-format)" >&2; exit 2; }
 mapfile -t files < <(git ls-files 'src/*.cpp' 'src/*.hpp' 'app/*.cpp' 'app/*.hpp' 'bench/*.cpp' 'bench/*.hpp' \
-                                  'tests/*.cpp' 'tests/*.hpp')
+                                  'tests/*.cpp' 'tests/*.hpp' 'python/*.cpp' 'python/*.hpp')
 if [[ "${1:-}" == "--fix" ]]; then
   "$clang_format" -i --style=file "${files[@]}"
   exit 0

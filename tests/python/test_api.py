@@ -17,7 +17,8 @@ def test_read_example(kicktrack, example_recording):
     assert rec.t_s.shape == (n,) and rec.accel_mps2.shape == (n, 3) and rec.gyro_radps.shape == (n, 3)
     # the sensor is still at the start: |a| about 1 g
     assert np.linalg.norm(rec.accel_mps2[:50], axis=1).mean() == pytest.approx(9.81, abs=0.3)
-    assert rec.accel_full_scale_mps2 == pytest.approx(30 * 9.80665, rel=1e-3)
+    # the ±30 g setting: 1024 LSB/g, full scale 32767 LSB (io/hex_codec.hpp)
+    assert rec.accel_full_scale_mps2 == pytest.approx(32767 / 1024 * 9.80665, rel=1e-6)
     frame = rec.to_pandas()
     assert list(frame.columns) == ["t_s", "ax_mps2", "ay_mps2", "az_mps2", "gx_radps", "gy_radps", "gz_radps"]
 

@@ -130,18 +130,19 @@ def test_layouts_that_are_fine(kicktrack):
 
 
 def awkward_cases():
-    t, a, g = still()
+    n = 800  # 8 s: the paper method takes gravity from the first 5 s
+    t, a, g = still(n)
     rng = np.random.default_rng(7)
     return {
         "two samples": (t[:2], a[:2], g[:2]),
         "ten samples": (t[:10], a[:10], g[:10]),
-        "free fall (no gravity)": (t, np.zeros((N, 3)), g),
+        "free fall (no gravity)": (t, np.zeros((n, 3)), g),
         "upside down": (t, -a, g),
-        "spinning": (t, a, np.tile([0.0, 0.0, 30.0], (N, 1))),
-        "pure noise": (t, rng.normal(0, 50, (N, 3)), rng.normal(0, 10, (N, 3))),
+        "spinning": (t, a, np.tile([0.0, 0.0, 30.0], (n, 1))),
+        "pure noise": (t, rng.normal(0, 50, (n, 3)), rng.normal(0, 10, (n, 3))),
         "repeated times": (np.repeat(t[::2], 2), a, g),
-        "one big gap": (np.concatenate([t[: N // 2], t[N // 2:] + 1000.0]), a, g),
-        "at full scale": (t, np.full((N, 3), 30 * 9.80665), np.full((N, 3), 4000 * np.pi / 180)),
+        "one big gap": (np.concatenate([t[: n // 2], t[n // 2:] + 1000.0]), a, g),
+        "at full scale": (t, np.full((n, 3), 30 * 9.80665), np.full((n, 3), 4000 * np.pi / 180)),
         "huge times": (t + 1e9, a, g),
     }
 

@@ -21,7 +21,8 @@ def test_calibrate_equals_cli(kicktrack, tmp_path, calibration_recording, exampl
     assert cal.to_dict() == json.loads((tmp_path / "cal.json").read_text())
     cal.write(tmp_path / "py.json")
     assert (tmp_path / "py.json").read_text() == (tmp_path / "cal.json").read_text()
-    assert kicktrack.Calibration.load(str(tmp_path / "cal.json")).to_dict() == cal.to_dict()
+    loaded = kicktrack.Calibration.load(tmp_path / "cal.json")  # the parameters; the file's diagnostics are not read
+    assert loaded.to_dict()["accel"] == cal.to_dict()["accel"]
 
     # analyze with it: a file or the object, as `analyze --calibration FILE.json`
     run_cli("analyze", example_recording, "--calibration", tmp_path / "cal.json", "--out", tmp_path / "a", "-q")
@@ -62,14 +63,17 @@ def test_validate_equals_cli(kicktrack, filmed_kick):
     got = kicktrack.validate(str(analysis), kick / "side.txt", kick / "front.txt")
     aligned = got.pop("aligned")
     assert got == expected
-    assert len(aligned) > 10 and "t_s" in aligned.columns[0]
+    import pandas as pd
 
-    # a Result in memory: written and read back as the command line does
+    written = pd.read_csv(analysis.parent / "validation" / "aligned.csv")
+    assert list(aligned.columns) == list(written.columns) and len(aligned) > 10
+    np.testing.assert_array_equal(aligned.to_numpy(), written.to_numpy())
+
+    # a Result in memory: written and read back as the command line does, so the same numbers
     res = kicktrack.analyze(str(kick / "recording.hex.txt"))
     in_memory = kicktrack.validate(res, kick / "side.txt", kick / "front.txt")
-    for name in ["position_rmse_m", "velocity_rmse_mps", "time_offset_s"]:
-        assert name in json.dumps(expected)
-    np.testing.assert_allclose(in_memory["aligned"].to_numpy(), aligned.to_numpy(), atol=1e-9)
+    np.testing.assert_array_equal(in_memory.pop("aligned").to_numpy(), aligned.to_numpy())
+    assert json.dumps(in_memory).replace('"(in memory)"', json.dumps(str(analysis))) == json.dumps(expected)
 
 
 def test_validate_errors(kicktrack, filmed_kick):

@@ -9,16 +9,24 @@ import pytest
 
 @pytest.fixture(scope="module")
 def session(kicktrack):
-    """A simulated training session: long enough for a measurable analysis."""
-    rec, _ = kicktrack.simulate(7, scenario="session")
+    """A simulated session at 1 kHz (30 000 samples, 5 kicks)."""
+    rec, _ = kicktrack.simulate(7, scenario="session", rate_hz=1000)
     return rec
+
+
+REPEATS = 10  # analyses per thread: a few tenths of a second of work each
+
+
+def work(kicktrack, rec):
+    for _ in range(REPEATS):
+        kicktrack.analyze(rec)
 
 
 def test_python_runs_during_analysis(kicktrack, session):
     """While analyze() runs in a thread, the main thread keeps running Python:
     the longest pause between its loop iterations is far below the analysis time
     (it would be the whole analysis if the GIL were held)."""
-    worker = threading.Thread(target=kicktrack.analyze, args=(session,))
+    worker = threading.Thread(target=work, args=(kicktrack, session))
     stamps = []
     start = time.perf_counter()
     worker.start()
@@ -35,14 +43,14 @@ def test_python_runs_during_analysis(kicktrack, session):
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs 2 cores")
 def test_two_threads_overlap(kicktrack, session):
     """Two analyses in two threads take clearly less wall time than one after the
-    other (generous bound for a shared machine: below 0.8 x; best of 3 tries)."""
+    other (generous bound for a shared machine: below 0.8 x; best of 5 tries)."""
     ratios = []
-    for _ in range(3):
+    for _ in range(5):
         start = time.perf_counter()
-        kicktrack.analyze(session)
-        kicktrack.analyze(session)
+        work(kicktrack, session)
+        work(kicktrack, session)
         sequential = time.perf_counter() - start
-        threads = [threading.Thread(target=kicktrack.analyze, args=(session,)) for _ in range(2)]
+        threads = [threading.Thread(target=work, args=(kicktrack, session)) for _ in range(2)]
         start = time.perf_counter()
         for t in threads:
             t.start()
