@@ -6,7 +6,8 @@ if(KICKTRACK_PYTHON)
     "PYTHONPATH=$<TARGET_FILE_DIR:kicktrack_python>"
     "KICKTRACK_PYTHON_DIR=$<TARGET_FILE_DIR:kicktrack_python>"
     "KICKTRACK_CLI=$<TARGET_FILE:kicktrack_cli>"
-    "KICKTRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    "KICKTRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "PYTHONDONTWRITEBYTECODE=1")  # no __pycache__ in the source tree
   foreach(part api cli_equivalence bad_arrays calibrate_validate threads)
     add_test(NAME python_${part}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py)

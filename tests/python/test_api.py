@@ -177,3 +177,30 @@ def test_simulate_errors(kicktrack):
         kicktrack.simulate(1, accel_range_g=12)
     with pytest.raises(TypeError):
         kicktrack.simulate(-1)
+
+
+def test_stub_matches_module(kicktrack):
+    """python/kicktrack.pyi declares every public name of the module and its classes, and no other."""
+    import ast
+
+    from conftest import SOURCE_DIR
+
+    tree = ast.parse((SOURCE_DIR / "python" / "kicktrack.pyi").read_text())
+    declared = {}
+    for node in tree.body:
+        if isinstance(node, ast.ClassDef):
+            functions = {n.name for n in node.body if isinstance(n, ast.FunctionDef)}
+            attributes = {n.target.id for n in node.body if isinstance(n, ast.AnnAssign)}
+            declared[node.name] = functions | attributes
+        elif isinstance(node, ast.FunctionDef):
+            declared[node.name] = None
+    public = {n for n in dir(kicktrack) if not n.startswith("_")}
+    assert public == set(declared), public ^ set(declared)
+    for name, members in declared.items():
+        if members is None:
+            continue
+        cls = getattr(kicktrack, name)
+        own = {n for n in vars(cls) if not n.startswith("_")}
+        if issubclass(cls, BaseException):
+            own = {"file", "line", "sample"}  # set on each instance
+        assert own == {m for m in members if not m.startswith("_")}, (name, own ^ members)
