@@ -1,5 +1,6 @@
 """The GIL is released while the library works: another Python thread runs
 meanwhile, and two analyses in two threads overlap on a machine with 2 cores."""
+import multiprocessing
 import os
 import threading
 import time
@@ -40,24 +41,53 @@ def test_python_runs_during_analysis(kicktrack, session):
     assert max(gaps) < 0.5 * duration, (max(gaps), duration)
 
 
+def test_calls_in_two_threads_overlap(kicktrack, session):
+    """Two threads are inside analyze() at the same time for most of the run (with
+    the GIL held, one call would wait for the other: no overlap at all)."""
+    inside = [[], []]
+
+    def timed(k):
+        for _ in range(REPEATS):
+            start = time.perf_counter()
+            kicktrack.analyze(session)
+            inside[k].append((start, time.perf_counter()))
+
+    threads = [threading.Thread(target=timed, args=(k,)) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    overlap = sum(max(0.0, min(a1, b1) - max(a0, b0)) for a0, a1 in inside[0] for b0, b1 in inside[1])
+    busy = sum(b - a for a, b in inside[0])
+    assert overlap > 0.5 * busy, (overlap, busy)
+
+
+def wall_time(target, n, kind):
+    workers = [kind(target=target) for _ in range(n)]
+    start = time.perf_counter()
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    return time.perf_counter() - start
+
+
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs 2 cores")
 def test_two_threads_overlap(kicktrack, session):
     """Two analyses in two threads take clearly less wall time than one after the
-    other (generous bound for a shared machine: below 0.8 x; best of 5 tries)."""
+    other (below 0.8 x, best of 5 tries), whenever two processes do: on a shared
+    machine that gives this test one core's worth (Linux gives each session an
+    equal share), neither can, and the comparison is skipped."""
+    fork = multiprocessing.get_context("fork")
     ratios = []
     for _ in range(5):
-        start = time.perf_counter()
-        work(kicktrack, session)
-        work(kicktrack, session)
-        sequential = time.perf_counter() - start
-        threads = [threading.Thread(target=work, args=(kicktrack, session)) for _ in range(2)]
-        start = time.perf_counter()
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
-        parallel = time.perf_counter() - start
-        ratios.append(parallel / sequential)
-        if ratios[-1] < 0.8:
+        sequential = wall_time(lambda: work(kicktrack, session), 1, threading.Thread) * 2
+        threads = wall_time(lambda: work(kicktrack, session), 2, threading.Thread) / sequential
+        processes = wall_time(lambda: work(kicktrack, session), 2, fork.Process) / sequential
+        ratios.append((threads, processes))
+        if threads < 0.8 or processes < 0.7:
             break
-    assert min(ratios) < 0.8, f"parallel / sequential wall time: {ratios}"
+    threads, processes = ratios[-1]
+    if threads >= 0.8 and processes >= 0.7:
+        pytest.skip(f"the machine runs two processes no faster than one now: {ratios}")
+    assert threads < 0.8, f"(threads, processes) / sequential wall time: {ratios}"
