@@ -1,7 +1,6 @@
 """The GIL is released while the library works: another Python thread runs
-meanwhile, and two analyses in two threads overlap on a machine with 2 cores."""
-import multiprocessing
-import os
+meanwhile, and two analyses in two threads overlap. (How much wall time two
+threads save is the machine's business: bench/, not a test.)"""
 import threading
 import time
 
@@ -60,34 +59,3 @@ def test_calls_in_two_threads_overlap(kicktrack, session):
     overlap = sum(max(0.0, min(a1, b1) - max(a0, b0)) for a0, a1 in inside[0] for b0, b1 in inside[1])
     busy = sum(b - a for a, b in inside[0])
     assert overlap > 0.5 * busy, (overlap, busy)
-
-
-def wall_time(target, n, kind):
-    workers = [kind(target=target) for _ in range(n)]
-    start = time.perf_counter()
-    for w in workers:
-        w.start()
-    for w in workers:
-        w.join()
-    return time.perf_counter() - start
-
-
-@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs 2 cores")
-def test_two_threads_overlap(kicktrack, session):
-    """Two analyses in two threads take clearly less wall time than one after the
-    other (below 0.8 x, best of 5 tries), whenever two processes do: on a shared
-    machine that gives this test one core's worth (Linux gives each session an
-    equal share), neither can, and the comparison is skipped."""
-    fork = multiprocessing.get_context("fork")
-    ratios = []
-    for _ in range(5):
-        sequential = wall_time(lambda: work(kicktrack, session), 1, threading.Thread) * 2
-        threads = wall_time(lambda: work(kicktrack, session), 2, threading.Thread) / sequential
-        processes = wall_time(lambda: work(kicktrack, session), 2, fork.Process) / sequential
-        ratios.append((threads, processes))
-        if threads < 0.8 or processes < 0.7:
-            break
-    threads, processes = ratios[-1]
-    if threads >= 0.8 and processes >= 0.7:
-        pytest.skip(f"the machine runs two processes no faster than one now: {ratios}")
-    assert threads < 0.8, f"(threads, processes) / sequential wall time: {ratios}"
