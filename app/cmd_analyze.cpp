@@ -11,11 +11,15 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <new>
+#include <stdexcept>
 #include <thread>
 
+#include "cli_errors.hpp"
 #include "commands.hpp"
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/io/input_file.hpp"
 #include "kicktrack/io/read.hpp"
 #include "kicktrack/io/read_results.hpp"
 #include "kicktrack/io/write_results.hpp"
@@ -95,7 +99,8 @@ std::string run_one(const std::string& input, const fs::path& out, const Analyze
 /// True for a file in an input folder that may be a recording: a visible
 /// regular file named *.csv, *.txt, *.tsv, *.dat, *.hex or *.log (any case).
 bool looks_like_recording(const fs::directory_entry& e) {
-  if (!e.is_regular_file()) return false;
+  std::error_code ec;  // a dangling link or a link loop is not a recording
+  if (!e.is_regular_file(ec)) return false;
   const std::string name = e.path().filename().string();
   if (name.empty() || name[0] == '.') return false;
   std::string ext = e.path().extension().string();
@@ -110,14 +115,16 @@ bool expand_folders(std::vector<std::string>& inputs) {
   bool any_folder = false;
   for (const std::string& in : inputs) {
     std::error_code ec;
-    if (!fs::is_directory(in, ec)) {
+    if (in == io::kStdinName || !fs::is_directory(in, ec)) {
       out.push_back(in);
       continue;
     }
     any_folder = true;
     std::vector<std::string> files;
-    for (const fs::directory_entry& e : fs::directory_iterator(in))
-      if (looks_like_recording(e)) files.push_back(e.path().string());
+    fs::directory_iterator it(in, ec);
+    for (const fs::directory_iterator end; !ec && it != end; it.increment(ec))
+      if (looks_like_recording(*it)) files.push_back(it->path().string());
+    if (ec) throw InputError({in, {}, {}}, "cannot list the folder (" + ec.message() + ")");
     if (files.empty())
       throw InputError({in, {}, {}}, "is a folder without recordings; *.csv, *.txt, *.tsv, *.dat, *.hex or *.log "
                                      "files expected in it");
@@ -128,53 +135,90 @@ bool expand_folders(std::vector<std::string>& inputs) {
   return any_folder;
 }
 
+/// The output folder of each input of a batch: DIR/<file name without extension>
+/// ("stdin" for standard input). Two inputs with the same name are a usage error.
+std::vector<fs::path> batch_outputs(const std::vector<std::string>& inputs, const std::string& out_dir) {
+  std::map<std::string, std::string> first_of;
+  std::vector<fs::path> outs;
+  for (const std::string& in : inputs) {
+    const std::string stem = in == io::kStdinName ? "stdin" : fs::path(in).stem().string();
+    const auto [it, fresh] = first_of.emplace(stem, in);
+    if (!fresh)
+      throw UsageError(fmt::format("'{}' and '{}' would both be written to {}; rename one (each input's folder is "
+                                   "named after its file)",
+                                   it->second, in, (fs::path(out_dir) / stem).string()));
+    outs.push_back(fs::path(out_dir) / stem);
+  }
+  return outs;
+}
+
+/// One input's outcome in a batch: the exit status it would have alone and the message.
+struct Outcome {
+  int status = 0;  ///< 0 ok, 1 bad input, 3 internal error, 4 output not written
+  std::string text;
+};
+
+Outcome run_caught(const std::string& input, const fs::path& out, const AnalyzeOptions& o) {
+  try {
+    return {0, run_one(input, out, o)};
+  } catch (const InputError& e) {
+    return {1, e.what()};
+  } catch (const OutputError& e) {
+    return {4, std::string("cannot write the output: ") + e.what()};
+  } catch (const std::bad_alloc&) {
+    return {3, input + ": out of memory"};
+  } catch (const std::exception& e) {
+    return {3, input + ": internal error: " + e.what()};
+  }
+}
+
 void run(const AnalyzeOptions& o_in) {
   AnalyzeOptions o = o_in;
   const bool from_folder = expand_folders(o.inputs);
-  o.read.validate();
-  o.analyze.method.method = parse_method(o.method);
-  // the paper method's attitude per sample is only needed for attitude.csv (and the report's sensor axes)
-  o.analyze.method.paper.attitude_per_sample = o.attitude || o.report;
-  o.analyze.frame = o.frame == "kick" ? OutputFrame::Kick : OutputFrame::World;
-  o.analyze.validate();
+  check_options([&] {
+    o.read.validate();
+    o.analyze.method.method = parse_method(o.method);
+    // the paper method's attitude per sample is only needed for attitude.csv (and the report's sensor axes)
+    o.analyze.method.paper.attitude_per_sample = o.attitude || o.report;
+    o.analyze.frame = o.frame == "kick" ? OutputFrame::Kick : OutputFrame::World;
+    o.analyze.validate();
+  });
   if (o.inputs.size() == 1 && !from_folder) {
     const std::string s = run_one(o.inputs[0], o.out_dir, o);
     if (!o.quiet) fmt::print("{}", s);
     return;
   }
+  if (std::count(o.inputs.begin(), o.inputs.end(), std::string(io::kStdinName)) > 1)
+    throw UsageError("standard input ('-') can be given once");
   // Several inputs: one output folder each (named after the input file), in parallel.
-  std::map<std::string, int> seen;
-  std::vector<fs::path> outs;
-  for (const std::string& in : o.inputs) {
-    std::string stem = fs::path(in).stem().string();
-    if (seen[stem]++) stem += "-" + std::to_string(seen[stem]);
-    outs.push_back(fs::path(o.out_dir) / stem);
-  }
+  const std::vector<fs::path> outs = batch_outputs(o.inputs, o.out_dir);
   const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::string> summaries(o.inputs.size());
-  std::vector<std::string> errors(o.inputs.size());
+  std::vector<Outcome> outcomes(o.inputs.size());
   std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i; (i = next++) < o.inputs.size();) {
-      try {
-        summaries[i] = run_one(o.inputs[i], outs[i], o);
-      } catch (const InputError& e) {
-        errors[i] = e.what();
-      }
-    }
+  auto worker = [&]() noexcept {
+    for (std::size_t i; (i = next++) < o.inputs.size();) outcomes[i] = run_caught(o.inputs[i], outs[i], o);
   };
   std::vector<std::thread> pool;
   for (unsigned j = 0; j < std::min<std::size_t>(jobs, o.inputs.size()); ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   std::size_t failed = 0;
+  int worst = 0;  // internal error (3) over output (4) over bad input (1)
   for (std::size_t i = 0; i < o.inputs.size(); ++i) {
-    if (!o.quiet && errors[i].empty()) fmt::print("{}", summaries[i]);
-    if (!errors[i].empty()) {
-      fmt::print(stderr, "kicktrack: error: {}\n", errors[i]);
-      ++failed;
+    const Outcome& r = outcomes[i];
+    if (r.status == 0) {
+      if (!o.quiet) fmt::print("{}", r.text);
+      continue;
     }
+    fmt::print(stderr, "kicktrack: error: {}\n", clip_for_message(r.text, 600));
+    ++failed;
+    if (worst != 3 && (r.status == 3 || worst == 0 || (r.status == 4 && worst == 1))) worst = r.status;
   }
-  if (failed) throw InputError({}, fmt::format("{} of {} inputs failed (their folders were not written)", failed, o.inputs.size()));
+  if (!failed) return;
+  const std::string msg = fmt::format("{} of {} inputs failed (their folders were not written; the other {} were)",
+                                      failed, o.inputs.size(), o.inputs.size() - failed);
+  if (worst == 3) throw std::runtime_error(msg);
+  if (worst == 4) throw OutputError({}, msg);
+  throw InputError({}, msg);
 }
 
 }  // namespace
@@ -183,9 +227,15 @@ void add_analyze_command(CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
   auto* cmd = app.add_subcommand("analyze", "reconstruct the kicks of a recording and write kicks.json, trajectory.csv");
   cmd->add_option("input", o->inputs,
-                  "recording file(s) or folder(s) of recordings; several are analyzed in parallel into DIR/<name>/")
+                  "recording file(s) ('-': standard input) or folder(s) of recordings; several are analyzed in parallel into DIR/<name>/")
       ->required()
-      ->check(CLI::ExistingPath);
+      ->check(CLI::Validator(
+          [](std::string& p) -> std::string {
+            std::error_code ec;
+            if (p == io::kStdinName || fs::exists(p, ec)) return {};
+            return "no such file or folder: " + clip_for_message(p, 200);
+          },
+          "PATH|-"));
   cmd->add_option("--out", o->out_dir, "output folder")->required();
   cmd->add_option("--method", o->method, "reconstruction method")
       ->check(CLI::IsMember({"paper", "smoothed"}))
@@ -201,7 +251,7 @@ void add_analyze_command(CLI::App& app) {
                 "also write signals.csv: the input in SI units with the stationary and saturated flags per sample");
   cmd->add_flag("--report", o->report, "also write the HTML report and SVG figures into DIR/report/ (implies --attitude and --signals)");
   cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
-  cmd->add_option("-j,--jobs", o->jobs, "parallel jobs for several inputs (default: all cores)");
+  cmd->add_option("-j,--jobs", o->jobs, "parallel jobs for several inputs (default: all cores)")->check(CLI::Range(0u, 1024u));
   add_reader_options(cmd, o->read);
 
   PaperSettings& p = o->analyze.method.paper;

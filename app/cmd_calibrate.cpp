@@ -5,9 +5,11 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
+#include "cli_errors.hpp"
 #include "commands.hpp"
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/units.hpp"
@@ -75,12 +77,18 @@ void print_summary(const calib::Calibration& c) {
 }
 
 void run(const CalibrateOptions& o) {
-  o.read.validate();
-  calib::CalibrationSettings s;
-  s.model = calib::parse_accel_model(o.model);
-  s.gyro_model = calib::parse_gyro_model(o.gyro_model);
-  s.still.min_duration_s = o.min_pose_s;
-  s.validate();
+  const calib::CalibrationSettings s = check_options([&] {
+    o.read.validate();
+    calib::CalibrationSettings cs;
+    cs.model = calib::parse_accel_model(o.model);
+    cs.gyro_model = calib::parse_gyro_model(o.gyro_model);
+    cs.still.min_duration_s = o.min_pose_s;
+    cs.validate();
+    return cs;
+  });
+  std::error_code ec;
+  if (std::filesystem::is_directory(o.out, ec))  // before the work, not after it
+    throw OutputError(o.out, "is a folder; the calibration file to write (FILE.json) expected");
   const ImuRecording rec = io::read_recording(o.input, o.read);
   calib::Calibration c = calib::calibrate(rec, s);
   for (const Warning& w : rec.warnings) c.warnings.insert(c.warnings.begin(), w);
@@ -108,7 +116,7 @@ void add_calibrate_command(CLI::App& app) {
                   "from the turns between the poses")
       ->check(CLI::IsMember({"bias", "full"}))
       ->capture_default_str();
-  cmd->add_option("--min-pose-s", o->min_pose_s, "Shortest still pose, s")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--min-pose-s", o->min_pose_s, "Shortest still pose, s")->check(positive_finite())->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "Print nothing but warnings and errors");
   add_reader_options(cmd, o->read);
   cmd->callback([o] { run(*o); });

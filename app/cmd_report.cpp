@@ -2,9 +2,11 @@
 // figures (SVG) and a self-contained report.html (docs/report.md).
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <memory>
 #include <string>
 
+#include "cli_errors.hpp"
 #include "commands.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/io/read_results.hpp"
@@ -20,6 +22,10 @@ struct ReportOptions {
 };
 
 void run_report(const ReportOptions& o) {
+  check_options([&] { o.settings.validate(); });
+  std::error_code ec;
+  if (std::filesystem::weakly_canonical(o.out, ec) == std::filesystem::weakly_canonical(o.in, ec))
+    throw UsageError("--out must be another folder than --in (the report replaces its --out folder whole)");
   const kt::io::AnalysisDir analysis = kt::io::read_analysis_dir(o.in);
   std::unique_ptr<kt::report::ValidationData> validation;
   if (!o.validation.empty())

@@ -11,10 +11,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "cli_errors.hpp"
 #include "commands.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/sim/simulate.hpp"
@@ -70,14 +72,19 @@ void run(const SimulateOptions& o) {
     return simulate_calibration_scenario(
         {o.seed, o.count, o.rate_hz, o.ideal, o.accel_range_g, o.gyro_range_dps, o.out_dir, o.quiet});
   }
-  if (o.count < 1) throw InputError({}, "--count must be >= 1");
-  const sim::SimulationSettings settings = settings_from(o);
+  const sim::SimulationSettings settings = check_options([&] {
+    if (o.count < 1) throw InputError({}, "--count must be >= 1");
+    if (o.video) o.video_settings.validate();
+    if (!(o.video_margin_s >= 0.0 && o.video_margin_s <= validate::kMaxVideoClockOffset_s))
+      throw InputError({}, "--video-margin-s must be in [0, 3600] s");
+    return settings_from(o);
+  });
   for (int i = 0; i < o.count; ++i) {
     const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(i);
     const sim::Simulation s = sim::simulate(seed, settings);
     const std::filesystem::path dir = std::filesystem::path(o.out_dir) / fmt::format("kick-{}", seed);
-    sim::write_simulation(s, dir);
-    if (o.video) {
+    std::function<void(const std::filesystem::path&)> video;
+    if (o.video) video = [&](const std::filesystem::path& staging) {
       Trajectory truth;  // at the true instants, on which the video clock offset is defined
       truth.t_s = s.truth_t_s;
       truth.p_world_m = s.truth.trajectory.p_world_m;
@@ -86,8 +93,9 @@ void run(const SimulateOptions& o) {
       vs.seed = seed;
       if (o.video_margin_s > 0.0 && !s.kicks.empty())
         vs.filmed_truth_s = {{s.kicks.front().start_s - o.video_margin_s, s.kicks.back().end_s + o.video_margin_s}};
-      validate::write_video_exports(truth, vs, dir);
-    }
+      validate::write_video_exports(truth, vs, staging);
+    };
+    sim::write_simulation(s, dir, video);
     if (!o.quiet) {
       std::string line = fmt::format("{}: {} ({} samples at {:g} Hz, {:.1f} s)", dir.string(), settings.scenario,
                                      s.recording.size(), settings.sensor.rate_hz,

@@ -8,14 +8,17 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "cli_errors.hpp"
 #include "commands.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/io/atomic_dir.hpp"
 #include "kicktrack/io/read_results.hpp"
 #include "kicktrack/validate/validate_kick.hpp"
 #include "kicktrack/validate/validation_output.hpp"
+#include "kicktrack/io/input_file.hpp"
 
 namespace kt::app {
 
@@ -28,7 +31,7 @@ struct ValidateOptions {
   std::string imu, side, front, out, batch;
   int kick = -1;
   std::string time_align = "speed-correlation";
-  double time_offset_s = 0.0;
+  std::optional<double> time_offset_s;
   std::string origin = "rest";
   std::string fit_window = "start-to-peak";
   std::string side_axes = "+x,+z", front_axes = "+y,+z";
@@ -51,14 +54,20 @@ void write_file(const fs::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary);
   out << text;
   out.close();
-  if (!out) throw InputError({file.string(), {}, {}}, "cannot write the file");
+  if (!out) throw OutputError(file.string(), "cannot write the file");
+}
+
+/// The side and front exports must be two files (the same file twice is one view).
+void check_distinct_views(const std::string& side, const std::string& front) {
+  std::error_code ec;
+  if (side == front || fs::equivalent(side, front, ec))
+    throw InputError({front, {}, {}}, "is also the side view; the front and side views must be two exports");
 }
 
 /// LIST.txt: one kick per line, `IMU_DIR SIDE FRONT [KICK|-] [LABEL]`, paths
 /// relative to the list's folder, '#' starts a comment.
 std::vector<Job> read_batch(const fs::path& list) {
-  std::ifstream in(list);
-  if (!in) throw InputError({list.string(), {}, {}}, "cannot open the batch list");
+  std::istringstream in(io::read_input_file(list.string()));
   std::vector<Job> jobs;
   const fs::path base = list.parent_path();
   const auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (base / p).string(); };
@@ -73,6 +82,7 @@ std::vector<Job> read_batch(const fs::path& list) {
       throw InputError({list.string(), n, {}}, "expected 'IMU_DIR SIDE FRONT [KICK|-] [LABEL]'");
     Job j;
     j.in = {resolve(f[0]), resolve(f[1]), resolve(f[2]), ""};
+    check_distinct_views(j.in.side_file, j.in.front_file);
     if (f.size() > 3 && f[3] != "-") {
       try {
         std::size_t used = 0;
@@ -97,7 +107,11 @@ ValidationSettings settings_from(ValidateOptions& o) {
                                                          {"fixed", TimeAlignment::fixed}};
   ValidationSettings s = o.settings;
   s.time_alignment = align.at(o.time_align);
-  s.fixed_offset_s = o.time_offset_s;
+  if (s.time_alignment == TimeAlignment::fixed && !o.time_offset_s)
+    throw InputError({}, "--time-align fixed needs --time-offset-s (video time minus IMU time, s)");
+  if (o.time_offset_s && s.time_alignment != TimeAlignment::fixed)
+    throw InputError({}, "--time-offset-s applies to --time-align fixed only");
+  s.fixed_offset_s = o.time_offset_s.value_or(0.0);
   s.origin = o.origin == "rest" ? OriginAlignment::rest_before_kick : OriginAlignment::least_squares;
   s.fit_window = o.fit_window == "whole-kick" ? FitWindow::whole_kick : FitWindow::start_to_peak;
   if (o.kick >= 0) s.kick_index = static_cast<std::size_t>(o.kick);
@@ -149,16 +163,23 @@ void print_summary(const KickValidation& k) {
 }
 
 void run(ValidateOptions& o) {
-  TwoViewSettings views = o.views;
-  views.side = parse_view_mapping(o.side_axes);
-  views.front = parse_view_mapping(o.front_axes);
-  views.sync = o.view_sync == "fixed" ? ViewSync::fixed : ViewSync::common_axis;
-  views.front_minus_side_s = o.front_minus_side_s;
-  views.validate();
-  const ValidationSettings s = settings_from(o);
   const bool batch = !o.batch.empty();
-  if (!batch && (o.imu.empty() || o.side.empty() || o.front.empty()))
-    throw InputError({}, "give --imu, --side and --front (or --batch LIST.txt)");
+  TwoViewSettings views;
+  const ValidationSettings s = check_options([&] {
+    views = o.views;
+    views.side = parse_view_mapping(o.side_axes);
+    views.front = parse_view_mapping(o.front_axes);
+    views.sync = o.view_sync == "fixed" ? ViewSync::fixed : ViewSync::common_axis;
+    views.front_minus_side_s = o.front_minus_side_s;
+    views.validate();
+    if (!batch && (o.imu.empty() || o.side.empty() || o.front.empty()))
+      throw InputError({}, "give --imu, --side and --front (or --batch LIST.txt)");
+    return settings_from(o);
+  });
+  if (!batch) check_distinct_views(o.side, o.front);
+  std::error_code ec;
+  if (!o.imu.empty() && fs::weakly_canonical(o.out, ec) == fs::weakly_canonical(o.imu, ec))
+    throw UsageError("--out must be another folder than --imu (the output replaces its folder whole)");
   std::vector<Job> jobs = batch ? read_batch(o.batch) : std::vector<Job>{{{o.imu, o.side, o.front, ""}, {}}};
   std::vector<KickValidation> results;
   std::vector<KickInputs> inputs;

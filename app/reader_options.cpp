@@ -1,5 +1,7 @@
 #include "reader_options.hpp"
 
+#include "cli_errors.hpp"
+
 #include <map>
 #include <string>
 
@@ -25,12 +27,12 @@ void add_reader_options(CLI::App* cmd, io::ReadSettings& s) {
   cmd->add_option_function<double>("--accel-range-g", [&s](double r) { s.accel_range_g = r; },
                                    "accelerometer full scale, g: hex input 4, 8, 16 or 30 (default 30); CSV input any "
                                    "(default unknown: clipping is judged from the values)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_finite())
       ->group("Input");
   cmd->add_option_function<double>("--gyro-range-dps", [&s](double r) { s.gyro_range_dps = r; },
                                    "gyroscope full scale, deg/s: hex input 500, 1000, 2000 or 4000 (default 4000); CSV "
                                    "input any (default unknown)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_finite())
       ->group("Input");
   const std::map<std::string, SampleTiming> timings{{"instant", SampleTiming::Instant},
                                                     {"interval-end", SampleTiming::IntervalEnd}};
@@ -43,11 +45,11 @@ void add_reader_options(CLI::App* cmd, io::ReadSettings& s) {
   cmd->add_option_function<double>("--sensor-delay-s", [&s](double d) { s.sensor_delay_s = d; },
                                    "the sensor's output-filter group delay, s (default 0): sample k describes the "
                                    "motion at t_k minus this")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finite_in(0.0, 1.0))
       ->group("Input");
   cmd->add_option_function<double>("--rate-hz", [&s](double r) { s.rate_hz = r; },
                                    "sample rate when the input has no time column (hex default 100)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_finite())
       ->group("Input");
   cmd->add_option("--columns", s.columns,
                   "generic CSV: column names in order from t,ax,ay,az,gx,gy,gz and the optional high-g hax,hay,haz "
@@ -67,7 +69,7 @@ void add_reader_options(CLI::App* cmd, io::ReadSettings& s) {
       ->group("Input");
   cmd->add_option_function<double>("--high-g-range-g", [&s](double r) { s.high_g_range_g = r; },
                                    "high-g accelerometer full scale, g (e.g. 200; default unknown)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_finite())
       ->group("Input");
 }
 

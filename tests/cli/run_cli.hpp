@@ -19,8 +19,9 @@ struct CliResult {
   std::string out;  ///< stdout and stderr together
 };
 
-inline CliResult run_cli(const std::string& args) {
-  const std::string cmd = std::string(KICKTRACK_CLI) + " " + args + " 2>&1";
+/// Runs a shell command line (sh -c), stdout and stderr captured together.
+inline CliResult run_shell(const std::string& command_line) {
+  const std::string cmd = command_line + " 2>&1";
   CliResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -31,6 +32,8 @@ inline CliResult run_cli(const std::string& args) {
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return r;
 }
+
+inline CliResult run_cli(const std::string& args) { return run_shell(std::string(KICKTRACK_CLI) + " " + args); }
 
 inline std::string slurp(const std::filesystem::path& f) {
   std::ifstream in(f);

@@ -1,4 +1,8 @@
 // JSON form of a Calibration (layout: docs/calibration.md, "Output file").
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +12,8 @@
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/core/units.hpp"
+#include "kicktrack/io/input_file.hpp"
+#include "kicktrack/io/json_text.hpp"
 
 namespace kt::calib {
 namespace {
@@ -131,6 +137,39 @@ json to_json(const Calibration& c) {
   return j;
 }
 
+namespace {
+
+// The largest calibration parameters a working MEMS IMU can have (datasheet
+// tolerances with a wide margin: ICM-20649 zero-g offset +-50 mg, sensitivity
+// +-3 %, cross-axis 2 %, gyro offset +-5 deg/s); beyond them the file is
+// corrupt or belongs to something else.
+constexpr double kMaxAccelBias_g = 0.5;
+constexpr double kMaxScaleError = 0.2;      // |scale - 1|
+constexpr double kMaxMisalignment_rad = 0.1;
+constexpr double kMaxGyroBias_dps = 30.0;
+constexpr double kMinGravity_mps2 = 9.7, kMaxGravity_mps2 = 9.9;  // Earth's surface: 9.76-9.84
+
+void check_plausible(const Calibration& c, const std::string& src) {
+  const auto fail = [&](const std::string& what) {
+    throw InputError({src, {}, {}}, "calibration file: " + what + "; not the calibration of a working IMU");
+  };
+  const auto off_diag_max = [](const Mat3& m) { return (m - Mat3(m.diagonal().asDiagonal())).cwiseAbs().maxCoeff(); };
+  if (c.accel.bias_mps2.cwiseAbs().maxCoeff() > kMaxAccelBias_g * kStandardGravity_mps2)
+    fail(fmt::format("accelerometer bias {:.3g} g is beyond {:g} g", c.accel.bias_mps2.cwiseAbs().maxCoeff() / kStandardGravity_mps2, kMaxAccelBias_g));
+  if ((c.accel.scale.array() - 1.0).abs().maxCoeff() > kMaxScaleError)
+    fail(fmt::format("an accelerometer scale is off 1 by more than {:g}", kMaxScaleError));
+  if (c.accel.misalignment.cwiseAbs().maxCoeff() > kMaxMisalignment_rad)
+    fail(fmt::format("an accelerometer misalignment is beyond {:g} rad", kMaxMisalignment_rad));
+  if (c.gyro_bias_radps.cwiseAbs().maxCoeff() * kRadToDeg > kMaxGyroBias_dps)
+    fail(fmt::format("gyroscope bias {:.3g} deg/s is beyond {:g} deg/s", c.gyro_bias_radps.cwiseAbs().maxCoeff() * kRadToDeg, kMaxGyroBias_dps));
+  if ((c.gyro_matrix.diagonal().array() - 1.0).abs().maxCoeff() > kMaxScaleError || off_diag_max(c.gyro_matrix) > kMaxMisalignment_rad)
+    fail("the gyroscope matrix is far from the identity");
+  if (!(c.gravity_mps2 >= kMinGravity_mps2 && c.gravity_mps2 <= kMaxGravity_mps2))
+    fail(fmt::format("gravity_mps2 {:g} is not Earth's ({:g}-{:g})", c.gravity_mps2, kMinGravity_mps2, kMaxGravity_mps2));
+}
+
+}  // namespace
+
 Calibration calibration_from_json(const json& j, const std::string& src) {
   try {
     if (!j.is_object() || !j.contains("kicktrack_calibration"))
@@ -173,6 +212,7 @@ Calibration calibration_from_json(const json& j, const std::string& src) {
         !c.accel.misalignment.allFinite() || !c.gyro_bias_radps.allFinite() || !c.gyro_matrix.allFinite() ||
         (c.gyro_matrix.diagonal().array() <= 0.0).any())
       throw InputError({src, {}, {}}, "calibration file: scales must be positive and all values finite");
+    check_plausible(c, src);
     c.residual_rms_before_mps2 = j.value("residual_rms_before_mps2", 0.0);
     c.residual_rms_after_mps2 = j.value("residual_rms_after_mps2", 0.0);
     c.residual_noise_floor_mps2 = j.value("residual_noise_floor_mps2", 0.0);
@@ -184,42 +224,39 @@ Calibration calibration_from_json(const json& j, const std::string& src) {
                                      get_opt<double>(x, "time_s")});
     return c;
   } catch (const json::exception& e) {
-    throw InputError({src, {}, {}}, std::string("calibration file: ") + e.what());
+    throw InputError({src, {}, {}}, "calibration file: " + io::json_error_text(e));
   }
 }
 
 Calibration load_calibration(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError({path, {}, {}}, "cannot open the calibration file");
-  json j;
-  try {
-    in >> j;
-  } catch (const json::parse_error& e) {
-    throw InputError({path, {}, {}}, std::string("not valid JSON: ") + e.what());
-  }
+  const std::string text = io::read_input_file(path);
+  const json j = io::parse_json_text(text, path);  // strict: trailing text after the object is an error
   return calibration_from_json(j, path);
 }
 
 void write_calibration(const Calibration& cal, const std::string& path) {
   const std::filesystem::path target(path);
-  const std::filesystem::path tmp = target.string() + ".tmp-" + std::to_string(std::hash<std::string>{}(path) % 100000);
+  std::error_code ec;
+  if (std::filesystem::is_directory(target, ec))
+    throw OutputError(path, "is a folder; the calibration file to write (FILE.json) expected");
+  // a name of this process only (PID and a counter): concurrent runs never share a temporary file
+  static std::atomic<unsigned> counter{0};
+  const std::filesystem::path tmp =
+      target.parent_path() / fmt::format(".{}.tmp-{}-{}", target.filename().string().substr(0, 200), ::getpid(), counter++);
+  const auto fail = [&](const std::string& what) {
+    std::error_code rm;
+    std::filesystem::remove(tmp, rm);
+    throw OutputError(path, what);
+  };
   {
     std::ofstream out(tmp);
-    if (!out) throw InputError({path, {}, {}}, "cannot write the calibration file (does the folder exist?)");
+    if (!out) fail("cannot create the calibration file (does the folder exist and is it writable?)");
     out << to_json(cal).dump(2) << '\n';
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError({path, {}, {}}, "writing the calibration file failed");
-    }
+    out.close();
+    if (!out) fail("writing the calibration file failed (disk full?)");
   }
-  std::error_code ec;
   std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError({path, {}, {}}, "cannot move the calibration file into place: " + ec.message());
-  }
+  if (ec) fail("cannot move the calibration file into place (" + ec.message() + ")");
 }
 
 }  // namespace kt::calib

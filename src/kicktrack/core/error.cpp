@@ -17,4 +17,7 @@ InputError::InputError(Where where, const std::string& what_expected)
       where_(std::move(where)),
       detail_(what_expected) {}
 
+OutputError::OutputError(const std::string& path, const std::string& what_failed)
+    : std::runtime_error(path.empty() ? what_failed : path + ": " + what_failed) {}
+
 }  // namespace kt

@@ -5,6 +5,7 @@
 // short for the method) throws kt::InputError carrying *where* (file, line or
 // sample index) and *what was expected*. Only the CLI's main() turns it into a
 // message and an exit status. Broken internal invariants are asserts.
+// An output that cannot be written throws kt::OutputError.
 #include <cstddef>
 #include <optional>
 #include <stdexcept>
@@ -29,6 +30,14 @@ class InputError : public std::runtime_error {
  private:
   Where where_;
   std::string detail_;
+};
+
+/// An output that cannot be written: a folder that cannot be created or
+/// replaced, a write, flush or close that fails (disk full, /dev/full, a closed
+/// pipe). `path` names the file or folder.
+class OutputError : public std::runtime_error {
+ public:
+  OutputError(const std::string& path, const std::string& what_failed);
 };
 
 /// "file:line: detail" / "file: sample 12: detail" / "detail".

@@ -10,6 +10,8 @@ kicktrack_module(io
     read_csv.cpp
     read_icm20649_hex.cpp
     read_recording.cpp
+    input_file.cpp
+    json_text.cpp
     read_settings.cpp
     read_table.cpp
     read_xio_csv.cpp

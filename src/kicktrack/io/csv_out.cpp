@@ -1,6 +1,8 @@
 #include "kicktrack/io/csv_out.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <stdexcept>
 #include <cstdint>
 #include <cstring>
 
@@ -32,7 +34,7 @@ char* format_fixed(char* out, double v, int decimals) {
 }
 
 TextFile::TextFile(const std::filesystem::path& path) : path_(path), f_(std::fopen(path.c_str(), "wb")) {
-  if (!f_) throw InputError({path.string(), {}, {}}, "cannot open the file for writing");
+  if (!f_) throw OutputError(path.string(), std::string("cannot open the file for writing (") + std::strerror(errno) + ")");
 }
 
 TextFile::~TextFile() {
@@ -41,13 +43,16 @@ TextFile::~TextFile() {
 
 void TextFile::slow_row(const double* values, const int* decimals, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(values[i]))  // an invariant of every writer: the pipeline refuses non-finite results before
+      throw std::logic_error(fmt::format("{}: a non-finite value ({}) in column {} of a row", path_.string(), values[i], i + 1));
+  for (std::size_t i = 0; i < n; ++i)
     fmt::format_to(std::back_inserter(buf_), "{:.{}f}{}", values[i], decimals[i], i + 1 < n ? ',' : '\n');
   if (buf_.size() > kBlock) flush();
 }
 
 void TextFile::flush() {
   if (buf_.size() && std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size())
-    throw InputError({path_.string(), {}, {}}, "write failed (disk full?)");
+    throw OutputError(path_.string(), std::string("write failed (") + std::strerror(errno) + ")");
   buf_.clear();
 }
 
@@ -55,7 +60,7 @@ void TextFile::close() {
   flush();
   const int rc = std::fclose(f_);
   f_ = nullptr;
-  if (rc != 0) throw InputError({path_.string(), {}, {}}, "closing the file failed (disk full?)");
+  if (rc != 0) throw OutputError(path_.string(), std::string("closing the file failed (") + std::strerror(errno) + ")");
 }
 
 }  // namespace kt::io

@@ -1,7 +1,8 @@
 #pragma once
 // A fast buffered text writer for large CSV files: numbers are formatted into
 // a memory buffer (format_fixed below, fmt for the rest) that is written in
-// large blocks. Throws kt::InputError when the disk refuses.
+// large blocks. Throws kt::OutputError when the disk refuses, and
+// std::logic_error for a non-finite number (no output holds NaN or inf).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>

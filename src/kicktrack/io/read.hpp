@@ -26,6 +26,12 @@ enum class AccelUnit { Auto, G, Mps2 };
 enum class GyroUnit { Auto, Dps, Radps };
 enum class TimeUnit { S, Ms, Us, Ns };
 
+/// The sample rates (Hz) a foot IMU recording can have: below, the time stamps
+/// are in another unit than stated (ms read as s) or are sample numbers; above,
+/// beyond any MEMS IMU's output rate.
+inline constexpr double kMinPlausibleRate_hz = 1.0;
+inline constexpr double kMaxPlausibleRate_hz = 100000.0;
+
 struct ReadSettings {
   Format format = Format::Auto;
   /// Full-scale range of the accelerometer (g) and gyroscope (deg/s). Hex input:
@@ -34,7 +40,9 @@ struct ReadSettings {
   /// (saturation is then judged from the values, sensor/saturation.hpp).
   std::optional<double> accel_range_g;
   std::optional<double> gyro_range_dps;
-  std::optional<double> rate_hz;  ///< sample rate when there is no time column (hex default 100)
+  /// Sample rate (Hz) when there is no time column (hex default 100); with a time
+  /// column it must agree with the time stamps' rate (within 5 %).
+  std::optional<double> rate_hz;
   std::string columns;          ///< generic CSV column names, e.g. "t,ax,ay,az,gx,gy,gz"; "-" skips
   AccelUnit accel_unit = AccelUnit::Auto;
   GyroUnit gyro_unit = GyroUnit::Auto;

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/io/input_file.hpp"
+#include "kicktrack/io/json_text.hpp"
 
 namespace kt::io {
 
@@ -16,11 +18,7 @@ using json = nlohmann::json;
 namespace {
 
 std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({file.string(), {}, {}}, "cannot open the file (missing?)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_input_file(file.string());
 }
 
 /// A numeric CSV with one header line; returns rows of exactly `columns` values
@@ -83,12 +81,7 @@ std::size_t index_at(const std::vector<double>& t, double time_s) {
 
 AnalysisDir parse_kicks_json(const std::string& text, const std::string& source) {
   AnalysisDir a;
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError({source, {}, {}}, std::string("not valid JSON: ") + e.what());
-  }
+  const json j = parse_json_text(text, source);
   try {
     a.method = j.at("method").get<std::string>();
     a.sample_rate_hz = j.at("sample_rate_hz").get<double>();
@@ -118,7 +111,7 @@ AnalysisDir parse_kicks_json(const std::string& text, const std::string& source)
       a.kicks.push_back(m);
     }
   } catch (const json::exception& e) {
-    throw InputError({source, {}, {}}, std::string("not a kicks.json: ") + e.what());
+    throw InputError({source, {}, {}}, "not a kicks.json: " + json_error_text(e));
   }
   return a;
 }

@@ -85,8 +85,9 @@ void ReadSettings::validate() const {
   }
   if (sensor_delay_s && !(std::isfinite(*sensor_delay_s) && *sensor_delay_s >= 0.0 && *sensor_delay_s < 1.0))
     throw InputError({}, fmt::format("--sensor-delay-s {}: a group delay in s, >= 0 and below 1, expected", *sensor_delay_s));
-  if (rate_hz && !(std::isfinite(*rate_hz) && *rate_hz > 0.0))
-    throw InputError({}, fmt::format("--rate-hz {}: a positive sample rate in Hz expected", *rate_hz));
+  if (rate_hz && !(*rate_hz >= kMinPlausibleRate_hz && *rate_hz <= kMaxPlausibleRate_hz))
+    throw InputError({}, fmt::format("--rate-hz {:g}: a sample rate from {:g} to {:g} Hz expected", *rate_hz,
+                                     kMinPlausibleRate_hz, kMaxPlausibleRate_hz));
   if (!(std::isfinite(gap_warning_periods) && gap_warning_periods > 1.0))
     throw InputError({}, fmt::format("gap_warning_periods {}: more than 1 sample period expected",
                                      gap_warning_periods));

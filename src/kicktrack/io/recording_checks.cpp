@@ -66,6 +66,41 @@ void set_full_scales(ImuRecording& rec, const ReadSettings& settings) {
   if (settings.gyro_range_dps) rec.gyro_full_scale_radps = *settings.gyro_range_dps * kDegToRad;
 }
 
+void check_sensor_alive(ImuRecording& rec) {
+  const std::size_t n = rec.size();
+  // a few rows (a snippet, a test table) say nothing about the sensor
+  if (n < kMinSamplesToJudgeSensor || rec.t_s.back() - rec.t_s.front() < 1.0) return;
+  const InputError::Where file{rec.source, {}, {}};
+  Vec3 amin = rec.accel_mps2[0], amax = amin, gmin = rec.gyro_radps[0], gmax = gmin;
+  for (std::size_t i = 1; i < n; ++i) {
+    amin = amin.cwiseMin(rec.accel_mps2[i]);
+    amax = amax.cwiseMax(rec.accel_mps2[i]);
+    gmin = gmin.cwiseMin(rec.gyro_radps[i]);
+    gmax = gmax.cwiseMax(rec.gyro_radps[i]);
+  }
+  if ((amin.array() == amax.array()).all())
+    throw InputError(file, fmt::format("every accelerometer axis holds one value over all {} samples ({:.4g}, {:.4g}, "
+                                       "{:.4g} m/s^2): a dead, disconnected or saturated sensor",
+                                       n, amin.x(), amin.y(), amin.z()));
+  const double median_g = median_accel_norm(rec) / kStandardGravity_mps2;
+  if (!(median_g >= kMinMedianAccel_g && median_g <= kMaxMedianAccel_g))
+    throw InputError(file, fmt::format("the median |accel| is {:.3g} g; a foot IMU recording has about 1 g (from {:g} "
+                                       "to {:g}): the unit is wrong (m/s^2 given as g?), or the sensor is faulty or "
+                                       "saturated",
+                                       median_g, kMinMedianAccel_g, kMaxMedianAccel_g));
+  const char* names[6] = {"accelerometer x", "accelerometer y", "accelerometer z", "gyroscope x", "gyroscope y", "gyroscope z"};
+  std::string stuck;
+  for (int k = 0; k < 6; ++k) {
+    const bool constant = k < 3 ? amin[k] == amax[k] : gmin[k - 3] == gmax[k - 3];
+    if (constant) stuck += (stuck.empty() ? "" : ", ") + std::string(names[k]);
+  }
+  if (!stuck.empty())
+    rec.warnings.push_back({"stuck_axis", fmt::format("{} never change{} over the {} samples: a stuck or missing "
+                                                      "channel; the reconstruction cannot be trusted",
+                                                      stuck, stuck.find(',') == std::string::npos ? "s" : "", n),
+                            std::nullopt});
+}
+
 void synthesize_times(ImuRecording& rec, double rate_hz) {
   const std::size_t n = rec.accel_mps2.size();
   rec.t_s.resize(n);
@@ -85,17 +120,31 @@ void finish_times(ImuRecording& rec, std::optional<double> rate_hz, double gap_w
       if (!first_repeat_s) first_repeat_s = t[i];
     }
   }
-  if (rate_hz) {
-    rec.nominal_rate_hz = *rate_hz;
-  } else {
-    if (positive == 0)
-      throw InputError({rec.source, {}, {}},
-                       fmt::format("{} sample(s) with fewer than two distinct time stamps: the sample rate cannot "
-                                   "be measured; at least two samples (or --rate-hz) expected",
-                                   t.size()));
+  if (!rate_hz && positive == 0)
+    throw InputError({rec.source, {}, {}},
+                     fmt::format("{} sample(s) with fewer than two distinct time stamps: the sample rate cannot "
+                                 "be measured; at least two samples (or --rate-hz) expected",
+                                 t.size()));
+  if (positive > 0) {
     // the median step, the one quantile(steps, 0.5) would pick (the element of rank round((n - 1) / 2))
     const auto k = static_cast<std::size_t>(0.5 * static_cast<double>(positive - 1) + 0.5);
-    rec.nominal_rate_hz = 1.0 / kth_smallest_positive_step(t, k);
+    const double measured_hz = 1.0 / kth_smallest_positive_step(t, k);
+    if (rate_hz && !(std::abs(measured_hz / *rate_hz - 1.0) <= 0.05))
+      throw InputError({rec.source, {}, {}},
+                       fmt::format("the time stamps give {:.4g} Hz but --rate-hz is {:g}; leave --rate-hz out for a "
+                                   "file with a time column, or fix the time unit",
+                                   measured_hz, *rate_hz));
+    if (!(measured_hz >= kMinPlausibleRate_hz && measured_hz <= kMaxPlausibleRate_hz))
+      throw InputError({rec.source, {}, {}},
+                       fmt::format("the time stamps give {:.4g} Hz (median step {:.4g} s), outside the {:g}-{:g} Hz of "
+                                   "a foot IMU: {}",
+                                   measured_hz, 1.0 / measured_hz, kMinPlausibleRate_hz, kMaxPlausibleRate_hz,
+                                   measured_hz < kMinPlausibleRate_hz
+                                       ? "are they in ms or sample numbers rather than seconds (see --time-unit)?"
+                                       : "are they in s rather than ms or us (see --time-unit)?"));
+    rec.nominal_rate_hz = rate_hz ? *rate_hz : measured_hz;
+  } else {
+    rec.nominal_rate_hz = *rate_hz;
   }
   if (repeated > 0) {
     rec.warnings.push_back(

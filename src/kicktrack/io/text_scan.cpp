@@ -8,6 +8,15 @@
 
 namespace kt::io::detail {
 
+std::string_view normalize_line_ends(std::string_view text, std::string& storage) {
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  if (text.find('\n') != std::string_view::npos || text.find('\r') == std::string_view::npos) return text;
+  storage.assign(text);
+  for (char& c : storage)
+    if (c == '\r') c = '\n';
+  return storage;
+}
+
 bool is_blank_or_comment(std::string_view line) {
   for (const char ch : line) {
     if (ch == ' ' || ch == '\t' || ch == '\r') continue;

@@ -27,6 +27,11 @@ inline const char* next_line(const char* p, const char* end) {
   return nl ? static_cast<const char*>(nl) + 1 : end;
 }
 
+/// The text without a leading UTF-8 byte-order mark, and with old Mac line
+/// ends (CR only, no LF anywhere) turned into LF in `storage` (only then is
+/// the text copied). CRLF needs nothing: line_end() drops the CR.
+std::string_view normalize_line_ends(std::string_view text, std::string& storage);
+
 /// True for a line holding only blanks, or whose first non-blank is '#'.
 bool is_blank_or_comment(std::string_view line);
 

@@ -1,8 +1,12 @@
 #include "kicktrack/io/write_recording.hpp"
 
+#include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <fmt/format.h>
+#include <stdexcept>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/core/units.hpp"
@@ -15,7 +19,7 @@ namespace {
 class BlockWriter {
  public:
   explicit BlockWriter(const std::string& path) : path_(path), f_(std::fopen(path.c_str(), "wb")) {
-    if (!f_) throw InputError({path, {}, {}}, "cannot open for writing; a writable file path expected");
+    if (!f_) throw OutputError(path, std::string("cannot open the file for writing (") + std::strerror(errno) + ")");
     buf_.reserve(kBlock + 256);
   }
   ~BlockWriter() {
@@ -32,14 +36,14 @@ class BlockWriter {
     flush();
     const int rc = std::fclose(f_);
     f_ = nullptr;
-    if (rc != 0) throw InputError({path_, {}, {}}, "write failed (disk full?)");
+    if (rc != 0) throw OutputError(path_, std::string("closing the file failed (") + std::strerror(errno) + ")");
   }
 
  private:
   static constexpr std::size_t kBlock = 1 << 20;
   void flush() {
     if (!buf_.empty() && std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size())
-      throw InputError({path_, {}, {}}, "write failed (disk full?)");
+      throw OutputError(path_, std::string("write failed (") + std::strerror(errno) + ")");
     buf_.clear();
   }
   std::string path_;
@@ -59,12 +63,20 @@ void append_general(std::string& out, double v, int digits) {
   out.append(tmp, r.ptr);
 }
 
+/// No output holds NaN or inf: a non-finite sample is a broken invariant of the caller.
+void check_finite(const ImuRecording& rec, const std::string& path) {
+  for (std::size_t i = 0; i < rec.t_s.size(); ++i)
+    if (!std::isfinite(rec.t_s[i]) || !rec.accel_mps2[i].allFinite() || !rec.gyro_radps[i].allFinite())
+      throw std::logic_error(fmt::format("{}: sample {} is not finite", path, i));
+}
+
 void check_sizes(const ImuRecording& rec, const std::string& path) {
   if (rec.accel_mps2.size() != rec.t_s.size() || rec.gyro_radps.size() != rec.t_s.size())
     throw InputError({path, {}, {}}, fmt::format("recording '{}' has {} times, {} accel and {} gyro samples; equal "
                                                  "lengths expected",
                                                  rec.source, rec.t_s.size(), rec.accel_mps2.size(),
                                                  rec.gyro_radps.size()));
+  check_finite(rec, path);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 kicktrack_module(pipeline
   SOURCES
     analyze.cpp
-  DEPS kicktrack_calib kicktrack_motion kicktrack_kick kicktrack_core)
+    segments.cpp
+  DEPS kicktrack_calib kicktrack_motion kicktrack_kick kicktrack_core fmt::fmt)

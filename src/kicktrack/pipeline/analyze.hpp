@@ -23,16 +23,27 @@ struct AnalyzeSettings {
   MethodSettings method;
   KickSettings kicks;
   OutputFrame frame = OutputFrame::World;
+  /// A time step longer than this (s; and than 5 sample periods) splits the
+  /// recording into segments reconstructed separately (pipeline/segments.hpp).
+  double max_gap_s = 0.05;
+  /// A segment between gaps shorter than this (s) is left out, with a warning.
+  double min_segment_s = 1.0;
   void validate() const;
 };
 
 struct Analysis {
-  ImuRecording recording;  ///< the recording the method ran on: the input, calibrated when a calibration was given
+  /// The recording the method ran on: the input, calibrated when a calibration
+  /// was given, without the segments left out between time gaps.
+  ImuRecording recording;
   Reconstruction reconstruction;
   std::vector<KickMetrics> kicks;
   std::vector<Warning> warnings;  ///< reader + method + kick detection, in that order
 };
 
+/// Segments between time gaps are reconstructed and searched for kicks
+/// separately (their positions start again at each segment's first rest) and
+/// concatenated; kick indices are into the concatenation. A reconstruction
+/// that is not finite is refused (kt::InputError).
 /// Takes the recording by value (move it in: it comes back in Analysis::recording).
 Analysis analyze(ImuRecording rec, const AnalyzeSettings& settings);
 

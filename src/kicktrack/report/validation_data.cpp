@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/io/input_file.hpp"
+#include "kicktrack/io/json_text.hpp"
 
 namespace kt::report {
 namespace fs = std::filesystem;
@@ -70,11 +72,7 @@ ColumnRole role_of(const std::string& name) {
 }
 
 std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({file.string(), {}, {}}, "cannot open the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return io::read_input_file(file.string());
 }
 
 bool looks_aligned(const fs::path& file) {
@@ -98,12 +96,7 @@ std::optional<double> ValidationMetrics::number(const std::string& key) const {
 }
 
 ValidationData parse_validation_json(const std::string& text, const std::string& source) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError({source, {}, {}}, std::string("expected JSON: ") + e.what());
-  }
+  const nlohmann::json j = io::parse_json_text(text, source);
   if (!j.is_object()) throw InputError({source, {}, {}}, "expected a JSON object at the top level");
   ValidationData v;
   v.overall = metrics_of(j);

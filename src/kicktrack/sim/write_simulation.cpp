@@ -142,7 +142,8 @@ std::string truth_json(const Simulation& sim) {
   return j.dump(2) + "\n";
 }
 
-void write_simulation(const Simulation& sim, const std::filesystem::path& dir) {
+void write_simulation(const Simulation& sim, const std::filesystem::path& dir,
+                      const std::function<void(const std::filesystem::path& staging)>& before_commit) {
   io::AtomicOutputDir out(dir);
   io::write_xio_csv(sim.recording, out.file("recording.xio.csv").string());
   io::write_icm20649_hex(sim.recording, out.file("recording.hex.txt").string(), sim.settings.sensor.accel_range_g,
@@ -162,6 +163,7 @@ void write_simulation(const Simulation& sim, const std::filesystem::path& dir) {
     f.write(truth_json(sim));
     f.close();
   }
+  if (before_commit) before_commit(out.staging());
   out.commit();
 }
 

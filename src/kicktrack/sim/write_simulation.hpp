@@ -16,6 +16,7 @@
 //                       target peak speed)
 // Written atomically (io::AtomicOutputDir).
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "kicktrack/sim/simulate.hpp"
@@ -28,7 +29,10 @@ std::string truth_csv(const Simulation& sim);
 std::string truth_json(const Simulation& sim);
 /// recording.highg.csv text (throws std::logic_error when the channel is off).
 std::string high_g_csv(const Simulation& sim);
-/// Writes the files into `dir` (created; existing files replaced).
-void write_simulation(const Simulation& sim, const std::filesystem::path& dir);
+/// Writes the files into `dir` (created; an earlier output there is replaced as
+/// a whole). `before_commit`, when given, writes more files into the staging
+/// folder before the output is moved into place (all or nothing).
+void write_simulation(const Simulation& sim, const std::filesystem::path& dir,
+                      const std::function<void(const std::filesystem::path& staging)>& before_commit = {});
 
 }  // namespace kt::sim

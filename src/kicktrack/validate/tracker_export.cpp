@@ -1,5 +1,7 @@
 #include "kicktrack/validate/tracker_export.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -59,11 +61,16 @@ std::string one_view(const Trajectory& truth, const Mat3& R, const ViewMapping& 
 }  // namespace
 
 void VideoExportSettings::validate() const {
-  if (!(fps > 0.0)) throw InputError({}, "the video frame rate must be positive");
-  if (!(noise_m >= 0.0)) throw InputError({}, "the tracking noise must not be negative");
+  // a camera films at most a few thousand frames per second; clocks are set to within an hour
+  if (!(fps > 0.0 && fps <= kMaxVideoFps)) throw InputError({}, fmt::format("the video frame rate must be in (0, {:g}] fps", kMaxVideoFps));
+  if (!(noise_m >= 0.0 && noise_m <= 1.0)) throw InputError({}, "the tracking noise must be in [0, 1] m");
+  if (!(std::abs(clock_offset_s) <= kMaxVideoClockOffset_s) || !(std::abs(front_minus_side_s) <= kMaxVideoClockOffset_s))
+    throw InputError({}, fmt::format("the video clock offsets must be finite and within ±{:g} s", kMaxVideoClockOffset_s));
+  if (!std::isfinite(camera_yaw_error_rad)) throw InputError({}, "the camera yaw error must be finite");
   if (!(scale_to_m > 0.0)) throw InputError({}, "the video scale must be positive");
   if (delimiter == Delimiter::automatic) throw InputError({}, "choose a delimiter for the synthetic export");
-  if (filmed_truth_s && !(filmed_truth_s->second > filmed_truth_s->first))
+  if (filmed_truth_s && !(filmed_truth_s->second > filmed_truth_s->first && std::isfinite(filmed_truth_s->first) &&
+                         std::isfinite(filmed_truth_s->second)))
     throw InputError({}, "the filmed span must end after it starts");
   if (decimal_comma && delimiter == Delimiter::comma)
     throw InputError({}, "a decimal comma needs a delimiter other than a comma");

@@ -28,6 +28,10 @@
 
 namespace kt::validate {
 
+/// The fastest camera a synthetic export simulates (fps) and the largest clock offset (s).
+inline constexpr double kMaxVideoFps = 10000.0;
+inline constexpr double kMaxVideoClockOffset_s = 3600.0;
+
 struct VideoExportSettings {
   double fps = 240.0;
   double noise_m = 0.003;                 ///< tracking noise, 1 sigma per image axis

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/io/input_file.hpp"
 
 namespace kt::validate {
 
@@ -27,8 +28,10 @@ struct Line {
 std::vector<Line> split_lines(const std::string& text) {
   std::vector<Line> lines;
   std::size_t start = 0, number = 1;
+  // old Mac line ends: CR only, no LF anywhere
+  const char nl = text.find('\n') == std::string::npos && text.find('\r') != std::string::npos ? '\r' : '\n';
   while (start <= text.size()) {
-    std::size_t end = text.find('\n', start);
+    std::size_t end = text.find(nl, start);
     if (end == std::string::npos) end = text.size();
     std::string s = text.substr(start, end - start);
     if (!s.empty() && s.back() == '\r') s.pop_back();
@@ -137,7 +140,8 @@ TrackerTrack parse_tracker_export(const std::string& text, const std::string& so
   Delimiter delim = settings.delimiter;
   const Delimiter first_delim = delim == Delimiter::automatic ? detect_delimiter(lines[i].text) : delim;
   const Delimiter next_delim = delim == Delimiter::automatic ? detect_delimiter(lines[i + 1].text) : delim;
-  if (!multi && split_cells(lines[i].text, first_delim).front() == "t" &&
+  const std::vector<std::string> first_cells = split_cells(lines[i].text, first_delim);  // empty for "\f\f"
+  if (!multi && !first_cells.empty() && first_cells.front() == "t" &&
       looks_numeric_row(lines[i + 1].text, next_delim)) {
     names_line = nullptr;
     columns_line = &lines[i];
@@ -238,11 +242,7 @@ TrackerTrack parse_tracker_export(const std::string& text, const std::string& so
 }
 
 TrackerTrack read_tracker_export(const std::filesystem::path& file, const TrackerReadSettings& settings) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({file.string(), {}, {}}, "cannot open the Tracker export");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_tracker_export(ss.str(), file.string(), settings);
+  return parse_tracker_export(io::read_input_file(file.string()), file.string(), settings);
 }
 
 }  // namespace kt::validate

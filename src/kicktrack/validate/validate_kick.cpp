@@ -12,7 +12,10 @@ namespace {
 
 std::string num(double v, int digits = 3) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  if (std::abs(v) < 1e9)
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  else
+    std::snprintf(buf, sizeof buf, "%.4g", v);  // never a 300-digit number in a message
   return buf;
 }
 
@@ -135,12 +138,36 @@ double pct(double imu, double video) { return video != 0.0 ? 100.0 * (imu - vide
 void ValidationSettings::validate() const {
   if (!(video_cutoff_hz > 0.0)) throw InputError({}, "the video low-pass cutoff must be positive");
   if (!std::isfinite(fixed_offset_s)) throw InputError({}, "the fixed time offset must be finite");
+  if (!(max_clock_offset_s > 0.0) || !(std::abs(fixed_offset_s) <= max_clock_offset_s))
+    throw InputError({}, "the fixed time offset must be within ±" + num(max_clock_offset_s, 0) + " s");
+  if (!(warn_peak_speed_pct > 0.0 && max_peak_speed_pct >= warn_peak_speed_pct))
+    throw InputError({}, "the pairing limits must be positive, the error limit at least the warning limit");
   if (!(motion_threshold_mps > 0.0)) throw InputError({}, "the motion threshold must be positive");
   if (!(correlation_pad_s >= 0.0)) throw InputError({}, "the correlation padding must not be negative");
   if (!(min_correlation >= -1.0 && min_correlation <= 1.0)) throw InputError({}, "the minimum correlation must be in [-1, 1]");
   if (!(rest_window_s >= 0.0)) throw InputError({}, "the rest window must not be negative");
   if (!(fit_after_peak_s >= 0.0)) throw InputError({}, "the fit window after the peak speed must not be negative");
 }
+
+namespace {
+
+/// Is the video of the IMU's kick? The clock offset and the peak speeds must agree (ValidationSettings).
+void check_pairing(KickValidation& r, const ValidationSettings& s, const std::string& video_src, const std::string& kick) {
+  if (!(std::abs(r.time_offset_s) <= s.max_clock_offset_s))
+    throw InputError({video_src, {}, {}}, "the video clock is " + num(r.time_offset_s) + " s off the IMU's (more than " +
+                                              num(s.max_clock_offset_s) + " s): not a video of " + kick);
+  const double err = std::abs(r.peak_speed_error_pct);
+  if (!(err <= s.max_peak_speed_pct))
+    throw InputError({video_src, {}, {}}, "the video's peak speed " + num(r.video.peak_speed_mps) + " m/s and the IMU's " +
+                                              num(r.imu.peak_speed_mps) + " m/s differ by " + num(err) +
+                                              " %: the video is not of " + kick);
+  if (err > s.warn_peak_speed_pct)
+    r.warnings.push_back({"pairing_peak_speed",
+                          "the IMU and video peak speeds differ by " + num(err) + " %: check that the video shows " + kick,
+                          r.kick_start_s});
+}
+
+}  // namespace
 
 KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& video, const ValidationSettings& s) {
   s.validate();
@@ -246,6 +273,7 @@ KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& 
   r.peak_speed_error_pct = pct(r.imu.peak_speed_mps, r.video.peak_speed_mps);
   r.backswing_height_error_pct = pct(r.imu.backswing_height_m, r.video.backswing_height_m);
   r.path_length_error_pct = pct(r.imu.path_length_m, r.video.path_length_m);
+  check_pairing(r, s, video.side_source, kick_name(r.kick_index, kick));
   std::vector<double> dp, dv, dvk, dspeed;
   std::array<std::vector<double>, 3> dax, imu_ax, video_ax;
   for (std::size_t i = 0; i < r.t_s.size(); ++i) {

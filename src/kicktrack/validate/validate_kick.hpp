@@ -68,6 +68,13 @@ struct ValidationSettings {
   /// Which kick of kicks.json (0-based); unset: the one whose speed profile
   /// matches the video best.
   std::optional<std::size_t> kick_index;
+  /// Pairing checks (is the video of this kick?): IMU and video peak speeds
+  /// differing by more than warn_peak_speed_pct (%) give a "pairing_peak_speed"
+  /// warning, by more than max_peak_speed_pct an error; a clock offset beyond
+  /// max_clock_offset_s (s) is an error (two recordings of one session).
+  double warn_peak_speed_pct = 20.0;
+  double max_peak_speed_pct = 50.0;
+  double max_clock_offset_s = 3600.0;
 
   void validate() const;  ///< throws kt::InputError
 };

@@ -129,7 +129,7 @@ TEST(ReportCli, AnalyzeReportFailureLeavesNoPartialReport) {
   std::ofstream(out / "report") << "in the way\n";
   const std::string example = std::string(KICKTRACK_SOURCE_DIR) + "/examples/gentle-kick/recording.hex.txt";
   const CliRun r = run("analyze " + example + " --out " + out.string() + " --report");
-  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(r.status, 4) << r.output;  // the output cannot be written
   EXPECT_NE(r.output.find("report"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::is_regular_file(out / "report"));
   for (const auto& e : fs::directory_iterator(out))
@@ -142,7 +142,7 @@ TEST(ReportCli, ReportIntoAFileFailsAndWritesNothing) {
   fs::create_directories(out.parent_path());
   std::ofstream(out) << "a file, not a folder\n";
   const CliRun r = run("report --in " + in.string() + " --out " + out.string());
-  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(r.status, 4) << r.output;  // the output cannot be written
   EXPECT_TRUE(fs::is_regular_file(out));
   for (const auto& e : fs::directory_iterator(out.parent_path()))
     EXPECT_EQ(e.path().filename().string().find(out.filename().string() + ".partial"), std::string::npos)
