@@ -29,6 +29,10 @@ auto check_options(F&& f) -> decltype(f()) {
   }
 }
 
+/// Throws UsageError when `input` is the output folder `out` or lies inside it:
+/// the output replaces its folder whole and would delete the input.
+void check_not_inside(const std::string& input, const std::string& out, const char* option);
+
 /// `text` cut to `max_chars` characters with "..." (option values and fields echoed in messages).
 std::string clip_for_message(const std::string& text, std::size_t max_chars = 60);
 

@@ -183,6 +183,8 @@ void run(const AnalyzeOptions& o_in) {
     o.analyze.frame = o.frame == "kick" ? OutputFrame::Kick : OutputFrame::World;
     o.analyze.validate();
   });
+  for (const std::string& in : o.inputs) check_not_inside(in, o.out_dir, "input");
+  if (!o.calibration_file.empty()) check_not_inside(o.calibration_file, o.out_dir, "--calibration");
   if (o.inputs.size() == 1 && !from_folder) {
     const std::string s = run_one(o.inputs[0], o.out_dir, o);
     if (!o.quiet) fmt::print("{}", s);

@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <cmath>
 #include <memory>
+#include <optional>
+#include <vector>
 #include <string>
 
 #include "cli_errors.hpp"
@@ -21,15 +24,39 @@ struct ReportOptions {
   kt::report::ReportSettings settings;
 };
 
+/// The validation must be of this analysis: each validated kick starts and ends where a kick of the analysis
+/// does (within 2 samples), with the same IMU peak speed (within 5 %: the validation's is over the common samples).
+void check_same_analysis(const kt::io::AnalysisDir& analysis, const kt::report::ValidationData& v,
+                         const std::string& validation_dir) {
+  std::vector<const kt::report::ValidationMetrics*> kicks;
+  for (const auto& k : v.per_kick) kicks.push_back(&k);
+  if (kicks.empty()) kicks.push_back(&v.overall);
+  const double tolerance_s = analysis.sample_rate_hz > 0.0 ? 2.0 / analysis.sample_rate_hz : 0.05;
+  for (const auto* k : kicks) {
+    const std::optional<double> start = k->number("kick_start_s"), end = k->number("kick_end_s"),
+                                peak = k->number("peak_speed_imu_mps");
+    if (!start) continue;
+    bool found = false;
+    for (const KickMetrics& m : analysis.kicks)
+      found = found || (std::abs(m.start_s - *start) <= tolerance_s && (!end || std::abs(m.end_s - *end) <= tolerance_s) &&
+                        (!peak || std::abs(m.peak_speed_mps - *peak) <= 0.05 * m.peak_speed_mps));
+    if (!found)
+      throw InputError({validation_dir, {}, {}},
+                       fmt::format("validates a kick at {:.3f} s (IMU peak speed {:.2f} m/s) that the analysis in "
+                                   "--in does not have: a validation of another analysis",
+                                   *start, peak.value_or(0.0)));
+  }
+}
+
 void run_report(const ReportOptions& o) {
   check_options([&] { o.settings.validate(); });
-  std::error_code ec;
-  if (std::filesystem::weakly_canonical(o.out, ec) == std::filesystem::weakly_canonical(o.in, ec))
-    throw UsageError("--out must be another folder than --in (the report replaces its --out folder whole)");
+  check_not_inside(o.in, o.out, "--in");
+  check_not_inside(o.validation, o.out, "--validation");
   const kt::io::AnalysisDir analysis = kt::io::read_analysis_dir(o.in);
   std::unique_ptr<kt::report::ValidationData> validation;
   if (!o.validation.empty())
     validation = std::make_unique<kt::report::ValidationData>(kt::report::read_validation_dir(o.validation));
+  if (validation) check_same_analysis(analysis, *validation, o.validation);
   const auto files = kt::report::write_report(analysis, validation.get(), o.out, o.settings);
   fmt::print("report: {} ({:.0f} kB), {} SVG figures, {} kick{}{}\n", files.html.string(),
              static_cast<double>(files.html_bytes) / 1024.0, files.svgs.size(), analysis.kicks.size(),

@@ -177,9 +177,9 @@ void run(ValidateOptions& o) {
     return settings_from(o);
   });
   if (!batch) check_distinct_views(o.side, o.front);
-  std::error_code ec;
-  if (!o.imu.empty() && fs::weakly_canonical(o.out, ec) == fs::weakly_canonical(o.imu, ec))
-    throw UsageError("--out must be another folder than --imu (the output replaces its folder whole)");
+  const std::pair<std::string, const char*> inputs_of[] = {
+      {o.imu, "--imu"}, {o.side, "--side"}, {o.front, "--front"}, {o.batch, "--batch"}};
+  for (const auto& [in, option] : inputs_of) check_not_inside(in, o.out, option);
   std::vector<Job> jobs = batch ? read_batch(o.batch) : std::vector<Job>{{{o.imu, o.side, o.front, ""}, {}}};
   std::vector<KickValidation> results;
   std::vector<KickInputs> inputs;

@@ -15,7 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   kt::io::ReadSettings s;
   s.format = kt::io::Format::KT_FUZZ_FORMAT;
   try {
-    const kt::ImuRecording rec = kt::io::parse_recording(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz", s);
+    const kt::ImuRecording rec =
+        kt::io::parse_recording(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz", s);
     if (rec.accel_mps2.size() != rec.size() || rec.gyro_radps.size() != rec.size()) std::abort();
     for (std::size_t i = 0; i < rec.size(); ++i)
       if (!std::isfinite(rec.t_s[i]) || !rec.accel_mps2[i].allFinite() || !rec.gyro_radps[i].allFinite()) std::abort();

@@ -99,8 +99,9 @@ TEST(CliTrust, SigtermRemovesTheStagingFolder) {
   const std::string run = kCli + " simulate --seed 1 --count 40 --quiet --out " + (root / "sims").string();
   // wait until a staging folder exists (a run is writing), then kill it there
   const std::string sims = (root / "sims").string();
-  const auto r = run_shell(run + " & pid=$!; i=0; until ls -a " + sims + " 2>/dev/null | grep -q partial || [ $i -gt 3000 ]; " +
-                           "do i=$((i+1)); sleep 0.001; done; kill -TERM $pid; wait $pid; echo status=$?");
+  const auto r =
+      run_shell(run + " & pid=$!; i=0; until ls -a " + sims + " 2>/dev/null | grep -q partial || [ $i -gt 3000 ]; " +
+                "do i=$((i+1)); sleep 0.001; done; kill -TERM $pid; wait $pid; echo status=$?");
   EXPECT_NE(r.out.find("status=143"), std::string::npos) << r.out;  // died of SIGTERM, mid-run
   ASSERT_TRUE(fs::exists(root / "sims"));
   EXPECT_FALSE(any_staging_left(root)) << r.out;
@@ -167,6 +168,47 @@ TEST(CliTrust, BatchReportsEachInputAndFailsWhenOneFails) {
   EXPECT_FALSE(fs::exists(root / "o" / "nan_field.xio"));
 }
 
+TEST(CliTrust, AnOutputFolderHoldingTheInputIsRefused) {
+  const fs::path root = fresh_dir("input-inside");
+  ASSERT_EQ(run_cli("simulate --seed 2 --quiet --out " + (root / "s").string()).status, 0);
+  const fs::path kick = root / "s" / "kick-2";
+  const auto r = run_cli("analyze " + (kick / "recording.hex.txt").string() + " --out " + kick.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("is inside the --out folder"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(kick / "recording.hex.txt"));
+  EXPECT_EQ(run_cli("analyze " + (kick / "recording.hex.txt").string() + " -q --out " + (kick / "a").string()).status, 0);
+  EXPECT_EQ(run_cli("report --in " + (kick / "a").string() + " --out " + kick.string()).status, 2);
+  EXPECT_TRUE(fs::exists(kick / "a" / "kicks.json"));
+}
+
+TEST(CliTrust, AReportRefusesTheValidationOfAnotherAnalysis) {
+  const fs::path root = fresh_dir("other-validation");
+  const std::string s = (root / "s").string();
+  ASSERT_EQ(run_cli("simulate --seed 1 --count 2 --video --quiet --out " + s).status, 0);
+  for (const std::string k : {"1", "2"})
+    ASSERT_EQ(run_cli("analyze " + s + "/kick-" + k + "/recording.hex.txt -q --out " + (root / ("a" + k)).string()).status, 0);
+  const auto v = run_cli("validate --imu " + (root / "a1").string() + " --side " + s + "/kick-1/side.txt --front " + s +
+                         "/kick-1/front.txt --out " + (root / "v1").string());
+  ASSERT_EQ(v.status, 0) << v.out;
+  const auto wrong = run_cli("report --in " + (root / "a2").string() + " --validation " + (root / "v1").string() +
+                             " --out " + (root / "r2").string());
+  EXPECT_EQ(wrong.status, 1) << wrong.out;
+  EXPECT_NE(wrong.out.find("a validation of another analysis"), std::string::npos) << wrong.out;
+  const auto right = run_cli("report --in " + (root / "a1").string() + " --validation " + (root / "v1").string() +
+                             " --out " + (root / "r1").string());
+  EXPECT_EQ(right.status, 0) << right.out;
+}
+
+TEST(CliTrust, ALinkLoopInAnInputFolderIsSkipped) {
+  const fs::path root = fresh_dir("linkloop");
+  fs::create_directories(root / "in");
+  fs::copy_file(kHex, root / "in" / "rec.txt");
+  fs::create_symlink("loop.csv", root / "in" / "loop.csv");  // points at itself
+  const auto r = run_cli("analyze " + (root / "in").string() + " -q --out " + (root / "o").string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::exists(root / "o" / "rec" / "kicks.json"));
+}
+
 TEST(CliTrust, ALongOutputNameWorks) {
   const fs::path out = fresh_dir("longname") / std::string(250, 'n');
   const auto r = run_cli("analyze " + kHex + " -q --out " + out.string());
@@ -191,7 +233,8 @@ TEST(CliTrust, TwoCalibrateRunsIntoOneFileLeaveValidJson) {
     if (e.path().filename() == "recording.xio.csv") rec = e.path();
   ASSERT_FALSE(rec.empty());
   const std::string one = kCli + " calibrate " + rec.string() + " --quiet --out " + (root / "c.json").string();
-  const auto r = run_shell(one + " & p1=$!; " + one + " & p2=$!; " + one + "; s=$?; wait $p1; s1=$?; wait $p2; exit $((s | s1 | $?))");
+  const auto r = run_shell(one + " & p1=$!; " + one + " & p2=$!; " + one +
+                           "; s=$?; wait $p1; s1=$?; wait $p2; exit $((s | s1 | $?))");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(nlohmann::json::accept(slurp(root / "c.json")));
   for (const auto& e : fs::directory_iterator(root))

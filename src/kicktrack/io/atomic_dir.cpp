@@ -1,5 +1,10 @@
 #include "kicktrack/io/atomic_dir.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -7,12 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <functional>
-#include <sys/file.h>
-#include <sys/stat.h>
-#include <sys/syscall.h>
-#include <unistd.h>
 
 #include "kicktrack/core/error.hpp"
 
@@ -122,7 +122,8 @@ int take_lock(const fs::path& lock) {
       ::close(fd);
       throw OutputError(lock.string(), "cannot lock the output (" + why + ")");
     }
-    struct stat held {}, now {};
+    struct stat held {
+    }, now{};
     if (::fstat(fd, &held) == 0 && ::stat(lock.c_str(), &now) == 0 && held.st_ino == now.st_ino &&
         held.st_dev == now.st_dev)
       return fd;
@@ -162,7 +163,8 @@ AtomicOutputDir::AtomicOutputDir(fs::path target) {
     if (ec) throw OutputError(staging_.string(), "cannot create the staging folder (" + ec.message() + ")");
     slot_ = register_staging(staging_);
     const int m = ::open((staging_ / kOutputMarker).c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (m < 0 || ::close(m) != 0) throw OutputError(staging_.string(), "cannot write in the staging folder (" + errno_text() + ")");
+    if (m < 0 || ::close(m) != 0)
+      throw OutputError(staging_.string(), "cannot write in the staging folder (" + errno_text() + ")");
   } catch (...) {
     if (!staging_.empty()) fs::remove_all(staging_, ec);
     unregister_staging(slot_);

@@ -1,11 +1,11 @@
 #include "kicktrack/io/input_file.hpp"
 
-#include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
 
 #include "kicktrack/core/error.hpp"
 
@@ -49,11 +49,12 @@ std::string read_input_file(const std::string& path) {
   const bool is_stdin = path == kStdinName;
   const int fd = is_stdin ? 0 : ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0)
-    throw InputError({path, {}, {}}, "cannot open the file (" + errno_text(errno) + "); an existing, readable file expected");
+    throw InputError({path, {}, {}},
+                     "cannot open the file (" + errno_text(errno) + "); an existing, readable file expected");
   const FdCloser closer{fd};
   struct stat st {};
   if (::fstat(fd, &st) != 0) throw InputError({path, {}, {}}, "cannot inspect the file (" + errno_text(errno) + ")");
-  if (S_ISDIR(st.st_mode)) throw InputError({path, {}, {}}, "is a folder; a file expected");
+  if (S_ISDIR(st.st_mode)) throw InputError({path, {}, {}}, "is a directory; a file expected");
   std::string text;
   if (S_ISREG(st.st_mode)) {
     // a regular file never blocks: read it blocking, sized by fstat (it may grow or shrink meanwhile)

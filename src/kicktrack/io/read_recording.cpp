@@ -6,7 +6,6 @@
 #include "kicktrack/io/input_file.hpp"
 #include "kicktrack/io/read.hpp"
 #include "kicktrack/io/read_internal.hpp"
-#include "kicktrack/io/recording_checks.hpp"
 
 namespace kt::io {
 
@@ -28,7 +27,6 @@ ImuRecording parse_recording(std::string_view raw_text, const std::string& sourc
     case Format::Csv:
     case Format::Auto: rec = detail::parse_csv(text, source, settings); break;
   }
-  detail::check_sensor_alive(rec);
   rec.sample_timing = settings.sample_timing.value_or(default_sample_timing(format));
   rec.sensor_delay_s = settings.sensor_delay_s.value_or(0.0);
   if (!rec.high_g_accel_mps2.empty() && settings.high_g_range_g)

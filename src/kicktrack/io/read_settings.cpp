@@ -86,7 +86,7 @@ void ReadSettings::validate() const {
   if (sensor_delay_s && !(std::isfinite(*sensor_delay_s) && *sensor_delay_s >= 0.0 && *sensor_delay_s < 1.0))
     throw InputError({}, fmt::format("--sensor-delay-s {}: a group delay in s, >= 0 and below 1, expected", *sensor_delay_s));
   if (rate_hz && !(*rate_hz >= kMinPlausibleRate_hz && *rate_hz <= kMaxPlausibleRate_hz))
-    throw InputError({}, fmt::format("--rate-hz {:g}: a sample rate from {:g} to {:g} Hz expected", *rate_hz,
+    throw InputError({}, fmt::format("--rate-hz {:g}: a positive sample rate from {:g} to {:g} Hz expected", *rate_hz,
                                      kMinPlausibleRate_hz, kMaxPlausibleRate_hz));
   if (!(std::isfinite(gap_warning_periods) && gap_warning_periods > 1.0))
     throw InputError({}, fmt::format("gap_warning_periods {}: more than 1 sample period expected",

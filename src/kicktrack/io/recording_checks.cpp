@@ -1,5 +1,7 @@
 #include "kicktrack/io/recording_checks.hpp"
 
+#include "kicktrack/io/sensor_checks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -64,41 +66,6 @@ double kth_smallest_positive_step(const std::vector<double>& t, std::size_t k) {
 void set_full_scales(ImuRecording& rec, const ReadSettings& settings) {
   if (settings.accel_range_g) rec.accel_full_scale_mps2 = *settings.accel_range_g * kStandardGravity_mps2;
   if (settings.gyro_range_dps) rec.gyro_full_scale_radps = *settings.gyro_range_dps * kDegToRad;
-}
-
-void check_sensor_alive(ImuRecording& rec) {
-  const std::size_t n = rec.size();
-  // a few rows (a snippet, a test table) say nothing about the sensor
-  if (n < kMinSamplesToJudgeSensor || rec.t_s.back() - rec.t_s.front() < 1.0) return;
-  const InputError::Where file{rec.source, {}, {}};
-  Vec3 amin = rec.accel_mps2[0], amax = amin, gmin = rec.gyro_radps[0], gmax = gmin;
-  for (std::size_t i = 1; i < n; ++i) {
-    amin = amin.cwiseMin(rec.accel_mps2[i]);
-    amax = amax.cwiseMax(rec.accel_mps2[i]);
-    gmin = gmin.cwiseMin(rec.gyro_radps[i]);
-    gmax = gmax.cwiseMax(rec.gyro_radps[i]);
-  }
-  if ((amin.array() == amax.array()).all())
-    throw InputError(file, fmt::format("every accelerometer axis holds one value over all {} samples ({:.4g}, {:.4g}, "
-                                       "{:.4g} m/s^2): a dead, disconnected or saturated sensor",
-                                       n, amin.x(), amin.y(), amin.z()));
-  const double median_g = median_accel_norm(rec) / kStandardGravity_mps2;
-  if (!(median_g >= kMinMedianAccel_g && median_g <= kMaxMedianAccel_g))
-    throw InputError(file, fmt::format("the median |accel| is {:.3g} g; a foot IMU recording has about 1 g (from {:g} "
-                                       "to {:g}): the unit is wrong (m/s^2 given as g?), or the sensor is faulty or "
-                                       "saturated",
-                                       median_g, kMinMedianAccel_g, kMaxMedianAccel_g));
-  const char* names[6] = {"accelerometer x", "accelerometer y", "accelerometer z", "gyroscope x", "gyroscope y", "gyroscope z"};
-  std::string stuck;
-  for (int k = 0; k < 6; ++k) {
-    const bool constant = k < 3 ? amin[k] == amax[k] : gmin[k - 3] == gmax[k - 3];
-    if (constant) stuck += (stuck.empty() ? "" : ", ") + std::string(names[k]);
-  }
-  if (!stuck.empty())
-    rec.warnings.push_back({"stuck_axis", fmt::format("{} never change{} over the {} samples: a stuck or missing "
-                                                      "channel; the reconstruction cannot be trusted",
-                                                      stuck, stuck.find(',') == std::string::npos ? "s" : "", n),
-                            std::nullopt});
 }
 
 void synthesize_times(ImuRecording& rec, double rate_hz) {
@@ -303,3 +270,39 @@ void check_magnitudes(const ImuRecording& rec, Cursor first_row) {
 }
 
 }  // namespace kt::io::detail
+
+namespace kt::io {
+
+void check_sensor_alive(ImuRecording& rec) {
+  const std::size_t n = rec.size();
+  // a few rows (a snippet, a test table) say nothing about the sensor
+  if (n < kMinSamplesToJudgeSensor || rec.t_s.back() - rec.t_s.front() < 1.0) return;
+  const InputError::Where file{rec.source, {}, {}};
+  Vec3 amin = rec.accel_mps2[0], amax = amin, gmin = rec.gyro_radps[0], gmax = gmin;
+  for (std::size_t i = 1; i < n; ++i) {
+    amin = amin.cwiseMin(rec.accel_mps2[i]);
+    amax = amax.cwiseMax(rec.accel_mps2[i]);
+    gmin = gmin.cwiseMin(rec.gyro_radps[i]);
+    gmax = gmax.cwiseMax(rec.gyro_radps[i]);
+  }
+  const double median_g = detail::median_accel_norm(rec) / kStandardGravity_mps2;
+  if (!(median_g >= kMinMedianAccel_g && median_g <= kMaxMedianAccel_g))
+    throw InputError(file, fmt::format("the median |accel| is {:.3g} g; a foot IMU recording has about 1 g (from {:g} "
+                                       "to {:g}): the unit is wrong (m/s^2 given as g?), or the sensor is faulty or "
+                                       "saturated",
+                                       median_g, kMinMedianAccel_g, kMaxMedianAccel_g));
+  const char* names[6] = {"accelerometer x", "accelerometer y", "accelerometer z", "gyroscope x", "gyroscope y", "gyroscope z"};
+  std::string stuck;
+  for (int k = 0; k < 6; ++k) {
+    const bool constant = k < 3 ? amin[k] == amax[k] : gmin[k - 3] == gmax[k - 3];
+    if (constant) stuck += (stuck.empty() ? "" : ", ") + std::string(names[k]);
+  }
+  if (!stuck.empty())
+    rec.warnings.push_back({"stuck_axis", fmt::format("{} never change{} over the {} samples: a stuck or missing "
+                                                      "channel; the reconstruction cannot be trusted",
+                                                      stuck, stuck.find(',') == std::string::npos ? "s" : "", n),
+                            std::nullopt});
+}
+
+}  // namespace kt::io
+

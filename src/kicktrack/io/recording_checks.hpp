@@ -18,20 +18,6 @@ namespace kt::io::detail {
 inline constexpr double kMaxPlausibleAccel_g = 1000.0;
 inline constexpr double kMaxPlausibleGyro_dps = 50000.0;
 
-/// The median |accel| of a foot IMU recording (at rest, walking, kicking: most
-/// samples near 1 g) lies within these (g); outside, the unit is wrong (m/s^2
-/// read as g), the sensor is dead, saturated on every sample, or the data are noise.
-inline constexpr double kMinMedianAccel_g = 0.3;
-inline constexpr double kMaxMedianAccel_g = 3.0;
-
-/// Recordings shorter than this (or than 1 s) are not judged by check_sensor_alive.
-inline constexpr std::size_t kMinSamplesToJudgeSensor = 50;
-
-/// Values in SI: throws kt::InputError for a dead sensor (every accelerometer
-/// axis one constant value) or a median |accel| outside the range above; adds a
-/// "stuck_axis" warning for any other axis that never changes.
-void check_sensor_alive(ImuRecording& rec);
-
 /// t_s[i] = i / rate_hz (file without a time column).
 void synthesize_times(ImuRecording& rec, double rate_hz);
 

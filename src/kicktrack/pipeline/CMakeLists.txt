@@ -2,4 +2,4 @@ kicktrack_module(pipeline
   SOURCES
     analyze.cpp
     segments.cpp
-  DEPS kicktrack_calib kicktrack_motion kicktrack_kick kicktrack_core fmt::fmt)
+  DEPS kicktrack_io kicktrack_calib kicktrack_motion kicktrack_kick kicktrack_core fmt::fmt)

@@ -1,9 +1,10 @@
 #include "kicktrack/pipeline/analyze.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/io/sensor_checks.hpp"
 #include "kicktrack/kick/kick_frame.hpp"
 #include "kicktrack/pipeline/segments.hpp"
 
@@ -43,6 +44,7 @@ std::string span_text(const ImuRecording& rec, const Segment& g) {
 
 Analysis analyze(ImuRecording rec, const AnalyzeSettings& s) {
   s.validate();
+  io::check_sensor_alive(rec);  // a dead, saturated or mislabelled sensor is refused before any work
   Analysis a;
   ImuRecording input = s.calibration ? calib::apply_calibration(rec, *s.calibration) : std::move(rec);
   const std::vector<Segment> segments = split_at_gaps(input, s.max_gap_s);
@@ -66,9 +68,10 @@ Analysis analyze(ImuRecording rec, const AnalyzeSettings& s) {
   for (const Segment& g : segments) {
     const double span_s = input.t_s[g.end - 1] - input.t_s[g.begin];
     if (g.size() < 2 || span_s < s.min_segment_s) {
-      a.warnings.push_back({"segment_left_out", "the samples " + span_text(input, g) +
-                                                    " between time gaps are too short to reconstruct; left out",
-                            input.t_s[g.begin]});
+      a.warnings.push_back(
+          {"segment_left_out",
+           "the samples " + span_text(input, g) + " between time gaps are too short to reconstruct; left out",
+           input.t_s[g.begin]});
       continue;
     }
     const ImuRecording seg = slice(input, g);
@@ -77,24 +80,30 @@ Analysis analyze(ImuRecording rec, const AnalyzeSettings& s) {
       analyze_segment(seg, s, a.recording.size(), part);
     } catch (const InputError& e) {
       if (first_error.empty()) first_error = e.what();
-      a.warnings.push_back({"segment_left_out", "the samples " + span_text(input, g) +
-                                                    " between time gaps cannot be reconstructed (" + e.detail() +
-                                                    "); left out",
+      a.warnings.push_back({"segment_left_out",
+                            "the samples " + span_text(input, g) + " between time gaps cannot be reconstructed (" +
+                                e.detail() + "); left out",
                             input.t_s[g.begin]});
       continue;
     }
-    a.warnings.push_back({"segment", "the samples " + span_text(input, g) +
-                                         " are reconstructed on their own (time gaps around them)",
-                          input.t_s[g.begin]});
+    a.warnings.push_back(
+        {"segment", "the samples " + span_text(input, g) + " are reconstructed on their own (time gaps around them)",
+         input.t_s[g.begin]});
+    const std::vector<std::uint8_t>& still = part.reconstruction.stationary;
+    if (!still.empty() && ((g.begin > 0 && still.front() == 0) || (g.end < input.size() && still.back() == 0)))
+      a.warnings.push_back({"gap_in_motion",
+                            "a time gap at an end of the samples " + span_text(input, g) +
+                                " interrupts a motion: a kick through the gap is not measured",
+                            input.t_s[still.back() == 0 && g.end < input.size() ? g.end - 1 : g.begin]});
     append(a.recording, seg);
     append(a.reconstruction, part.reconstruction);
     a.kicks.insert(a.kicks.end(), part.kicks.begin(), part.kicks.end());
     kick_warnings.insert(kick_warnings.end(), part.warnings.begin(), part.warnings.end());
   }
   if (a.recording.size() == 0)
-    throw InputError({input.source, {}, {}},
-                     "no segment between the time gaps can be reconstructed" +
-                         (first_error.empty() ? std::string(" (all shorter than the minimum)") : " (" + first_error + ")"));
+    throw InputError({input.source, {}, {}}, "no segment between the time gaps can be reconstructed" +
+                                                 (first_error.empty() ? std::string(" (all shorter than the minimum)")
+                                                                      : " (" + first_error + ")"));
   a.warnings.insert(a.warnings.end(), a.reconstruction.warnings.begin(), a.reconstruction.warnings.end());
   a.warnings.insert(a.warnings.end(), kick_warnings.begin(), kick_warnings.end());
   return a;

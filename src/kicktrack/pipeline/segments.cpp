@@ -1,8 +1,8 @@
 #include "kicktrack/pipeline/segments.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "kicktrack/core/error.hpp"
 
@@ -27,7 +27,8 @@ namespace {
 
 template <typename T>
 void copy_range(const std::vector<T>& from, std::vector<T>& to, const Segment& s) {
-  if (from.size() >= s.end) to.assign(from.begin() + static_cast<std::ptrdiff_t>(s.begin), from.begin() + static_cast<std::ptrdiff_t>(s.end));
+  if (from.size() >= s.end)
+    to.assign(from.begin() + static_cast<std::ptrdiff_t>(s.begin), from.begin() + static_cast<std::ptrdiff_t>(s.end));
 }
 
 template <typename T>

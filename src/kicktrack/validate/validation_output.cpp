@@ -1,6 +1,7 @@
 #include "kicktrack/validate/validation_output.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -145,6 +146,9 @@ std::string aligned_csv(const KickValidation& k) {
       "vx_imu_mps,vy_imu_mps,vz_imu_mps,vx_video_mps,vy_video_mps,vz_video_mps\n";
   for (std::size_t i = 0; i < k.t_s.size(); ++i) {
     const Vec3 &pi = k.p_imu_m[i], &pv = k.p_video_m[i], &vi = k.v_imu_mps[i], &vv = k.v_video_mps[i];
+    if (!(std::isfinite(k.t_s[i]) && std::isfinite(k.time_offset_s) && pi.allFinite() && pv.allFinite() &&
+          vi.allFinite() && vv.allFinite()))  // no output holds NaN or inf
+      throw std::logic_error(fmt::format("aligned.csv: row {} is not finite", i + 1));
     out += fmt::format("{:.6f},{:.6f},{:d},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f}\n",
                        k.t_s[i], k.t_s[i] + k.time_offset_s, k.in_kick[i], pi.x(), pi.y(), pi.z(), pv.x(), pv.y(),
                        pv.z(), vi.x(), vi.y(), vi.z(), vv.x(), vv.y(), vv.z());

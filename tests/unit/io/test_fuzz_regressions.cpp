@@ -44,8 +44,8 @@ TEST(FuzzRegressions, EveryFileGivesAResultOrAnInputError) {
     if (!e.is_regular_file() || e.path().parent_path() == root) continue;  // fuzz/*.cpp, CMakeLists.txt
     const std::string text = slurp(e.path());
     ++files;
-    for (const kt::io::Format format : {kt::io::Format::Auto, kt::io::Format::Icm20649Hex, kt::io::Format::XioCsv,
-                                        kt::io::Format::Csv}) {
+    for (const kt::io::Format format :
+         {kt::io::Format::Auto, kt::io::Format::Icm20649Hex, kt::io::Format::XioCsv, kt::io::Format::Csv}) {
       kt::io::ReadSettings s;
       s.format = format;
       input_error_or_result(e.path(), "parse_recording", [&] {
@@ -55,11 +55,11 @@ TEST(FuzzRegressions, EveryFileGivesAResultOrAnInputError) {
               << e.path() << " sample " << i;
       });
     }
-    input_error_or_result(e.path(), "parse_tracker_export", [&] { (void)kt::validate::parse_tracker_export(text, "f", {}); });
+    input_error_or_result(e.path(), "parse_tracker_export",
+                          [&] { (void)kt::validate::parse_tracker_export(text, "f", {}); });
     input_error_or_result(e.path(), "parse_kicks_json", [&] { (void)kt::io::parse_kicks_json(text, "f"); });
-    input_error_or_result(e.path(), "calibration_from_json", [&] {
-      (void)kt::calib::calibration_from_json(kt::io::parse_json_text(text, "f"), "f");
-    });
+    input_error_or_result(e.path(), "calibration_from_json",
+                          [&] { (void)kt::calib::calibration_from_json(kt::io::parse_json_text(text, "f"), "f"); });
   }
   EXPECT_GE(files, 15u);
 }

@@ -105,8 +105,13 @@ TEST(RoundTrip, HexLineFormatAndClamping) {
 TEST(RoundTrip, WriterErrors) {
   ImuRecording rec = analytic_recording();
   test::expect_input_error([&] { write_icm20649_hex(rec, "/tmp/x.hex", 12, 4000); }, "", 0, "4, 8, 16 or 30 g");
-  test::expect_input_error([&] { write_xio_csv(rec, "/nonexistent-kicktrack/x.csv"); }, "/nonexistent-kicktrack/x.csv",
-                           0, "cannot open for writing");
+  try {  // an output that cannot be written is kt::OutputError (exit status 4), not bad input
+    write_xio_csv(rec, "/nonexistent-kicktrack/x.csv");
+    ADD_FAILURE() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-kicktrack/x.csv: cannot open the file for writing"), std::string::npos)
+        << e.what();
+  }
   rec.gyro_radps.pop_back();
   test::expect_input_error([&] { write_xio_csv(rec, "/tmp/x.csv"); }, "/tmp/x.csv", 0, "equal lengths expected");
 }
