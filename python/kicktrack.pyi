@@ -146,6 +146,7 @@ def analyze(
     kick_min_peak_speed_mps: Optional[float] = None,
     kick_min_backswing_height_m: Optional[float] = None,
     kick_min_backswing_m: Optional[float] = None,
+    kick_min_peak_to_mean_speed: Optional[float] = None,
     **reader_options: Any,
 ) -> Result: ...
 def simulate(

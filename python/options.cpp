@@ -183,6 +183,7 @@ AnalyzeSettings take_analyze_settings(Keywords& kw, const std::string& method) {
   if (auto v = kw.number("kick_min_peak_speed_mps")) k.min_peak_speed_mps = *v;
   if (auto v = kw.number("kick_min_backswing_height_m")) k.min_backswing_height_m = *v;
   if (auto v = kw.number("kick_min_backswing_m")) k.min_backswing_retreat_m = *v;
+  if (auto v = kw.number("kick_min_peak_to_mean_speed")) k.min_peak_to_mean_speed = *v;
   s.validate();
   return s;
 }
@@ -201,7 +202,8 @@ const std::vector<std::string>& analyze_option_names() {
                                               "smoothed_level_ground_sigma_m",
                                               "kick_min_peak_speed_mps",
                                               "kick_min_backswing_height_m",
-                                              "kick_min_backswing_m"};
+                                              "kick_min_backswing_m",
+                                              "kick_min_peak_to_mean_speed"};
   return names;
 }
 

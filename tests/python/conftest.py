@@ -30,10 +30,11 @@ def run_cli(*args, check=True):
     return proc
 
 
-def cli_error(*args):
-    """The message of a failing command line (its stderr without the 'kicktrack: error: ' prefix)."""
+def cli_error(*args, status=None):
+    """The message of a failing command line (its stderr without the 'kicktrack: error: ' prefix);
+    its exit status is `status` when given, else 1 (bad input) or 2 (a bad option value)."""
     proc = run_cli(*args, check=False)
-    assert proc.returncode == 1, (proc.returncode, proc.stderr)
+    assert proc.returncode == status if status is not None else proc.returncode in (1, 2), (proc.returncode, proc.stderr)
     line = proc.stderr.strip().splitlines()[-1]
     prefix = "kicktrack: error: "
     assert line.startswith(prefix), line

@@ -81,7 +81,7 @@ SETTING_ERRORS = [
 
 @pytest.mark.parametrize("name, value, option", SETTING_ERRORS)
 def test_bad_setting_same_message_as_cli(kicktrack, tmp_path, example_recording, name, value, option):
-    message = cli_error("analyze", example_recording, "--out", tmp_path / "out", f"{option}={value}")
+    message = cli_error("analyze", example_recording, "--out", tmp_path / "out", f"{option}={value}", status=2)
     with pytest.raises(kicktrack.InputError) as err:
         kicktrack.analyze(example_recording, **{name: value})
     assert str(err.value) == message
@@ -99,7 +99,7 @@ def test_malformed_file_names_file_and_line(kicktrack, tmp_path):
     bad = tmp_path / "bad.csv"
     rows = ["t,ax,ay,az,gx,gy,gz"] + [f"{k * 0.01:.2f},0,0,1,0,0,0" for k in range(5)] + ["0.05,0,zero,1,0,0,0"]
     bad.write_text("\n".join(rows) + "\n")
-    message = cli_error("analyze", bad, "--out", tmp_path / "out")
+    message = cli_error("analyze", bad, "--out", tmp_path / "out", status=1)
     with pytest.raises(kicktrack.InputError) as err:
         kicktrack.read(bad)
     assert str(err.value) == message

@@ -124,9 +124,9 @@ def test_layouts_that_are_fine(kicktrack):
         np.testing.assert_array_equal(rec.t_s, reference.t_s, err_msg=name)
     as_float32 = kicktrack.Recording(t.astype(np.float32), a.astype(np.float32), g.astype(np.float32))
     np.testing.assert_allclose(as_float32.accel_mps2, a, rtol=1e-6)
-    as_int = kicktrack.Recording(np.arange(N) * 10, np.tile([0, 0, 10], (N, 1)), np.zeros((N, 3), dtype=np.int16),
-                                 rate_hz=100)
-    assert as_int.t_s[-1] == 10 * (N - 1)
+    as_int = kicktrack.Recording(np.arange(N), np.tile([0, 0, 10], (N, 1)), np.zeros((N, 3), dtype=np.int16))
+    assert as_int.t_s[-1] == N - 1  # integer seconds (1 Hz, the lowest rate the library takes)
+    assert as_int.accel_mps2[0, 2] == 10.0
 
 
 def awkward_cases():
