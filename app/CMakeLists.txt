@@ -6,6 +6,7 @@ add_executable(kicktrack_cli
   cmd_calibrate.cpp
   simulate_calibration_scenario.cpp
   cmd_validate.cpp
-  cmd_report.cpp)
+  cmd_report.cpp
+  terminal.cpp)
 set_target_properties(kicktrack_cli PROPERTIES OUTPUT_NAME kicktrack)
 target_link_libraries(kicktrack_cli PRIVATE kicktrack::kicktrack CLI11::CLI11 fmt::fmt Threads::Threads kicktrack_options)

@@ -1,5 +1,5 @@
 // `kicktrack analyze INPUT... --out DIR`: reconstruct every kick of a recording
-// and write the contract files (kicks.json, trajectory.csv; attitude.csv with
+// and write the contract files (kicks.json, kicks.csv, trajectory.csv; attitude.csv with
 // --attitude or --report, signals.csv with --signals or --report) atomically.
 #include <fmt/format.h>
 
@@ -22,6 +22,7 @@
 #include "kicktrack/pipeline/analyze.hpp"
 #include "kicktrack/report/report.hpp"
 #include "reader_options.hpp"
+#include "terminal.hpp"
 
 namespace kt::app {
 
@@ -40,11 +41,20 @@ struct AnalyzeOptions {
   bool signals = false;   // signals.csv (opt-in: it repeats the input; --report implies it)
   bool quiet = false;
   unsigned jobs = 0;
+  SessionInfo session;  // --player, --foot, --session-date
   io::ReadSettings read;
   AnalyzeSettings analyze;
 };
 
-/// One line per kick, then the warnings.
+/// What one input gave: the lines for stdout, the warnings for stderr.
+struct OneResult {
+  std::string summary;  ///< one line per kick, then the files written
+  std::vector<Warning> warnings;
+  std::vector<KickMetrics> kicks;  ///< warnings name the kick their time falls in
+  double t0_s = 0.0;               ///< the recording's first time stamp
+};
+
+/// One line per kick (number from 1, flags named).
 std::string summary(const std::string& input, const Analysis& a) {
   std::string s = fmt::format("{}: {} kick{} ({})\n", input, a.kicks.size(), a.kicks.size() == 1 ? "" : "s",
                               to_string(*a.reconstruction.method));
@@ -52,23 +62,42 @@ std::string summary(const std::string& input, const Analysis& a) {
     const KickMetrics& k = a.kicks[i];
     std::string sigma_v = k.peak_speed_sigma_mps ? fmt::format(" ± {:.2f}", *k.peak_speed_sigma_mps) : "";
     std::string sigma_h = k.backswing_height_sigma_m ? fmt::format(" ± {:.3f}", *k.backswing_height_sigma_m) : "";
+    std::string flags;
+    if (i < a.plausibility.size())
+      for (const std::string& f : a.plausibility[i].flags) flags += "  [" + f + "]";
     s += fmt::format(
         "  kick {}: {:.2f}-{:.2f} s  peak speed {:.2f}{} m/s at {:.2f} s  backswing height {:.3f}{} m at {:.2f} s  "
-        "path {:.2f} m{}\n",
+        "path {:.2f} m{}{}\n",
         i + 1, k.start_s, k.end_s, k.peak_speed_mps, sigma_v, k.peak_speed_time_s, k.backswing_height_m, sigma_h,
         k.backswing_top_time_s, k.path_length_m,
-        k.saturated_samples ? fmt::format("  ({} saturated samples)", k.saturated_samples) : "");
+        k.saturated_samples ? fmt::format("  ({} saturated samples)", k.saturated_samples) : "", flags);
   }
-  for (const Warning& w : a.warnings) s += fmt::format("  warning: {}\n", w.message);
   return s;
 }
 
-/// Analyzes one file into one folder; returns the summary text.
-std::string run_one(const std::string& input, const fs::path& out, const AnalyzeOptions& o) {
+/// The files an analysis folder holds after write_analysis (and the report).
+std::string written(const fs::path& out, const io::AnalysisResult& r, bool report) {
+  std::string s = fmt::format("  wrote {}, {}, {}", (out / "kicks.json").string(), (out / "kicks.csv").string(),
+                              (out / "trajectory.csv").string());
+  if (r.write_attitude && !r.reconstruction->trajectory.q_world_sensor.empty())
+    s += ", " + (out / "attitude.csv").string();
+  if (r.write_signals) s += ", " + (out / "signals.csv").string();
+  if (report) s += ", " + (out / "report" / "report.html").string();
+  return s + "\n";
+}
+
+/// Analyzes one file into one folder. `progress` (may be null) moves by 1 per
+/// stage when `stages`, else by 1 at the end.
+OneResult run_one(const std::string& input, const fs::path& out, const AnalyzeOptions& o, Progress* progress,
+                  bool stages) {
+  const std::string name = fs::path(input).filename().string();
+  if (progress && stages) progress->update(0.0, "reading " + name);
   ImuRecording rec = io::read_recording(input, o.read);
   AnalyzeSettings settings = o.analyze;
   if (!o.calibration_file.empty()) settings.calibration = calib::load_compatible_calibration(o.calibration_file, rec, o.read);
+  if (progress && stages) progress->update(1.0, fmt::format("reconstructing {} ({} samples)", name, rec.size()));
   const Analysis a = analyze(std::move(rec), settings);
+  if (progress && stages) progress->update(2.0, o.report ? "writing the files and the report" : "writing the files");
   io::AnalysisResult r;
   r.method = to_string(*a.reconstruction.method);
   r.sample_rate_hz = a.recording.nominal_rate_hz;
@@ -76,6 +105,8 @@ std::string run_one(const std::string& input, const fs::path& out, const Analyze
   r.recording = &a.recording;
   r.reconstruction = &a.reconstruction;
   r.kicks = a.kicks;
+  r.plausibility = a.plausibility;
+  r.session = o.session;
   r.warnings = a.warnings;
   r.write_attitude = o.attitude || o.report;  // the report's sensor axes along the path read attitude.csv
   r.write_signals = o.signals || o.report;  // the report's acceleration and angular-rate figures read signals.csv
@@ -86,10 +117,19 @@ std::string run_one(const std::string& input, const fs::path& out, const Analyze
     render = [&](const fs::path& staging) {
       io::AnalysisDir staged = io::read_analysis_dir(staging);
       staged.dir = out;  // messages name the folder the user asked for
-      report::write_report(staged, nullptr, staging / "report");
+      report::ProgressFn on_kick;
+      if (progress && stages)
+        on_kick = [&](std::size_t done, std::size_t total) {
+          progress->update(2.0 + static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(total, 1)),
+                           fmt::format("report: kick {} of {}", done, total));
+        };
+      report::write_report(staged, nullptr, staging / "report", {}, on_kick);
     };
   io::write_analysis(r, out, render);
-  return summary(input, a);
+  if (progress) progress->update(stages ? 3.0 : 0.0, "");
+  if (progress && !stages) progress->advance(1.0, name);
+  return {summary(input, a) + written(out, r, o.report), a.warnings, a.kicks,
+          a.recording.size() ? a.recording.t_s.front() : 0.0};
 }
 
 /// True for a file in an input folder that may be a recording: a visible
@@ -132,14 +172,21 @@ void run(const AnalyzeOptions& o_in) {
   AnalyzeOptions o = o_in;
   const bool from_folder = expand_folders(o.inputs);
   o.read.validate();
+  o.session.validate();
   o.analyze.method.method = parse_method(o.method);
   // the paper method's attitude per sample is only needed for attitude.csv (and the report's sensor axes)
   o.analyze.method.paper.attitude_per_sample = o.attitude || o.report;
   o.analyze.frame = o.frame == "kick" ? OutputFrame::Kick : OutputFrame::World;
   o.analyze.validate();
   if (o.inputs.size() == 1 && !from_folder) {
-    const std::string s = run_one(o.inputs[0], o.out_dir, o);
-    if (!o.quiet) fmt::print("{}", s);
+    OneResult one;
+    {
+      Progress progress(!o.quiet, 3.0);
+      one = run_one(o.inputs[0], o.out_dir, o, &progress, true);
+    }
+    if (!o.quiet) fmt::print("{}", one.summary);
+    std::fflush(stdout);
+    print_warnings(one.warnings, one.kicks, one.t0_s);
     return;
   }
   // Several inputs: one output folder each (named after the input file), in parallel.
@@ -151,25 +198,35 @@ void run(const AnalyzeOptions& o_in) {
     outs.push_back(fs::path(o.out_dir) / stem);
   }
   const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::string> summaries(o.inputs.size());
+  std::vector<OneResult> results(o.inputs.size());
   std::vector<std::string> errors(o.inputs.size());
   std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i; (i = next++) < o.inputs.size();) {
-      try {
-        summaries[i] = run_one(o.inputs[i], outs[i], o);
-      } catch (const InputError& e) {
-        errors[i] = e.what();
+  {
+    Progress progress(!o.quiet, static_cast<double>(o.inputs.size()));
+    progress.update(0.0, fmt::format("{} recordings", o.inputs.size()));
+    auto worker = [&] {
+      for (std::size_t i; (i = next++) < o.inputs.size();) {
+        try {
+          results[i] = run_one(o.inputs[i], outs[i], o, &progress, false);
+        } catch (const InputError& e) {
+          errors[i] = e.what();
+          progress.advance(1.0, fs::path(o.inputs[i]).filename().string());
+        }
       }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned j = 0; j < std::min<std::size_t>(jobs, o.inputs.size()); ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+    };
+    std::vector<std::thread> pool;
+    for (unsigned j = 0; j < std::min<std::size_t>(jobs, o.inputs.size()); ++j) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
   std::size_t failed = 0;
+  for (std::size_t i = 0; i < o.inputs.size(); ++i)
+    if (!o.quiet && errors[i].empty()) fmt::print("{}", results[i].summary);
+  std::fflush(stdout);
   for (std::size_t i = 0; i < o.inputs.size(); ++i) {
-    if (!o.quiet && errors[i].empty()) fmt::print("{}", summaries[i]);
-    if (!errors[i].empty()) {
+    if (errors[i].empty()) {
+      print_warnings(results[i].warnings, results[i].kicks, results[i].t0_s,
+                     fs::path(o.inputs[i]).filename().string() + ": ");
+    } else {
       fmt::print(stderr, "kicktrack: error: {}\n", errors[i]);
       ++failed;
     }
@@ -200,7 +257,12 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_flag("--signals", o->signals,
                 "also write signals.csv: the input in SI units with the stationary and saturated flags per sample");
   cmd->add_flag("--report", o->report, "also write the HTML report and SVG figures into DIR/report/ (implies --attitude and --signals)");
-  cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
+  cmd->add_flag("-q,--quiet", o->quiet, "no progress bar and no kick lines (warnings still go to stderr)");
+  cmd->add_option("--player", o->session.player, "player's name, stored in kicks.json and kicks.csv, shown in the report");
+  cmd->add_option("--foot", o->session.foot, "kicking foot the sensor is on")->check(CLI::IsMember({"left", "right"}));
+  cmd->add_option("--session-date", o->session.session_date,
+                  "date (and start time) of the recording's first sample: YYYY-MM-DD or YYYY-MM-DDTHH:MM[:SS]; "
+                  "with a time, kicks are shown at their clock time");
   cmd->add_option("-j,--jobs", o->jobs, "parallel jobs for several inputs (default: all cores)");
   add_reader_options(cmd, o->read);
 

@@ -77,10 +77,10 @@ std::vector<Job> read_batch(const fs::path& list) {
       try {
         std::size_t used = 0;
         const int k = std::stoi(f[3], &used);
-        if (used != f[3].size() || k < 0) throw std::invalid_argument(f[3]);
-        j.kick = static_cast<std::size_t>(k);
+        if (used != f[3].size() || k < 1) throw std::invalid_argument(f[3]);
+        j.kick = static_cast<std::size_t>(k - 1);  // kicks are numbered from 1, as in kicks.json
       } catch (const std::exception&) {
-        throw InputError({list.string(), n, {}}, "expected a kick index (0, 1, ...) or '-' in the 4th field, got '" + f[3] + "'");
+        throw InputError({list.string(), n, {}}, "expected a kick number (1, 2, ... as in kicks.json) or '-' in the 4th field, got '" + f[3] + "'");
       }
     }
     for (std::size_t k = 4; k < f.size(); ++k) j.in.label += (k > 4 ? " " : "") + f[k];
@@ -100,7 +100,7 @@ ValidationSettings settings_from(ValidateOptions& o) {
   s.fixed_offset_s = o.time_offset_s;
   s.origin = o.origin == "rest" ? OriginAlignment::rest_before_kick : OriginAlignment::least_squares;
   s.fit_window = o.fit_window == "whole-kick" ? FitWindow::whole_kick : FitWindow::start_to_peak;
-  if (o.kick >= 0) s.kick_index = static_cast<std::size_t>(o.kick);
+  if (o.kick >= 1) s.kick_index = static_cast<std::size_t>(o.kick - 1);  // --kick counts from 1
   s.validate();
   return s;
 }
@@ -127,7 +127,7 @@ KickValidation run_one(const Job& job, const ValidateOptions& o, const TwoViewSe
 
 void print_summary(const KickValidation& k) {
   fmt::print("kick {} (IMU {:.3f}..{:.3f} s): video clock offset {:+.4f} s (speed r = {:.4f}), heading {:.1f} deg\n",
-             k.kick_index, k.kick_start_s, k.kick_end_s, k.time_offset_s, k.speed_correlation,
+             k.kick_index + 1, k.kick_start_s, k.kick_end_s, k.time_offset_s, k.speed_correlation,
              k.space.heading_rad * 180.0 / 3.14159265358979);
   fmt::print("  views: front minus side {:+.4f} s, height RMS difference {:.4f} m\n", k.front_minus_side_s,
              k.common_axis_rms_difference_m);
@@ -205,8 +205,8 @@ void add_validate_command(CLI::App& app) {
   cmd->add_option("--batch", o->batch, "list of kicks, one 'IMU_DIR SIDE FRONT [KICK|-] [LABEL]' per line; prints Table 1");
   cmd->add_flag("--keep-going", o->keep_going,
                 "batch: list a kick that cannot be validated under \"failed\" and go on with the others");
-  cmd->add_option("--kick", o->kick, "kick of kicks.json to validate (0-based; default: the best-matching one)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--kick", o->kick, "kick of kicks.json to validate (its number, from 1; default: the best-matching one)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--time-align", o->time_align, "speed-correlation (default), motion-start (the paper's) or fixed")
       ->check(CLI::IsMember({"speed-correlation", "motion-start", "fixed"}));
   cmd->add_option("--time-offset-s", o->time_offset_s, "video time minus IMU time, for --time-align fixed");

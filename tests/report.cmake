@@ -4,6 +4,7 @@ kicktrack_test(report_tests
     unit/report/test_plots.cpp
     unit/report/test_figures.cpp
     unit/report/test_cli.cpp
+    unit/report/test_layout.cpp
     unit/report/analytic_kick.cpp
     unit/report/xml_check.cpp
   DEPS nlohmann_json::nlohmann_json fmt::fmt)
@@ -30,6 +31,19 @@ add_test(NAME report_example_analyze
           --out ${KT_BROWSER_DIR}/example --report)
 set_tests_properties(report_example_analyze PROPERTIES FIXTURES_SETUP report_example_page)
 
+# A long session (1 h at 100 Hz, about 600 kicks: tests/browser/session_fixture.cpp), made once per
+# test run -> `analyze --report` as a user would -> tests/browser/session_test.mjs.
+add_executable(session_fixture browser/session_fixture.cpp)
+target_link_libraries(session_fixture PRIVATE kicktrack::kicktrack kicktrack_options)
+set(KT_SESSION_DIR ${KT_BROWSER_DIR}/session)
+add_test(NAME report_session_fixture COMMAND session_fixture ${KT_SESSION_DIR}/recording.csv 3600 100)
+add_test(NAME report_session_analyze
+  COMMAND kicktrack_cli analyze ${KT_SESSION_DIR}/recording.csv --out ${KT_SESSION_DIR}/analysis --report -q
+          --player "Test Player" --foot right --session-date 2026-03-01T10:00:00)
+set_tests_properties(report_session_fixture PROPERTIES FIXTURES_SETUP report_session_recording)
+set_tests_properties(report_session_analyze PROPERTIES FIXTURES_REQUIRED report_session_recording
+                                                       FIXTURES_SETUP report_session_page TIMEOUT 300)
+
 find_program(KICKTRACK_NODE NAMES node nodejs)
 find_program(KICKTRACK_CHROMIUM NAMES chromium PATHS /usr/bin NO_DEFAULT_PATH)
 if(KICKTRACK_NODE AND KICKTRACK_CHROMIUM)
@@ -41,11 +55,17 @@ if(KICKTRACK_NODE AND KICKTRACK_CHROMIUM)
     COMMAND ${KICKTRACK_NODE} ${PROJECT_SOURCE_DIR}/tests/browser/report_test.mjs
             ${KT_BROWSER_DIR}/example/report/report.html ${KT_BROWSER_DIR}/screenshots-example)
   set_tests_properties(report_browser_example PROPERTIES ENVIRONMENT "KICKTRACK_CHROMIUM=${KICKTRACK_CHROMIUM}")
+  add_test(NAME report_browser_session
+    COMMAND ${KICKTRACK_NODE} ${PROJECT_SOURCE_DIR}/tests/browser/session_test.mjs
+            ${KT_SESSION_DIR}/analysis/report/report.html ${KT_BROWSER_DIR}/screenshots-session --min-kicks 400)
+  set_tests_properties(report_browser_session PROPERTIES ENVIRONMENT "KICKTRACK_CHROMIUM=${KICKTRACK_CHROMIUM}")
 else()
   # missing tools must fail the suite, not skip it silently
   add_test(NAME report_browser
     COMMAND sh -c "echo 'report_browser: needs node and /usr/bin/chromium (scripts/install-deps.sh, scripts/install-web.sh): node=${KICKTRACK_NODE} chromium=${KICKTRACK_CHROMIUM}' >&2; exit 1")
   add_test(NAME report_browser_example COMMAND sh -c "echo 'report_browser_example: needs node and chromium' >&2; exit 1")
+  add_test(NAME report_browser_session COMMAND sh -c "echo 'report_browser_session: needs node and chromium' >&2; exit 1")
 endif()
+set_tests_properties(report_browser_session PROPERTIES FIXTURES_REQUIRED report_session_page TIMEOUT 240)
 set_tests_properties(report_browser PROPERTIES FIXTURES_REQUIRED report_browser_page TIMEOUT 240)
 set_tests_properties(report_browser_example PROPERTIES FIXTURES_REQUIRED report_example_page TIMEOUT 240)

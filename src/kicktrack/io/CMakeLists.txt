@@ -1,6 +1,7 @@
 kicktrack_module(io
   SOURCES
     write_results.cpp
+    write_kicks_csv.cpp
     atomic_dir.cpp
     read_results.cpp
     csv_out.cpp

@@ -93,6 +93,14 @@ AnalysisDir parse_kicks_json(const std::string& text, const std::string& source)
     a.method = j.at("method").get<std::string>();
     a.sample_rate_hz = j.at("sample_rate_hz").get<double>();
     a.frame = j.value("frame", std::string("world"));
+    auto text = [&](const char* key) {
+      return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+    };
+    a.session.player = text("player");
+    a.session.foot = text("foot");
+    a.session.session_date = text("session_date");
+    a.source = text("source");
+    a.duration_s = number_or(j, "duration_s", 0.0);
     for (const json& w : j.at("warnings")) {
       Warning wr{w.value("code", std::string()), w.value("message", std::string()), std::nullopt};
       if (w.contains("time_s") && w["time_s"].is_number()) wr.time_s = w["time_s"].get<double>();
@@ -116,6 +124,12 @@ AnalysisDir parse_kicks_json(const std::string& text, const std::string& source)
         m.backswing_height_sigma_m = k["backswing_height_sigma_m"].get<double>();
       if (k.contains("kick_direction_world")) m.kick_direction_world = vec3(k["kick_direction_world"], source);
       a.kicks.push_back(m);
+      KickPlausibility p;
+      if (k.contains("flags") && k["flags"].is_array())
+        for (const json& f : k["flags"]) p.flags.push_back(f.get<std::string>());
+      if (k.contains("rest_tilt_change_deg") && k["rest_tilt_change_deg"].is_number())
+        p.rest_tilt_change_deg = k["rest_tilt_change_deg"].get<double>();
+      a.plausibility.push_back(std::move(p));
     }
   } catch (const json::exception& e) {
     throw InputError({source, {}, {}}, std::string("not a kicks.json: ") + e.what());

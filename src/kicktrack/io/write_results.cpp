@@ -23,8 +23,9 @@ json warning_json(const Warning& w) {
   return j;
 }
 
-json kick_json(const KickMetrics& k) {
+json kick_json(const KickMetrics& k, std::size_t number, const KickPlausibility* p) {
   json j;
+  j["number"] = number;
   j["start_s"] = num(k.start_s);
   j["end_s"] = num(k.end_s);
   j["peak_speed_mps"] = num(k.peak_speed_mps);
@@ -39,6 +40,8 @@ json kick_json(const KickMetrics& k) {
   j["peak_speed_sigma_mps"] = k.peak_speed_sigma_mps ? num(*k.peak_speed_sigma_mps) : json(nullptr);
   j["backswing_height_sigma_m"] = k.backswing_height_sigma_m ? num(*k.backswing_height_sigma_m) : json(nullptr);
   j["kick_direction_world"] = vec(k.kick_direction_world);
+  j["flags"] = p ? json(p->flags) : json::array();
+  j["rest_tilt_change_deg"] = p && p->rest_tilt_change_deg ? num(*p->rest_tilt_change_deg) : json(nullptr);
   return j;
 }
 
@@ -50,6 +53,10 @@ std::string kicks_json(const AnalysisResult& r) {
   j["sample_rate_hz"] = num(r.sample_rate_hz);
   j["samples"] = r.recording ? r.recording->size() : 0;
   j["frame"] = r.frame;
+  auto text_or_null = [](const std::string& t) { return t.empty() ? json(nullptr) : json(t); };
+  j["player"] = text_or_null(r.session.player);
+  j["foot"] = text_or_null(r.session.foot);
+  j["session_date"] = text_or_null(r.session.session_date);
   if (r.recording) {
     j["source"] = r.recording->source;
     j["format"] = r.recording->format;
@@ -58,7 +65,8 @@ std::string kicks_json(const AnalysisResult& r) {
   j["warnings"] = json::array();
   for (const Warning& w : r.warnings) j["warnings"].push_back(warning_json(w));
   j["kicks"] = json::array();
-  for (const KickMetrics& k : r.kicks) j["kicks"].push_back(kick_json(k));
+  for (std::size_t i = 0; i < r.kicks.size(); ++i)
+    j["kicks"].push_back(kick_json(r.kicks[i], i + 1, i < r.plausibility.size() ? &r.plausibility[i] : nullptr));
   return j.dump(2) + "\n";
 }
 
@@ -111,6 +119,11 @@ void write_analysis(const AnalysisResult& r, const std::filesystem::path& dir,
   {
     TextFile f(out.file("kicks.json"));
     f.write(kicks_json(r));
+    f.close();
+  }
+  {
+    TextFile f(out.file("kicks.csv"));
+    f.write(kicks_csv(r));
     f.close();
   }
   if (r.reconstruction) {

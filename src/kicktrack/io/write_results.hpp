@@ -7,6 +7,8 @@
 
 #include "kicktrack/core/types.hpp"
 #include "kicktrack/kick/metrics.hpp"
+#include "kicktrack/kick/plausibility.hpp"
+#include "kicktrack/kick/session_info.hpp"
 
 namespace kt::io {
 
@@ -18,7 +20,9 @@ struct AnalysisResult {
   const ImuRecording* recording = nullptr;
   const Reconstruction* reconstruction = nullptr;
   std::vector<KickMetrics> kicks;
-  std::vector<Warning> warnings;  ///< all warnings (reader, method, kick detection)
+  std::vector<KickPlausibility> plausibility;  ///< one per kick, or empty (no flags)
+  SessionInfo session;                         ///< player, foot, session date (may be empty)
+  std::vector<Warning> warnings;  ///< all warnings (reader, method, kick detection, plausibility)
   /// Also write attitude.csv (q_world_sensor per sample, when the method gives one;
   /// `analyze --attitude`, implied by --report). Not a contract file: 52 B/sample.
   bool write_attitude = false;
@@ -30,7 +34,10 @@ struct AnalysisResult {
 /// kicks.json as a JSON text (the contract: method, sample_rate_hz, samples, warnings, kicks).
 std::string kicks_json(const AnalysisResult& result);
 
-/// Writes kicks.json and trajectory.csv (the contract files), and, when asked,
+/// kicks.csv as text: one row per kick, units in the headers (io/write_kicks_csv.cpp).
+std::string kicks_csv(const AnalysisResult& result);
+
+/// Writes kicks.json, kicks.csv and trajectory.csv (the contract files), and, when asked,
 /// attitude.csv (result.write_attitude, when the method gives an attitude) and
 /// signals.csv (result.write_signals) into `dir` atomically: everything goes to a
 /// temporary sibling folder first and is moved into place only when all files are complete.

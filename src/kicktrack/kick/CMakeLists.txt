@@ -2,4 +2,6 @@ kicktrack_module(kick
   SOURCES
     metrics.cpp
     kick_frame.cpp
-  DEPS kicktrack_core)
+    plausibility.cpp
+    session_info.cpp
+  DEPS kicktrack_core fmt::fmt)

@@ -8,6 +8,7 @@ namespace kt {
 void AnalyzeSettings::validate() const {
   method.validate();
   kicks.validate();
+  plausibility.validate();
 }
 
 Analysis analyze(ImuRecording rec, const AnalyzeSettings& s) {
@@ -20,6 +21,9 @@ Analysis analyze(ImuRecording rec, const AnalyzeSettings& s) {
   a.warnings = a.recording.warnings;
   a.warnings.insert(a.warnings.end(), a.reconstruction.warnings.begin(), a.reconstruction.warnings.end());
   a.warnings.insert(a.warnings.end(), det.warnings.begin(), det.warnings.end());
+  PlausibilityResult plausible = check_plausibility(a.recording, a.reconstruction, a.kicks, s.plausibility);
+  a.plausibility = std::move(plausible.kicks);
+  a.warnings.insert(a.warnings.end(), plausible.warnings.begin(), plausible.warnings.end());
   if (s.frame == OutputFrame::Kick) {
     to_kick_frame(a.reconstruction, a.kicks);  // kick/kick_frame.hpp: frame of the first kick
   }

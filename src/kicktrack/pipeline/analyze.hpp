@@ -1,12 +1,14 @@
 #pragma once
 // The whole analysis of one recording, as the paper orders it:
-//   (optional) calibrate -> reconstruct (method) -> detect kicks -> kick metrics -> (optional) kick frame.
+//   (optional) calibrate -> reconstruct (method) -> detect kicks -> kick metrics -> plausibility
+//   -> (optional) kick frame.
 #include <optional>
 #include <vector>
 
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/types.hpp"
 #include "kicktrack/kick/metrics.hpp"
+#include "kicktrack/kick/plausibility.hpp"
 #include "kicktrack/motion/method.hpp"
 
 namespace kt {
@@ -22,6 +24,7 @@ struct AnalyzeSettings {
   std::optional<calib::Calibration> calibration;
   MethodSettings method;
   KickSettings kicks;
+  PlausibilitySettings plausibility;  ///< per-kick flags (kick/plausibility.hpp)
   OutputFrame frame = OutputFrame::World;
   void validate() const;
 };
@@ -30,7 +33,8 @@ struct Analysis {
   ImuRecording recording;  ///< the recording the method ran on: the input, calibrated when a calibration was given
   Reconstruction reconstruction;
   std::vector<KickMetrics> kicks;
-  std::vector<Warning> warnings;  ///< reader + method + kick detection, in that order
+  std::vector<KickPlausibility> plausibility;  ///< one per kick (kick/plausibility.hpp)
+  std::vector<Warning> warnings;  ///< reader + method + kick detection + plausibility, in that order
 };
 
 /// Takes the recording by value (move it in: it comes back in Analysis::recording).

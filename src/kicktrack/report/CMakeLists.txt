@@ -3,7 +3,7 @@
 # generated sources, so the report needs nothing at run time.
 set(KT_REPORT_WEB ${CMAKE_CURRENT_SOURCE_DIR}/web)
 set(KT_REPORT_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set(kt_report_assets viewer_js:viewer.js report_css:report.css)
+set(kt_report_assets viewer_js:viewer.js report_css:report.css session_js:session.js)
 set(kt_report_generated)
 foreach(asset ${kt_report_assets})
   string(REPLACE ":" ";" parts ${asset})
@@ -37,6 +37,9 @@ kicktrack_module(report
     overlay_frame.cpp
     view_data.cpp
     html_page.cpp
+    session_page.cpp
+    plain_words.cpp
+    sessions_page.cpp
     report.cpp
     ${kt_report_generated}
   DEPS kicktrack_core kicktrack_io nlohmann_json::nlohmann_json fmt::fmt)

@@ -8,5 +8,6 @@ namespace kt::report::assets {
 
 std::string_view viewer_js();   ///< web/viewer.js
 std::string_view report_css();  ///< web/report.css
+std::string_view session_js();  ///< web/session.js
 
 }  // namespace kt::report::assets

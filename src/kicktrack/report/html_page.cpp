@@ -6,7 +6,9 @@
 
 #include "kicktrack/report/assets.hpp"
 #include "kicktrack/report/colours.hpp"
+#include "kicktrack/report/session_page.hpp"
 #include "kicktrack/report/svg_document.hpp"
+#include <nlohmann/json.hpp>
 
 namespace kt::report {
 namespace {
@@ -14,55 +16,6 @@ namespace {
 using svg::escape;
 
 std::string fixed(double v, int decimals) { return fmt::format("{:.{}f}", v, decimals); }
-
-std::string with_sigma(double v, const std::optional<double>& sigma, int decimals) {
-  return sigma ? fmt::format("{:.{}f} ± {:.{}f}", v, decimals, *sigma, decimals) : fixed(v, decimals);
-}
-
-double mean_of(const std::vector<double>& x) {
-  double s = 0;
-  for (double v : x) s += v;
-  return x.empty() ? 0.0 : s / static_cast<double>(x.size());
-}
-
-double sd_of(const std::vector<double>& x) {
-  if (x.size() < 2) return 0.0;
-  const double m = mean_of(x);
-  double s = 0;
-  for (double v : x) s += (v - m) * (v - m);
-  return std::sqrt(s / static_cast<double>(x.size() - 1));
-}
-
-std::string summary_table(const io::AnalysisDir& a) {
-  std::string h =
-      "<table class=\"kt-summary\"><thead><tr><th>kick</th><th>start (s)</th><th>end (s)</th><th>duration (s)</th>"
-      "<th>peak speed (m/s)</th><th>at (s)</th><th>backswing height (m)</th><th>top at (s)</th>"
-      "<th>path length (m)</th><th>saturated samples</th></tr></thead><tbody>\n";
-  std::vector<double> cols[5];
-  for (std::size_t k = 0; k < a.kicks.size(); ++k) {
-    const auto& m = a.kicks[k];
-    h += fmt::format(
-        "<tr><td><a href=\"#kick{0}\">kick {0}</a></td><td>{1}</td><td>{2}</td><td>{3}</td><td>{4}</td><td>{5}</td>"
-        "<td>{6}</td><td>{7}</td><td>{8}</td><td>{9}</td></tr>\n",
-        k + 1, fixed(m.start_s, 2), fixed(m.end_s, 2), fixed(m.end_s - m.start_s, 2),
-        with_sigma(m.peak_speed_mps, m.peak_speed_sigma_mps, 2), fixed(m.peak_speed_time_s, 3),
-        with_sigma(m.backswing_height_m, m.backswing_height_sigma_m, 3), fixed(m.backswing_top_time_s, 3),
-        fixed(m.path_length_m, 2), m.saturated_samples);
-    cols[0].push_back(m.end_s - m.start_s);
-    cols[1].push_back(m.peak_speed_mps);
-    cols[2].push_back(m.backswing_height_m);
-    cols[3].push_back(m.path_length_m);
-  }
-  if (a.kicks.size() >= 2) {
-    auto ms = [&](int c, int d) { return fmt::format("{:.{}f} ± {:.{}f}", mean_of(cols[c]), d, sd_of(cols[c]), d); };
-    h += fmt::format(
-        "<tr class=\"kt-mean\"><th>mean ± SD</th><th></th><th></th><th>{}</th><th>{}</th><th></th><th>{}</th><th></th>"
-        "<th>{}</th><th></th></tr>\n",
-        ms(0, 2), ms(1, 2), ms(2, 3), ms(3, 2));
-  }
-  h += "</tbody></table>\n";
-  return h;
-}
 
 /// "velocity_rmse_kick_direction_mps" -> "velocity rmse kick direction (m/s)".
 std::string readable_key(const std::string& key) {
@@ -146,6 +99,12 @@ std::string figure_html(const Figure& f, bool linked) {
                      f.wide ? "wide" : "", escape(f.file_stem), f.svg, escape(f.caption), link);
 }
 
+std::string figures_html(const std::vector<Figure>& figs, bool linked) {
+  std::string h = "<div class=\"figures\">\n";
+  for (const auto& f : figs) h += figure_html(f, linked);
+  return h + "</div>\n";
+}
+
 std::string viewer_html(std::size_t k, bool with_video) {
   std::string legend = fmt::format(
       "<span class=\"legend-key\" style=\"background:{}\"></span>IMU path", colour::imu);
@@ -166,7 +125,8 @@ std::string viewer_html(std::size_t k, bool with_video) {
       "<button type=\"button\" data-view=\"side\">side</button><button type=\"button\" data-view=\"top\">top</button>"
       "</span></div>\n"
       "<div class=\"kt-controls\"><span class=\"kt-readout\"></span></div>\n"
-      "<div class=\"kt-controls note\">Drag to rotate, wheel to zoom, slider or play to move the foot in time. {2}</div>\n</div>\n",
+      "<div class=\"kt-controls note\">Drag to rotate; Ctrl + wheel (or click, then wheel) to zoom; slider or play to move "
+      "the foot in time. {2}</div>\n</div>\n",
       k, k + 1, legend);
 }
 
@@ -186,63 +146,81 @@ std::string script_safe(const std::string& text) {
   return out;
 }
 
+std::string kick_section_html(const io::AnalysisDir& a, std::size_t k, const std::vector<Figure>& figures,
+                              const ValidationData* validation, bool linked) {
+  const auto& m = a.kicks[k];
+  std::string h = fmt::format(
+      "<section id=\"kick{0}\" class=\"kt-kick\"><h2>Kick {0}: {1} <span class=\"u-kmh\">km/h</span><span "
+      "class=\"u-mps\">m/s</span> peak, {2:.2f} m backswing</h2>\n",
+      k + 1, speed_html(m.peak_speed_mps), m.backswing_height_m);
+  h += fmt::format("<p class=\"note\">at {} ({:.2f} s to {:.2f} s); path length {:.2f} m; peak speed at {:.3f} s at "
+                   "({:.2f}, {:.2f}, {:.2f}) m.</p>\n",
+                   time_html(a, m.start_s), m.start_s, m.end_s, m.path_length_m, m.peak_speed_time_s,
+                   m.peak_speed_position_m.x(), m.peak_speed_position_m.y(), m.peak_speed_position_m.z());
+  if (k < a.plausibility.size() && !a.plausibility[k].flags.empty())
+    h += "<p class=\"kt-flag-note\">This kick is flagged: see the warnings at the top of the page.</p>\n";
+  h += viewer_html(k, validation && validation->samples.size() > 0);
+  if (validation)
+    if (const ValidationMetrics* vm = validation->for_kick(k))
+      h += "<h3>Validation of this kick</h3>\n" + validation_table(*vm);
+  h += figures_html(figures, linked);
+  return h + "</section>\n";
+}
+
+std::string kick_detail_script(std::size_t number, const std::string& section_html, const std::string& view_json) {
+  return fmt::format("window.ktKickDetail({}, {}, {});\n", number, script_safe(nlohmann::json(section_html).dump()),
+                     script_safe(view_json));
+}
+
 std::string report_html(const PageContent& c, const ReportSettings& s) {
   const io::AnalysisDir& a = *c.analysis;
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                   "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-  h += fmt::format("<title>{}</title>\n<style>\n{}</style>\n</head>\n<body>\n", escape(s.title), assets::report_css());
-  const double duration = a.trajectory.size() > 1 ? a.trajectory.t_s.back() - a.trajectory.t_s.front() : 0.0;
-  h += fmt::format("<header><h1>{}</h1><p>{} · method <b>{}</b> · {:.0f} Hz · {} samples ({:.1f} s) · {} kick{}{}</p></header>\n",
-                   escape(s.title), escape(a.dir.string()), escape(a.method), a.sample_rate_hz, a.trajectory.size(),
-                   duration, a.kicks.size(), a.kicks.size() == 1 ? "" : "s",
-                   c.validation ? " · validated against video" : "");
-  h += "<main>\n<section id=\"summary\"><h2>Summary</h2>\n";
-  if (a.kicks.empty())
+  h += fmt::format("<title>{}</title>\n<style>\n{}</style>\n</head>\n", escape(s.title), assets::report_css());
+  h += fmt::format("<body class=\"kmh{}\">\n", a.session.start_clock_s() ? " clock" : "");
+  h += session_header_html(a, s, c.validation != nullptr);
+  h += "<main>\n<section id=\"summary\"><h2>Session</h2>\n";
+  h += warnings_html(a);
+  if (a.kicks.empty()) {
     h += "<p>No kick was detected in this recording.</p>\n";
-  else
-    h += summary_table(a);
-  h += "<p class=\"note\">Heights are relative to the sensor's rest height just before each kick; positions in the "
-       "world frame (z up, origin at the first sample, x the sensor's initial heading).</p>\n";
-  if (!a.warnings.empty()) {
-    h += "<h3>Warnings</h3><ul class=\"warnings\">\n";
-    for (const auto& w : a.warnings) h += fmt::format("<li>{}</li>\n", escape(w.message));
-    h += "</ul>\n";
+  } else {
+    h += top_kicks_html(a);
+    h += "<p class=\"note\">Click a kick to see its detail and to highlight it in the figures; click a column "
+         "heading to sort. Heights are relative to the sensor's rest height just before each kick.</p>\n";
+    h += kick_table_html(a);
   }
+  std::vector<Figure> over_time, around_peak;
+  for (const Figure& f : c.comparison)
+    (f.file_stem == "kicks_speed" || f.file_stem == "kicks_height" ? around_peak : over_time).push_back(f);
+  h += figures_html(over_time, s.write_svg_files);
   h += figure_html(c.session, s.write_svg_files);
   h += "</section>\n";
-  if (!c.comparison.empty()) {
-    h += "<section id=\"comparison\"><h2>Comparison of the kicks</h2>\n"
-         "<p class=\"note\">The table above compares the numbers (last row: mean ± SD over the kicks); here the "
-         "curves of all kicks on common axes.</p>\n<div class=\"figures\">\n";
-    for (const auto& f : c.comparison) h += figure_html(f, s.write_svg_files);
-    h += "</div>\n</section>\n";
+  if (!around_peak.empty()) {
+    h += "<section id=\"comparison\"><h2>Comparison of the kicks</h2>\n<p class=\"note\">The curves of all kicks "
+         "on common axes, aligned at each kick's peak speed: median and 10–90 % band; the selected kick in black.</p>\n";
+    h += figures_html(around_peak, s.write_svg_files) + "</section>\n";
   }
   if (c.validation) {
     h += "<section id=\"validation\"><h2>Validation against video</h2>\n";
     h += fmt::format("<p class=\"note\">From {}{}.</p>\n", escape((c.validation->dir / "validation.json").string()),
                      c.validation->samples.size() ? ", aligned samples: " + escape(c.validation->samples.source) : "");
     h += validation_table(c.validation->overall);
+    h += validation_kicks_html(a, *c.validation);
     for (const auto& n : c.validation->notes) h += fmt::format("<p class=\"note\">{}</p>\n", escape(n));
     h += "</section>\n";
   }
-  for (std::size_t k = 0; k < a.kicks.size(); ++k) {
-    const auto& m = a.kicks[k];
-    h += fmt::format("<section id=\"kick{0}\" class=\"kt-kick\"><h2>Kick {0}: {1:.2f} m/s peak, {2:.2f} m backswing</h2>\n",
-                     k + 1, m.peak_speed_mps, m.backswing_height_m);
-    h += fmt::format("<p class=\"note\">{:.2f} s to {:.2f} s; path length {:.2f} m; peak speed at {:.3f} s at ({:.2f}, {:.2f}, {:.2f}) m.</p>\n",
-                     m.start_s, m.end_s, m.path_length_m, m.peak_speed_time_s, m.peak_speed_position_m.x(),
-                     m.peak_speed_position_m.y(), m.peak_speed_position_m.z());
-    h += viewer_html(k, c.validation && c.validation->samples.size() > 0);
-    if (c.validation && k < c.validation->per_kick.size()) {
-      h += "<h3>Validation of this kick</h3>\n" + validation_table(c.validation->per_kick[k]);
-    }
-    h += "<div class=\"figures\">\n";
-    for (const auto& f : c.kick_figures[k]) h += figure_html(f, s.write_svg_files);
-    h += "</div>\n</section>\n";
-  }
-  h += "</main>\n";
+  h += "<div id=\"kt-details\">\n";
+  if (c.lazy_kicks && !a.kicks.empty())
+    h += "<section id=\"kt-detail-hint\" class=\"note\"><h2>Kick detail</h2><p>Choose a kick in the table to see "
+         "its 3D view and figures here (each is read from kicks/kick&lt;N&gt;.js beside this page).</p></section>\n";
+  for (std::size_t k = 0; k < c.kick_figures.size(); ++k)
+    h += kick_section_html(a, k, c.kick_figures[k], c.validation, s.write_svg_files);
+  h += "</div>\n</main>\n";
   h += "<script type=\"application/json\" id=\"kt-data\">" + script_safe(c.view_data_json) + "</script>\n";
-  h += "<script>\n" + script_safe(std::string(assets::viewer_js())) + "</script>\n</body>\n</html>\n";
+  h += "<script type=\"application/json\" id=\"kt-session\">" + script_safe(c.curves_json) + "</script>\n";
+  h += fmt::format("<script>window.ktLazyKicks = {};</script>\n", c.lazy_kicks ? "true" : "false");
+  h += "<script>\n" + script_safe(std::string(assets::viewer_js())) + "</script>\n";
+  h += "<script>\n" + script_safe(std::string(assets::session_js())) + "</script>\n</body>\n</html>\n";
   return h;
 }
 

@@ -148,7 +148,7 @@ std::vector<Figure> kick_figures(const io::AnalysisDir& a, std::size_t k, const 
   }
   if (kv.overlay) {  // Bland-Altman per axis (Fig. 6)
     const ValidationMetrics* vm =
-        k < v->per_kick.size() ? &v->per_kick[k] : (a.kicks.size() == 1 ? &v->overall : nullptr);
+        v->for_kick(k) ? v->for_kick(k) : (a.kicks.size() == 1 ? &v->overall : nullptr);
     figs.push_back(overlay_time_figure(m, k, v->samples, rows, s));
     figs.push_back(bland_altman_figure(m, k, v->samples, rows, vm, s));
   }

@@ -51,6 +51,27 @@ struct Annotation {
   Annotation(double x_, double y_, std::string t) : x(x_), y(y_), text(std::move(t)) {}
 };
 
+/// A shaded band between two curves lo(x) and hi(x) (e.g. the 10-90 % range of many kicks).
+struct Band {
+  std::string label;  ///< legend text; empty = not in the legend
+  std::vector<double> x, lo, hi;
+  std::string colour = "#999999";
+  double opacity = 0.3;
+  std::string css_class;
+};
+
+/// One way of labelling an axis (m/s or km/h; elapsed or clock time), drawn in
+/// its own <g class="css_class"> with its own ticks: the page shows one of them
+/// (its CSS switches them; a standalone SVG shows the first).
+struct AxisUnits {
+  enum class Format { number, elapsed, clock };
+  std::string css_class;  ///< e.g. "u-mps", "u-kmh", "t-elapsed", "t-clock"
+  std::string label;      ///< the axis label with its unit
+  double scale = 1.0;     ///< shown value = scale * data value + offset (scale > 0)
+  double offset = 0.0;
+  Format format = Format::number;  ///< elapsed: m:ss from seconds; clock: HH:MM from seconds after midnight
+};
+
 struct Plot2DSettings {
   std::string id;  ///< unique among the figures of one page
   double width_px = 640.0;
@@ -62,6 +83,10 @@ struct Plot2DSettings {
   bool y_include_zero = false;
   double font_px = 13.0;
   int x_ticks = 8, y_ticks = 6;
+  std::vector<AxisUnits> x_units, y_units;  ///< empty: one labelling from x_label / y_label
+  /// Adds an empty <g class="kt-highlight" data-map="x0 x1 left width y0 y1 top height"> in the
+  /// clipped plot area, where the page's script draws the selected kick (data -> px).
+  bool highlight_layer = false;
 };
 
 class Plot2D {
@@ -72,6 +97,7 @@ class Plot2D {
   void add(Span s) { spans_.push_back(std::move(s)); }
   void add(RefLine r) { ref_lines_.push_back(std::move(r)); }
   void add(Annotation a) { annotations_.push_back(std::move(a)); }
+  void add(Band b) { bands_.push_back(std::move(b)); }
   /// Forces an axis range (otherwise from the data, padded).
   void set_x_range(Range r) { x_range_ = r; x_fixed_ = true; }
   void set_y_range(Range r) { y_range_ = r; y_fixed_ = true; }
@@ -84,9 +110,17 @@ class Plot2D {
   std::vector<Span> spans_;
   std::vector<RefLine> ref_lines_;
   std::vector<Annotation> annotations_;
+  std::vector<Band> bands_;
   Range x_range_, y_range_;
   bool x_fixed_ = false, y_fixed_ = false;
 };
+
+/// Ticks for a time axis in seconds: steps of 1, 2, 5, 10, 15, 30 s, 1, 2, 5, 10, 15, 30 min, 1, 2 h.
+Ticks time_ticks(Range r_s, int target_count);
+
+/// "m:ss" (or "h:mm:ss") of seconds; "HH:MM" (or "HH:MM:SS" when `seconds`) of seconds after midnight.
+std::string elapsed_label(double t_s);
+std::string clock_label(double clock_s, bool seconds);
 
 /// Draws one marker shape centred at (x, y) px as an SVG element string.
 std::string marker_element(Marker m, double x_px, double y_px, double r_px, const std::string& colour,

@@ -1,5 +1,8 @@
 #include "kicktrack/report/plot3d.hpp"
 
+#include <array>
+#include <tuple>
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -86,9 +89,19 @@ std::string Plot3D::svg() const {
     ex += w;
   }
   const double top = legend_top + rows * (f + 6.0) + 6.0, margin = 3.2 * f;
+  // the floor corner nearest the camera decides where the tick labels go
+  const Vec3 d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  const double x_near = d.x() > 0 ? rx.max : rx.min, x_far = d.x() > 0 ? rx.min : rx.max;
+  const double y_near = d.y() > 0 ? ry.max : ry.min, y_far = d.y() > 0 ? ry.min : ry.max;
+  const double z0 = rz.min;
+  // the camera is fitted to the box's eight corners and the axis labels' anchors beside the floor
   double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
-  for (int k = 0; k < 8; ++k) {
-    const Vec3 c((k & 1) ? rx.max : rx.min, (k & 2) ? ry.max : ry.min, (k & 4) ? rz.max : rz.min);
+  std::vector<Vec3> fit;
+  for (int k = 0; k < 8; ++k)
+    fit.emplace_back((k & 1) ? rx.max : rx.min, (k & 2) ? ry.max : ry.min, (k & 4) ? rz.max : rz.min);
+  for (double x : {rx.min, rx.max}) fit.emplace_back(x, y_near + (y_near - y_far) * 0.22, z0);
+  for (double y : {ry.min, ry.max}) fit.emplace_back(x_near + (x_near - x_far) * 0.22, y, z0);
+  for (const Vec3& c : fit) {
     u0 = std::min(u0, c.dot(cam.right)), u1 = std::max(u1, c.dot(cam.right));
     v0 = std::min(v0, c.dot(cam.up)), v1 = std::max(v1, c.dot(cam.up));
   }
@@ -97,11 +110,27 @@ std::string Plot3D::svg() const {
   cam.cx = margin + 0.5 * aw - cam.scale * 0.5 * (u0 + u1);
   cam.cy = top + margin + 0.5 * ah + cam.scale * 0.5 * (v0 + v1);
 
-  // the floor corner nearest the camera decides where the tick labels go
-  const Vec3 d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-  const double x_near = d.x() > 0 ? rx.max : rx.min, x_far = d.x() > 0 ? rx.min : rx.max;
-  const double y_near = d.y() > 0 ? ry.max : ry.min, y_far = d.y() > 0 ? ry.min : ry.max;
-  const double z0 = rz.min;
+  // every text's box (estimated as text_w wide, one font size high): a tick label that would
+  // touch one already placed (an axis seen nearly end-on) is left out
+  std::vector<std::array<double, 4>> placed;
+  auto box_of = [&](Point at, const std::string& t, const svg::Font& font) {
+    const double w = text_w(t, font.size_px) * 1.05;
+    const double x0 = font.anchor == svg::Anchor::middle ? at.x - 0.5 * w : font.anchor == svg::Anchor::end ? at.x - w : at.x;
+    return std::array<double, 4>{x0 - 1, at.y - 0.8 * font.size_px - 1, x0 + w + 1, at.y + 0.25 * font.size_px + 1};
+  };
+  auto is_free = [&](const std::array<double, 4>& b) {
+    if (b[0] < 0 || b[1] < 0 || b[2] > S.width_px || b[3] > S.height_px) return false;
+    for (const auto& o : placed)
+      if (b[0] < o[2] && o[0] < b[2] && b[1] < o[3] && o[1] < b[3]) return false;
+    return true;
+  };
+  auto place = [&](Point at, const std::string& t, const svg::Font& font, bool always) {
+    const auto b = box_of(at, t, font);
+    if (!always && !is_free(b)) return false;
+    placed.push_back(b);
+    doc.text(at, t, font);
+    return true;
+  };
 
   // --- floor grid and the two back walls' edges
   doc.begin_group("floor");
@@ -119,18 +148,24 @@ std::string Plot3D::svg() const {
   doc.line(cam({x_far, y_far, z0}), cam({x_far, y_far, rz.max}), {colour::frame, 1.0});
   doc.end_group();
 
-  // --- ticks and axis labels
+  // --- axis labels (placed first: they always show), ticks
+  doc.begin_group("axis-labels");
+  {
+    const Point a = cam({0.5 * (rx.min + rx.max), y_near + (y_near - y_far) * 0.22, z0});
+    place({a.x, a.y + 0.35 * f}, "x (m)", {f, svg::Anchor::middle, true, colour::axis_x}, true);
+    const Point b = cam({x_near + (x_near - x_far) * 0.22, 0.5 * (ry.min + ry.max), z0});
+    place({b.x, b.y + 0.35 * f}, "y (m)", {f, svg::Anchor::middle, true, colour::axis_y}, true);
+    const Point c = cam({x_far, y_far, rz.max});
+    place({c.x, c.y - 8}, "z (m)", {f, svg::Anchor::middle, true, colour::axis_z}, true);
+  }
+  doc.end_group();
   const svg::Font tick_font{f - 2, svg::Anchor::middle};
   doc.begin_group("x-axis");
   for (double x : xt.values) {
     const Point p = cam({x, y_near, z0});
     const Point q = cam({x, y_near + (y_near - y_far) * 0.05, z0});
     doc.line(p, q, {colour::frame, 1.0});
-    doc.text({q.x + (q.x - p.x) * 2.2, q.y + (q.y - p.y) * 2.2 + 0.35 * f}, tick_label(x, xt.step), tick_font);
-  }
-  {
-    const Point a = cam({0.5 * (rx.min + rx.max), y_near + (y_near - y_far) * 0.22, z0});
-    doc.text({a.x, a.y + 0.35 * f}, "x (m)", {f, svg::Anchor::middle, true, colour::axis_x});
+    place({q.x + (q.x - p.x) * 2.2, q.y + (q.y - p.y) * 2.2 + 0.35 * f}, tick_label(x, xt.step), tick_font, false);
   }
   doc.end_group();
   doc.begin_group("y-axis");
@@ -138,11 +173,7 @@ std::string Plot3D::svg() const {
     const Point p = cam({x_near, y, z0});
     const Point q = cam({x_near + (x_near - x_far) * 0.05, y, z0});
     doc.line(p, q, {colour::frame, 1.0});
-    doc.text({q.x + (q.x - p.x) * 2.2, q.y + (q.y - p.y) * 2.2 + 0.35 * f}, tick_label(y, yt.step), tick_font);
-  }
-  {
-    const Point a = cam({x_near + (x_near - x_far) * 0.22, 0.5 * (ry.min + ry.max), z0});
-    doc.text({a.x, a.y + 0.35 * f}, "y (m)", {f, svg::Anchor::middle, true, colour::axis_y});
+    place({q.x + (q.x - p.x) * 2.2, q.y + (q.y - p.y) * 2.2 + 0.35 * f}, tick_label(y, yt.step), tick_font, false);
   }
   doc.end_group();
   doc.begin_group("z-axis");
@@ -150,12 +181,8 @@ std::string Plot3D::svg() const {
   for (double z : zt.values) {
     const Point p = cam({x_far, y_far, z});
     doc.line(p, {p.x + (z_left ? -5 : 5), p.y}, {colour::frame, 1.0});
-    doc.text({p.x + (z_left ? -8 : 8), p.y + 0.35 * f}, tick_label(z, zt.step),
-             {f - 2, z_left ? svg::Anchor::end : svg::Anchor::start});
-  }
-  {
-    const Point p = cam({x_far, y_far, rz.max});
-    doc.text({p.x, p.y - 8}, "z (m)", {f, svg::Anchor::middle, true, colour::axis_z});
+    place({p.x + (z_left ? -8 : 8), p.y + 0.35 * f}, tick_label(z, zt.step),
+          {f - 2, z_left ? svg::Anchor::end : svg::Anchor::start}, false);
   }
   doc.end_group();
 
@@ -203,12 +230,23 @@ std::string Plot3D::svg() const {
       }
     doc.end_group();
   }
+  // the title and legend rows are taken; an annotation goes to the first free corner around its point
+  placed.push_back({0, 0, S.width_px, top - 2});
   for (const auto& a : annotations_) {
     const Point q = cam(a.p_world_m);
-    const bool left_side = q.x + text_w(a.text, f - 1) + 12 > S.width_px;
-    svg::Font font{f - 1, left_side ? svg::Anchor::end : svg::Anchor::start, true};
-    font.halo = true;
-    doc.text({left_side ? q.x - 10 : q.x + 10, q.y - 10}, a.text, font);
+    bool done = false;
+    for (const auto& [dx, dy, anchor] : {std::tuple{10.0, -10.0, svg::Anchor::start}, std::tuple{10.0, 10.0 + f, svg::Anchor::start},
+                                         std::tuple{-10.0, -10.0, svg::Anchor::end}, std::tuple{-10.0, 10.0 + f, svg::Anchor::end}}) {
+      svg::Font font{f - 1, anchor, true};
+      font.halo = true;
+      if ((done = place({q.x + dx, q.y + dy}, a.text, font, false))) break;
+    }
+    if (!done) {  // no free corner: above-right, moved inside the figure
+      svg::Font font{f - 1, svg::Anchor::start, true};
+      font.halo = true;
+      const double w = text_w(a.text, f - 1);
+      place({std::clamp(q.x + 10, 2.0, S.width_px - w - 2), std::clamp(q.y - 10, top + f, S.height_px - 4)}, a.text, font, true);
+    }
   }
 
   // --- title and legend (top left, one row per entry)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <fmt/format.h>
 #include <regex>
 
 #include "kicktrack/core/error.hpp"
@@ -11,6 +12,7 @@
 #include "kicktrack/report/html_page.hpp"
 #include "kicktrack/report/kick_figures.hpp"
 #include "kicktrack/report/overlay_frame.hpp"
+#include "kicktrack/report/sessions_page.hpp"
 #include "kicktrack/report/view_data.hpp"
 
 namespace kt::report {
@@ -18,6 +20,8 @@ namespace fs = std::filesystem;
 namespace {
 
 void write_text(const fs::path& file, const std::string& text) {
+  std::error_code ec;
+  fs::create_directories(file.parent_path(), ec);
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   if (!out) throw InputError({file.string(), {}, {}}, "cannot write the file");
   out << text;
@@ -39,6 +43,8 @@ void remove_stale_figures(const fs::path& out, const RenderedReport& r) {
     if (!current) stale.push_back(e.path());
   }
   for (const auto& p : stale) fs::remove(p, ec);
+  const bool lazy = std::any_of(r.files.begin(), r.files.end(), [](const auto& f) { return f.first.rfind("kicks/", 0) == 0; });
+  if (!lazy && fs::is_directory(out / "kicks", ec)) fs::remove_all(out / "kicks", ec);  // an earlier, larger session's
 }
 
 }  // namespace
@@ -50,10 +56,11 @@ void ReportSettings::validate() const {
   require(triads_per_kick >= 0 && triads_per_kick <= 100, what, "triads_per_kick must be in [0, 100]");
   require(margin_s >= 0.0 && margin_s <= 10.0, what, "margin_s must be in [0, 10] s");
   require(view_max_points >= 10 && view_max_points <= 100000, what, "view_max_points must be in [10, 100000]");
+  require(inline_kicks_max >= 0 && inline_kicks_max <= 100000, what, "inline_kicks_max must be in [0, 100000]");
 }
 
 RenderedReport render_report(const io::AnalysisDir& analysis, const ValidationData* validation_in,
-                             const ReportSettings& settings) {
+                             const ReportSettings& settings, const ProgressFn& progress) {
   settings.validate();
   const auto& tr = analysis.trajectory;
   if (tr.size() < 2 || tr.p_world_m.size() != tr.size() || tr.v_world_mps.size() != tr.size())
@@ -72,18 +79,32 @@ RenderedReport render_report(const io::AnalysisDir& analysis, const ValidationDa
   page.validation = v;
   page.session = session_figure(analysis, settings);
   page.session.wide = true;
-  for (std::size_t k = 0; k < analysis.kicks.size(); ++k)
-    page.kick_figures.push_back(kick_figures(analysis, k, v, settings));
-  if (analysis.kicks.size() >= 2) page.comparison = comparison_figures(analysis, settings);
-  page.view_data_json = view_data_json(analysis, v, settings);
+  const std::size_t n = analysis.kicks.size();
+  page.lazy_kicks = n > static_cast<std::size_t>(settings.inline_kicks_max);
+  std::vector<KickCurves> curves;
+  for (std::size_t k = 0; k < n; ++k) curves.push_back(kick_curves(analysis, k));
+  page.comparison = comparison_figures(analysis, settings, curves);
+  page.curves_json = session_curves_json(analysis, curves);
+  page.view_data_json = view_data_json(analysis, v, settings, page.lazy_kicks ? 0 : n);
 
   RenderedReport r;
-  if (settings.write_svg_files) {
-    auto put = [&](const Figure& f) { r.files.push_back({f.file_stem + ".svg", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + f.svg}); };
-    put(page.session);
-    for (const auto& f : page.comparison) put(f);
-    for (const auto& list : page.kick_figures)
-      for (const auto& f : list) put(f);
+  auto put = [&](const Figure& f) {
+    if (settings.write_svg_files)
+      r.files.push_back({f.file_stem + ".svg", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + f.svg});
+  };
+  put(page.session);
+  for (const auto& f : page.comparison) put(f);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::vector<Figure> figs = kick_figures(analysis, k, v, settings);
+    if (page.lazy_kicks) {
+      r.files.push_back({fmt::format("kicks/kick{}.js", k + 1),
+                         kick_detail_script(k + 1, kick_section_html(analysis, k, figs, v, false),
+                                            kick_view_json(analysis, v, settings, k))});
+    } else {
+      for (const auto& f : figs) put(f);
+      page.kick_figures.push_back(std::move(figs));
+    }
+    if (progress) progress(k + 1, n);
   }
   r.files.push_back({"report.html", report_html(page, settings)});
   if (v) r.notes = v->notes;
@@ -91,8 +112,8 @@ RenderedReport render_report(const io::AnalysisDir& analysis, const ValidationDa
 }
 
 ReportFiles write_report(const io::AnalysisDir& analysis, const ValidationData* validation, const fs::path& out,
-                         const ReportSettings& settings) {
-  const RenderedReport r = render_report(analysis, validation, settings);  // nothing written yet
+                         const ReportSettings& settings, const ProgressFn& progress) {
+  const RenderedReport r = render_report(analysis, validation, settings, progress);  // nothing written yet
   io::AtomicOutputDir staging(out);
   ReportFiles files;
   files.notes = r.notes;
@@ -100,7 +121,10 @@ ReportFiles write_report(const io::AnalysisDir& analysis, const ValidationData* 
   staging.commit();
   remove_stale_figures(out, r);
   for (const auto& [name, text] : r.files) {
-    if (name == "report.html") {
+    files.total_bytes += text.size();
+    if (name.rfind("kicks/", 0) == 0) {
+      ++files.kick_scripts;
+    } else if (name == "report.html") {
       files.html = out / name;
       files.html_bytes = text.size();
     } else {
@@ -108,6 +132,27 @@ ReportFiles write_report(const io::AnalysisDir& analysis, const ValidationData* 
     }
   }
   return files;
+}
+
+SessionsFiles write_sessions_report(const std::vector<io::AnalysisDir>& sessions, const fs::path& out,
+                                    const ReportSettings& settings, const ProgressFn& progress) {
+  if (sessions.size() < 2) throw InputError({out.string(), {}, {}}, "comparing sessions needs two or more analysis folders");
+  const std::vector<std::string> names = session_names(sessions);
+  std::vector<std::pair<std::string, std::string>> files;
+  for (std::size_t i = 0; i < sessions.size(); ++i) {
+    RenderedReport r = render_report(sessions[i], nullptr, settings);
+    for (auto& [name, text] : r.files) files.push_back({names[i] + "/" + name, std::move(text)});
+    if (progress) progress(i + 1, sessions.size());
+  }
+  files.push_back({"report.html", sessions_html(sessions, names, settings)});
+  io::AtomicOutputDir staging(out);
+  for (const auto& [name, text] : files) write_text(staging.file(name), text);
+  staging.commit();
+  SessionsFiles result;
+  result.html = out / "report.html";
+  result.html_bytes = files.back().second.size();
+  for (const auto& n : names) result.session_pages.push_back(out / n / "report.html");
+  return result;
 }
 
 }  // namespace kt::report

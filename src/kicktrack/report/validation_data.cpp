@@ -30,6 +30,10 @@ ValidationMetrics metrics_of(const nlohmann::json& j) {
       m.bland_altman[a] = BlandAltmanAxis{*get("bias_m"), *get("loa_lower_m"), *get("loa_upper_m"), get("outside_pct")};
     }
   }
+  if (j.contains("warnings") && j["warnings"].is_array())
+    for (const auto& w : j["warnings"])
+      if (w.is_object() && w.contains("message") && w["message"].is_string())
+        m.warnings.push_back(w["message"].get<std::string>());
   return m;
 }
 
@@ -106,10 +110,22 @@ ValidationData parse_validation_json(const std::string& text, const std::string&
   }
   if (!j.is_object()) throw InputError({source, {}, {}}, "expected a JSON object at the top level");
   ValidationData v;
-  v.overall = metrics_of(j);
+  v.overall = j.contains("summary") && j["summary"].is_object() ? metrics_of(j["summary"]) : metrics_of(j);
   if (j.contains("kicks") && j["kicks"].is_array())
-    for (const auto& k : j["kicks"])
-      if (k.is_object()) v.per_kick.push_back(metrics_of(k));
+    for (const auto& k : j["kicks"]) {
+      if (!k.is_object()) continue;
+      std::size_t index = v.per_kick.size();
+      if (k.contains("kick") && k["kick"].is_number_integer() && k["kick"].get<long>() >= 1)
+        index = static_cast<std::size_t>(k["kick"].get<long>() - 1);
+      else if (k.contains("kick_index") && k["kick_index"].is_number_integer() && k["kick_index"].get<long>() >= 0)
+        index = static_cast<std::size_t>(k["kick_index"].get<long>());
+      v.per_kick.push_back(metrics_of(k));
+      v.per_kick_index.push_back(index);
+    }
+  else if (j.contains("kick") && j["kick"].is_number_integer() && j["kick"].get<long>() >= 1) {
+    v.per_kick.push_back(v.overall);  // one kick's validation: about that kick
+    v.per_kick_index.push_back(static_cast<std::size_t>(j["kick"].get<long>() - 1));
+  }
   return v;
 }
 
@@ -181,11 +197,54 @@ AlignedSamples read_aligned_samples_csv(const fs::path& file) {
   return out;
 }
 
+const ValidationMetrics* ValidationData::for_kick(std::size_t k) const {
+  for (std::size_t i = 0; i < per_kick.size() && i < per_kick_index.size(); ++i)
+    if (per_kick_index[i] == k) return &per_kick[i];
+  return nullptr;
+}
+
+namespace {
+
+/// A batch's aligned_1.csv ... aligned_<N>.csv, each row tagged with its entry's kick.
+bool read_batch_samples(const fs::path& dir, ValidationData& v) {
+  if (v.per_kick.empty() || !fs::exists(dir / "aligned_1.csv")) return false;
+  for (std::size_t i = 0; i < v.per_kick.size(); ++i) {
+    const fs::path csv = dir / ("aligned_" + std::to_string(i + 1) + ".csv");
+    if (!fs::exists(csv)) {
+      v.notes.push_back("no " + csv.string() + ": kick " + std::to_string(v.per_kick_index[i] + 1) +
+                        " is drawn without video");
+      continue;
+    }
+    AlignedSamples part = read_aligned_samples_csv(csv);
+    AlignedSamples& all = v.samples;
+    if (all.source.empty()) all.source = (dir / "aligned_<N>.csv").string();
+    const bool with_velocity = part.v_imu_mps.size() == part.size() && part.v_video_mps.size() == part.size();
+    if (i > 0 && with_velocity != (all.v_imu_mps.size() == all.size())) {
+      v.notes.push_back(csv.string() + " has other columns than aligned_1.csv: not drawn");
+      continue;
+    }
+    for (std::size_t r = 0; r < part.size(); ++r) {
+      all.t_s.push_back(part.t_s[r]);
+      all.p_imu_m.push_back(part.p_imu_m[r]);
+      all.p_video_m.push_back(part.p_video_m[r]);
+      if (with_velocity) {
+        all.v_imu_mps.push_back(part.v_imu_mps[r]);
+        all.v_video_mps.push_back(part.v_video_mps[r]);
+      }
+      all.kick.push_back(static_cast<int>(v.per_kick_index[i]));
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 ValidationData read_validation_dir(const fs::path& dir) {
   const fs::path json = dir / "validation.json";
   if (!fs::exists(json)) throw InputError({json.string(), {}, {}}, "expected validation.json (written by kicktrack validate)");
   ValidationData v = parse_validation_json(read_text(json), json.string());
   v.dir = dir;
+  if (read_batch_samples(dir, v)) return v;
   fs::path csv;
   for (const char* name : {"aligned_samples.csv", "aligned.csv"})
     if (fs::exists(dir / name)) {

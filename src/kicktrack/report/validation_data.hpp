@@ -2,9 +2,11 @@
 // What the report reads from a `kicktrack validate` output folder:
 //   validation.json   the contract of docs/validation.md (time_offset_s, position_rmse_m, ...,
 //                     bland_altman: {x|y|z: {bias_m, loa_lower_m, loa_upper_m, outside_pct}});
-//                     optionally "kicks": [ {same fields per kick}, ... ] for a batch.
-//   the aligned-samples CSV (first of aligned_samples.csv, aligned.csv, or any other
-//   *.csv in the folder whose header holds position columns): a time column t_s (or
+//                     optionally "kicks": [ {same fields per kick}, ... ] and "summary"
+//                     {the set's numbers} for a batch.
+//   the aligned-samples CSV (first of aligned_samples.csv, aligned.csv; for a batch
+//   every aligned_<N>.csv, N from 1 in the order of "kicks", each tagged with that
+//   entry's kick; else any other *.csv in the folder whose header holds position columns): a time column t_s (or
 //   t_imu_s) and, per source (imu, video) and axis, a position column. A column
 //   belongs to a source when one of its '_'-separated tokens is "imu" or "video"
 //   (or "cam", "camera", "tracker", "ref"), and to an axis by the token x, y or z
@@ -34,6 +36,7 @@ struct ValidationMetrics {
   /// Every numeric field at this level (e.g. "position_rmse_m" -> 0.07).
   std::map<std::string, double> numbers;
   std::array<std::optional<BlandAltmanAxis>, 3> bland_altman;  ///< x, y, z
+  std::vector<std::string> warnings;  ///< the "warnings" messages at this level
   std::optional<double> number(const std::string& key) const;
 };
 
@@ -53,7 +56,12 @@ struct AlignedSamples {
 struct ValidationData {
   std::filesystem::path dir;
   ValidationMetrics overall;
-  std::vector<ValidationMetrics> per_kick;  ///< from "kicks": [...] when present
+  std::vector<ValidationMetrics> per_kick;  ///< from "kicks": [...] when present, in the file's order
+  /// The analysis kick (0-based) each per_kick entry is about: its "kick" field (from 1),
+  /// else "kick_index" (from 0), else its position.
+  std::vector<std::size_t> per_kick_index;
+  /// The entry of per_kick about analysis kick k (0-based), or null.
+  const ValidationMetrics* for_kick(std::size_t k) const;
   AlignedSamples samples;                   ///< empty when no CSV was found
   std::vector<std::string> notes;           ///< what was missing (shown in the report)
 };

@@ -29,10 +29,10 @@ void put(std::string& out, double v) {
 
 }  // namespace
 
-std::string view_data_json(const io::AnalysisDir& a, const ValidationData* v, const ReportSettings& s) {
+std::string kick_view_json(const io::AnalysisDir& a, const ValidationData* v, const ReportSettings& s, std::size_t k) {
   const auto& tr = a.trajectory;
-  std::string out = "{\"kicks\":[";
-  for (std::size_t k = 0; k < a.kicks.size(); ++k) {
+  std::string out;
+  {
     const auto& m = a.kicks[k];
     const std::size_t i0 = index_at(tr.t_s, m.start_s), i1 = std::max(index_at(tr.t_s, m.end_s), i0);
     const std::size_t ip = std::clamp(index_at(tr.t_s, m.peak_speed_time_s), i0, i1);
@@ -43,7 +43,6 @@ std::string view_data_json(const io::AnalysisDir& a, const ValidationData* v, co
     for (std::size_t i = i0; i <= i1; ++i)
       if ((i - i0) % stride == 0 || i == i1 || i == ip || i == ib) idx.push_back(i);
     const auto pos = [&](std::size_t i) { return static_cast<std::size_t>(std::find(idx.begin(), idx.end(), i) - idx.begin()); };
-    if (k) out += ',';
     out += fmt::format("{{\"id\":\"kick{}\",\"peak\":{},\"top\":{},\"dir\":[", k + 1, pos(ip), pos(ib));
     put(out, m.kick_direction_world.x());
     out += ',';
@@ -102,8 +101,17 @@ std::string view_data_json(const io::AnalysisDir& a, const ValidationData* v, co
     }
     out += '}';
   }
-  out += "]}";
   return out;
+}
+
+std::string view_data_json(const io::AnalysisDir& a, const ValidationData* v, const ReportSettings& s,
+                           std::size_t kicks) {
+  std::string out = "{\"kicks\":[";
+  for (std::size_t k = 0; k < std::min(kicks, a.kicks.size()); ++k) {
+    if (k) out += ',';
+    out += kick_view_json(a, v, s, k);
+  }
+  return out + "]}";
 }
 
 }  // namespace kt::report

@@ -16,6 +16,11 @@
 
 namespace kt::report {
 
-std::string view_data_json(const io::AnalysisDir& a, const ValidationData* v, const ReportSettings& s);
+/// The first `kicks` kicks (all by default).
+std::string view_data_json(const io::AnalysisDir& a, const ValidationData* v, const ReportSettings& s,
+                           std::size_t kicks = static_cast<std::size_t>(-1));
+
+/// One kick's object of the list above (k 0-based).
+std::string kick_view_json(const io::AnalysisDir& a, const ValidationData* v, const ReportSettings& s, std::size_t k);
 
 }  // namespace kt::report

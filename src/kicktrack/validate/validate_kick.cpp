@@ -36,7 +36,7 @@ SpeedSeries imu_speed(const Trajectory& tr, double from_s, double to_s) {
 }
 
 std::string kick_name(std::size_t k, const KickMetrics& kick) {
-  return "kick " + std::to_string(k) + " (IMU " + num(kick.start_s) + ".." + num(kick.end_s) + " s)";
+  return "kick " + std::to_string(k + 1) + " (IMU " + num(kick.start_s) + ".." + num(kick.end_s) + " s)";
 }
 
 /// The end of the fit window (validate_kick.hpp): the IMU's peak speed within
@@ -148,8 +148,8 @@ KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& 
   if (imu.kicks.empty()) throw InputError({imu_src, {}, {}}, "the analysis found no kick to validate");
   if (imu.trajectory.size() < 3) throw InputError({imu_src, {}, {}}, "the analysis has no trajectory");
   if (s.kick_index && *s.kick_index >= imu.kicks.size())
-    throw InputError({imu_src, {}, {}}, "there is no kick " + std::to_string(*s.kick_index) + "; the analysis has " +
-                                            std::to_string(imu.kicks.size()) + " (numbered from 0)");
+    throw InputError({imu_src, {}, {}}, "there is no kick " + std::to_string(*s.kick_index + 1) + "; the analysis has " +
+                                            std::to_string(imu.kicks.size()) + " (numbered from 1)");
   const VideoKinematics vk = video_kinematics(video, s.video_cutoff_hz);
 
   // Which kick, and the clock offset: the requested kick, or the best-correlated one.

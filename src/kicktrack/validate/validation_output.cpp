@@ -40,7 +40,7 @@ json kick_json(const KickValidation& k, const KickInputs& in) {
   j["side"] = in.side_file;
   j["front"] = in.front_file;
   if (!in.label.empty()) j["label"] = in.label;
-  j["kick_index"] = k.kick_index;
+  j["kick"] = k.kick_index + 1;  // the kick's number in kicks.json (from 1)
   j["kick_start_s"] = num(k.kick_start_s);
   j["kick_end_s"] = num(k.kick_end_s);
   j["compared_until_s"] = num(k.compared_until_s);

@@ -185,32 +185,49 @@ TEST(OverlayFrame, RecoversAKnownTurnAndShift) {
   EXPECT_EQ(late.notes.size(), 1u);
 }
 
-TEST(ComparisonFigures, EveryKickPeaksAtZeroOnTheCommonAxis) {
+TEST(ComparisonFigures, MedianPeaksAtZeroAndTheSessionFiguresAreThere) {
   const auto a = test::analytic_kick_session();
-  const auto figs = comparison_figures(a, ReportSettings{});
-  ASSERT_EQ(figs.size(), 2u);
+  std::vector<KickCurves> curves;
+  for (std::size_t k = 0; k < a.kicks.size(); ++k) curves.push_back(kick_curves(a, k));
+  const auto figs = comparison_figures(a, ReportSettings{}, curves);
+  ASSERT_EQ(figs.size(), 6u);
+  for (const char* stem : {"kicks_peak_speed_time", "kicks_backswing_time", "kicks_peak_speed_hist",
+                           "kicks_backswing_hist", "kicks_speed", "kicks_height"})
+    EXPECT_NO_THROW(parse_xml(by_stem(figs, stem).svg)) << stem;
   const auto sp = parse_xml(by_stem(figs, "kicks_speed").svg);
-  EXPECT_EQ(sp->with_class("imu").size(), 2u);
-  EXPECT_NE(sp->all_text().find("kick 2"), std::string::npos);
+  // no legend of every kick: the median, the band and the selected kick
+  EXPECT_EQ(sp->all_text().find("kick 2"), std::string::npos);
+  EXPECT_NE(sp->all_text().find("median of 2 kicks"), std::string::npos);
   EXPECT_NE(sp->all_text().find("time from peak speed (s)"), std::string::npos);
-  // the highest point of each curve (smallest y in px) is at the same x: the peak, t - t_peak = 0
-  std::vector<double> peak_x;
-  for (const auto* g : sp->with_class("imu")) {
-    double best_y = 1e9, best_x = 0;
-    for (const auto* pl : g->find_all("polyline")) {
-      std::istringstream in(pl->attr("points"));
-      std::string pt;
-      while (in >> pt) {
-        const double y = std::stod(pt.substr(pt.find(',') + 1));
-        if (y < best_y) best_y = y, best_x = std::stod(pt.substr(0, pt.find(',')));
-      }
+  EXPECT_NE(sp->all_text().find("speed (km/h)"), std::string::npos);
+  EXPECT_NE(sp->all_text().find("speed (m/s)"), std::string::npos);
+  EXPECT_EQ(sp->with_class("kt-highlight").size(), 1u);
+  // the median's highest point (smallest y in px) is at t - t_peak = 0: the x of tick label "0"
+  const auto median = sp->with_class("median");
+  ASSERT_EQ(median.size(), 1u);
+  double best_y = 1e9, best_x = 0;
+  for (const auto* pl : median[0]->find_all("polyline")) {
+    std::istringstream in(pl->attr("points"));
+    std::string pt;
+    while (in >> pt) {
+      const double y = std::stod(pt.substr(pt.find(',') + 1));
+      if (y < best_y) best_y = y, best_x = std::stod(pt.substr(0, pt.find(',')));
     }
-    peak_x.push_back(best_x);
   }
-  ASSERT_EQ(peak_x.size(), 2u);
-  EXPECT_NEAR(peak_x[0], peak_x[1], 1.5);
-  EXPECT_TRUE(comparison_figures(test::analytic_kick_session(test::one_kick()), ReportSettings{}).empty());
-  EXPECT_NE(kick_shade(0, 3), kick_shade(2, 3));
+  double zero_x = -1;
+  for (const auto* g : sp->with_class("x-axis"))
+    for (const auto* t : g->find_all("text"))
+      if (t->text == "0") zero_x = std::stod(t->attr("x"));
+  ASSERT_GT(zero_x, 0);
+  EXPECT_NEAR(best_x, zero_x, 8.0);  // one grid step of 10 ms is ~6 px
+  // the curves of the page's highlight: one per kick, on the grid
+  ASSERT_EQ(curves[0].speed_mps.size(), comparison_grid_s().size());
+  const auto peak = std::max_element(curves[0].speed_mps.begin(), curves[0].speed_mps.end());
+  EXPECT_NEAR(comparison_grid_s()[static_cast<std::size_t>(peak - curves[0].speed_mps.begin())], 0.0, 0.011);
+  EXPECT_NEAR(*peak, a.kicks[0].peak_speed_mps, 0.05 * a.kicks[0].peak_speed_mps);
+  // one kick: its own figures say it all
+  const auto one = test::analytic_kick_session(test::one_kick());
+  EXPECT_TRUE(comparison_figures(one, ReportSettings{}, {kick_curves(one, 0)}).empty());
 }
 
 TEST(BlandAltman, KnownBiasAndLimits) {
@@ -233,7 +250,8 @@ TEST(Report, SelfContainedPageAndSvgFiles) {
   const auto a = test::analytic_kick_session();
   const fs::path out = fresh_dir("page");
   const auto files = write_report(a, nullptr, out, ReportSettings{});
-  EXPECT_EQ(files.svgs.size(), 1u + 2u + 2u * 6u);  // session, comparison, six per kick
+  EXPECT_EQ(files.svgs.size(), 1u + 6u + 2u * 6u);  // session speed, six session figures, six per kick
+  EXPECT_EQ(files.kick_scripts, 0u);
   for (const auto& f : files.svgs) EXPECT_NO_THROW(parse_xml(slurp(f))) << f;
   const std::string html = slurp(files.html);
   EXPECT_LT(html.size(), 1500u * 1024u);
@@ -252,6 +270,28 @@ TEST(Report, SelfContainedPageAndSvgFiles) {
   const auto data_at = html.find("id=\"kt-data\">");
   const auto data_end = html.find("</script>", data_at);
   EXPECT_EQ(html.substr(data_at, data_end - data_at).find("</"), std::string::npos);
+}
+
+TEST(Report, ALongSessionLoadsEachKickDetailOnDemand) {
+  const auto a = test::analytic_kick_session();
+  const fs::path out = fresh_dir("lazy");
+  ReportSettings s;
+  s.inline_kicks_max = 1;  // two kicks: more than inline
+  const auto files = write_report(a, nullptr, out, s);
+  EXPECT_EQ(files.kick_scripts, 2u);
+  EXPECT_EQ(files.svgs.size(), 1u + 6u);  // the session's figures only: each kick's are in its script
+  const std::string html = slurp(files.html);
+  EXPECT_EQ(html.find("id=\"kick1\""), std::string::npos);  // no detail in the page
+  EXPECT_NE(html.find("window.ktLazyKicks = true"), std::string::npos);
+  EXPECT_NE(html.find("data-kick=\"2\""), std::string::npos);  // the table's row
+  const std::string js = slurp(out / "kicks" / "kick2.js");
+  ASSERT_EQ(js.rfind("window.ktKickDetail(2, \"", 0), 0u) << js.substr(0, 80);
+  EXPECT_NE(js.find("id=\\\"kick2\\\""), std::string::npos);  // the section, as a JSON string
+  EXPECT_NE(js.find("{\"id\":\"kick2\""), std::string::npos);  // its 3D view data
+  EXPECT_EQ(js.find("</script"), std::string::npos);
+  // the same folder with every kick inline: the scripts are gone
+  write_report(a, nullptr, out, ReportSettings{});
+  EXPECT_FALSE(fs::exists(out / "kicks"));
 }
 
 TEST(Report, ARewriteLeavesNoFigureOfTheEarlierReport) {
@@ -281,6 +321,30 @@ TEST(Report, RejectsBadSettingsAndEmptyTrajectory) {
   EXPECT_THROW(s.validate(), InputError);
   io::AnalysisDir empty;
   EXPECT_THROW(write_report(empty, nullptr, fresh_dir("empty"), ReportSettings{}), InputError);
+}
+
+TEST(ValidationData, ABatchFillsEveryKick) {
+  // a batch of two kicks of one analysis, given out of order: kick 2 first, then kick 1
+  const fs::path d = fresh_dir("validation-batch");
+  std::ofstream(d / "validation.json") << R"({"kicks": [
+      {"kick": 2, "peak_speed_imu_mps": 9.0, "peak_speed_video_mps": 8.0, "peak_speed_error_pct": 12.5,
+       "warnings": [{"code": "weak_speed_correlation", "message": "the video speed matches kick 2 only with r = 0.8"}]},
+      {"kick": 1, "peak_speed_imu_mps": 7.0, "peak_speed_video_mps": 7.1, "peak_speed_error_pct": -1.4}],
+    "summary": {"kicks": 2, "peak_speed_imu_mps": 8.0, "peak_speed_video_mps": 7.55, "peak_speed_abs_error_pct": 7.0}})";
+  const std::string head = "t_imu_s,t_video_s,in_kick,x_imu_m,y_imu_m,z_imu_m,x_video_m,y_video_m,z_video_m\n";
+  std::ofstream(d / "aligned_1.csv") << head << "2.0,2.1,1,0,0,0,0,0,0\n2.01,2.11,1,0,0,0.1,0,0,0.1\n";
+  std::ofstream(d / "aligned_2.csv") << head << "1.0,1.1,1,0,0,0,0,0,0\n";
+  const auto v = read_validation_dir(d);
+  EXPECT_DOUBLE_EQ(*v.overall.number("peak_speed_abs_error_pct"), 7.0);  // the summary, not dashes
+  ASSERT_EQ(v.per_kick_index, (std::vector<std::size_t>{1, 0}));
+  ASSERT_NE(v.for_kick(0), nullptr);
+  EXPECT_DOUBLE_EQ(*v.for_kick(0)->number("peak_speed_imu_mps"), 7.0);
+  EXPECT_DOUBLE_EQ(*v.for_kick(1)->number("peak_speed_imu_mps"), 9.0);
+  EXPECT_EQ(v.for_kick(2), nullptr);
+  ASSERT_EQ(v.for_kick(1)->warnings.size(), 1u);
+  // every aligned_<N>.csv, each row tagged with its entry's kick (0-based)
+  ASSERT_EQ(v.samples.size(), 3u);
+  EXPECT_EQ(v.samples.kick, (std::vector<int>{1, 1, 0}));
 }
 
 TEST(ValidationData, ReadsJsonAndAlignedCsv) {

@@ -3,10 +3,13 @@
 //   {kicks: [{id, t[], p[x,y,z,...], q[w,x,y,z,...], speed[], peak, top, dir[2],
 //             video[x,y,z,...]|null, vt[]|null}]}
 // Each .kt-viewer[data-kick=k] gets a canvas that rotates with a drag, zooms
-// with the wheel, has view presets (3D, side, top), and a time slider / play
+// with Ctrl + wheel or, after a click on it, with the wheel alone (until the
+// pointer leaves it: otherwise the wheel and a vertical swipe scroll the page), has view presets (3D, side, top), and a time slider / play
 // button that moves the foot along the path: its position, the sensor box and
 // the sensor's axes (its orientation). Floor and height axes carry ticks in
-// metres. window.ktViewers[k] exposes the camera and state for the tests.
+// metres. window.ktViewers[k] exposes the camera and state for the tests;
+// window.ktInitViewer(root, kick) starts a viewer for a kick's section loaded later
+// (web/session.js; the kick's data then comes with it, not from #kt-data).
 //
 // Camera: orbit about the centre of the kick at `distance`, azimuth `yaw` and
 // elevation `pitch`; the eye is centre + distance (cos p cos y, cos p sin y, sin p).
@@ -269,8 +272,9 @@
         text(peakText, lp.align === 'right' ? lp.x + lp.w : lp.x, lp.y, COL.text, lp.align);
       }
       var p = P[state.index];
+      var sp = kick.speed[state.index], mps = document.body.classList.contains('mps');
       readout.textContent = 't = ' + kick.t[state.index].toFixed(3) + ' s   speed = ' +
-        kick.speed[state.index].toFixed(2) + ' m/s   position = (' + p[0].toFixed(2) + ', ' + p[1].toFixed(2) +
+        (mps ? sp.toFixed(2) + ' m/s' : (3.6 * sp).toFixed(1) + ' km/h') + '   position = (' + p[0].toFixed(2) + ', ' + p[1].toFixed(2) +
         ', ' + p[2].toFixed(2) + ') m';
       state.draws++;
     }
@@ -298,8 +302,15 @@
     root.querySelectorAll('[data-view]').forEach(function (b) {
       b.addEventListener('click', function () { Object.assign(cam, fit(presets[b.getAttribute('data-view')])); draw(); });
     });
-    var drag = null;
-    canvas.addEventListener('pointerdown', function (ev) { drag = { x: ev.clientX, y: ev.clientY }; canvas.setPointerCapture(ev.pointerId); });
+    var drag = null, active = false;
+    function activate(on) { active = on; root.classList.toggle('kt-active', on); }
+    canvas.addEventListener('pointerdown', function (ev) {
+      activate(true);
+      drag = { x: ev.clientX, y: ev.clientY };
+      canvas.setPointerCapture(ev.pointerId);
+    });
+    canvas.addEventListener('pointerleave', function () { if (!drag) activate(false); });
+    canvas.addEventListener('keydown', function (ev) { if (ev.key === 'Escape') activate(false); });
     canvas.addEventListener('pointermove', function (ev) {
       if (!drag) return;
       cam.yaw -= (ev.clientX - drag.x) * 0.01;
@@ -311,6 +322,7 @@
     canvas.addEventListener('pointerup', endDrag);
     canvas.addEventListener('pointercancel', endDrag);
     canvas.addEventListener('wheel', function (ev) {
+      if (!ev.ctrlKey && !active) return;  // the page scrolls
       ev.preventDefault();
       cam.distance = Math.max(0.3 * home.distance, Math.min(6 * home.distance, cam.distance * Math.exp(ev.deltaY * 0.001)));
       draw();
@@ -318,13 +330,18 @@
     window.addEventListener('resize', draw);
     draw();
     return { camera: function () { return { yaw: cam.yaw, pitch: cam.pitch, distance: cam.distance }; },
+             active: function () { return active; },
              state: function () { return { index: state.index, playing: state.playing, draws: state.draws, samples: n }; },
              setIndex: setIndex };
   }
 
+  window.ktInitViewer = function (root, kick) {
+    var k = parseInt(root.getAttribute('data-kick'), 10);
+    window.ktViewers[k] = Viewer(root, kick);
+    return window.ktViewers[k];
+  };
   document.querySelectorAll('.kt-viewer').forEach(function (root) {
     var k = parseInt(root.getAttribute('data-kick'), 10);
-    window.ktViewers[k] = Viewer(root, data.kicks[k]);
+    if (data.kicks[k]) window.ktViewers[k] = Viewer(root, data.kicks[k]);
   });
-  window.ktReady = true;
 })();
