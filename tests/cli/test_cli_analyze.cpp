@@ -151,7 +151,8 @@ TEST(CliAnalyze, SignalsCsvOnlyWithTheSignalsOption) {
   EXPECT_TRUE(fs::exists(dir / "plain" / "trajectory.csv"));
   EXPECT_FALSE(fs::exists(dir / "plain" / "attitude.csv"));
   EXPECT_FALSE(fs::exists(dir / "plain" / "signals.csv"));
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "plain"), fs::directory_iterator()), 2);
+  EXPECT_TRUE(fs::exists(dir / "plain" / "kicks.csv"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "plain"), fs::directory_iterator()), 3);
   // --signals: the input in SI units, one row per sample, and the same other files.
   const auto with = run_cli("analyze " + xio_example + " --method paper -q --signals --out " + (dir / "with").string());
   ASSERT_EQ(with.status, 0) << with.out;

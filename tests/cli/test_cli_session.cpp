@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -192,6 +193,36 @@ TEST(CliSession, ValidateNumbersKicksFromOneAsAnalyzeDoes) {
   const auto two = run_split("validate --imu " + (dir / "a").string() + views + " --kick 2 --out " + (dir / "v2").string(), dir);
   EXPECT_NE(two.status, 0);
   EXPECT_NE(two.err.find("there is no kick 2; the analysis has 1 (numbered from 1)"), std::string::npos) << two.err;
+}
+
+TEST(CliSession, ReportComparesSessionsSideBySide) {
+  const fs::path dir = fresh_dir("session-compare");
+  ASSERT_EQ(run_split("simulate --seed 11 --count 2 --scenario session --quiet --out " + (dir / "sim").string(), dir).status, 0);
+  for (const auto& [seed, player, foot] : {std::tuple{"11", "Ana", "left"}, std::tuple{"12", "Ben", "right"}})
+    ASSERT_EQ(run_split("analyze " + (dir / "sim" / (std::string("kick-") + seed) / "recording.xio.csv").string() +
+                            " -q --out " + (dir / player).string() + " --player " + player + " --foot " + foot +
+                            " --session-date 2026-03-0" + std::string(seed).substr(1),
+                        dir)
+                  .status,
+              0);
+  const auto r = run_split("report --in " + (dir / "Ana").string() + " " + (dir / "Ben").string() + " --out " +
+                               (dir / "cmp").string(),
+                           dir);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("comparing 2 sessions"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos);
+  const std::string page = slurp(dir / "cmp" / "report.html");
+  for (const char* s : {"<a href=\"Ana/report.html\">", "<a href=\"Ben/report.html\">", ">left<", ">right<",
+                        "2026-03-01", "2026-03-02", "median peak speed", "sessions-peak-speed"})
+    EXPECT_NE(page.find(s), std::string::npos) << s;
+  EXPECT_TRUE(fs::exists(dir / "cmp" / "Ana" / "report.html"));
+  EXPECT_TRUE(fs::exists(dir / "cmp" / "Ben" / "kicks_speed.svg"));
+  // --validation belongs to one session
+  const auto bad = run_split("report --in " + (dir / "Ana").string() + " " + (dir / "Ben").string() +
+                                 " --validation " + dir.string() + " --out " + (dir / "cmp2").string(),
+                             dir);
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_FALSE(fs::exists(dir / "cmp2"));
 }
 
 }  // namespace

@@ -125,7 +125,7 @@ std::vector<Figure> kick_figures(const io::AnalysisDir& a, std::size_t k, const 
   kv.vk = rows.empty() ? VideoKick{} : video_kick(v->samples, rows, m);
   kv.overlay = !kv.vk.p.empty();
   kv.imu_label = kv.overlay ? "IMU" : "IMU trajectory";
-  kv.peak_label = fmt::format("peak speed {:.2f} m/s", m.peak_speed_mps);
+  kv.peak_label = fmt::format("peak speed {:.1f} km/h ({:.2f} m/s)", 3.6 * m.peak_speed_mps, m.peak_speed_mps);
   kv.top_label = fmt::format("backswing top {:.2f} m", m.backswing_height_m);
   const std::string& tag = kv.tag;
 

@@ -26,6 +26,21 @@ std::string reworded(const Warning& w) {
   if (w.code == "no_still_phase")
     return "the foot never stood still in this recording: its path cannot be corrected and drifts; record with the "
            "foot at rest before and after each kick";
+  if (w.code == "saturation") {
+    std::smatch m;
+    static const std::regex recording(R"(^(\d+) samples saturated \(([^)]*)\))");
+    static const std::regex kick(R"(^kick at [0-9.]+ s: (\d+) samples are saturated)");
+    const std::string advice =
+        "for full-power kicks use a sensor with a larger range or a high-g accelerometer (docs/clipping-and-timing.md)";
+    if (std::regex_search(w.message, m, recording))
+      return fmt::format("{} samples reached the sensor's full scale ({}): the sensor could not measure the whole "
+                         "swing there, those values were rebuilt from their neighbours and the numbers near them are "
+                         "less certain; {}",
+                         m[1].str(), m[2].str(), advice);
+    if (std::regex_search(w.message, m, kick))
+      return fmt::format("{} samples reached the sensor's full scale: the peak speed is less certain; {}", m[1].str(),
+                         advice);
+  }
   return w.message;
 }
 
@@ -39,7 +54,7 @@ std::optional<std::size_t> kick_at(const std::vector<KickMetrics>& kicks, double
 
 std::string plain_warning(const Warning& w, const std::vector<KickMetrics>& kicks, double t0_s) {
   std::string text = reworded(w);
-  const bool names_kick = text.rfind("kick ", 0) == 0;
+  const bool names_kick = text.rfind("kick ", 0) == 0 && text.rfind("kick at ", 0) != 0;
   if (!names_kick && w.time_s)
     if (const auto k = kick_at(kicks, *w.time_s))
       text = fmt::format("kick {} (at {}): {}", *k + 1, elapsed_text(kicks[*k].start_s - t0_s), text);

@@ -97,7 +97,7 @@ std::vector<std::size_t> decimate_min_max(const std::vector<double>& x, const st
                                           std::size_t columns) {
   const std::size_t n = std::min(x.size(), y.size());
   std::vector<std::size_t> keep;
-  if (n <= 4 * columns || columns == 0) {
+  if (n <= 2 * columns || columns == 0) {
     keep.resize(n);
     for (std::size_t i = 0; i < n; ++i) keep[i] = i;
     return keep;
@@ -118,11 +118,14 @@ std::vector<std::size_t> decimate_min_max(const std::vector<double>& x, const st
       keep.push_back(i++);
       continue;
     }
-    std::size_t picks[4] = {i, std::min(lo, hi), std::max(lo, hi), j - 1};
+    // the column's extremes in time order: its vertical extent is what a line drawn through it shows
+    std::size_t picks[2] = {std::min(lo, hi), std::max(lo, hi)};
     for (std::size_t p : picks)
       if (keep.empty() || keep.back() < p) keep.push_back(p);
     i = j;
   }
+  if (keep.front() != 0) keep.insert(keep.begin(), 0);
+  if (keep.back() != n - 1) keep.push_back(n - 1);
   return keep;
 }
 

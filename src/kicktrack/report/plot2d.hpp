@@ -127,7 +127,8 @@ std::string marker_element(Marker m, double x_px, double y_px, double r_px, cons
                            bool filled);
 
 /// Indices of the points to keep so that a time series of n points drawn over
-/// `columns` pixel columns keeps each column's first, last, min and max.
+/// `columns` pixel columns keeps each column's min and max (in time order) and the
+/// series' first and last point: at most 2 columns + 2 points, whatever n.
 std::vector<std::size_t> decimate_min_max(const std::vector<double>& x, const std::vector<double>& y,
                                           std::size_t columns);
 

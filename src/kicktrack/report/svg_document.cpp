@@ -70,15 +70,15 @@ void Document::line(Point a, Point b, const Stroke& stroke) {
 
 void Document::polyline(const std::vector<Point>& points, const Stroke& stroke) {
   if (points.size() < 2) return;
-  // a point within 0.5 px of the last one kept adds nothing visible: the text stays
-  // bounded by the figure's size, whatever the sample rate
+  // a point within 1 px of the last one kept adds nothing visible under a stroke of
+  // 1-2 px: the text stays bounded by the figure's size, whatever the sample rate
   std::vector<Point> kept;
   kept.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const bool last = i + 1 == points.size();
-    if (!kept.empty() && !last && std::abs(points[i].x - kept.back().x) < 0.5 &&
-        std::abs(points[i].y - kept.back().y) < 0.5)
-      continue;
+    const double dx = kept.empty() ? 0.0 : points[i].x - kept.back().x;
+    const double dy = kept.empty() ? 0.0 : points[i].y - kept.back().y;
+    if (!kept.empty() && !last && dx * dx + dy * dy < 1.0) continue;
     kept.push_back(points[i]);
   }
   body_ += fmt::format(R"(<polyline fill="none" stroke-linejoin="round" points="{}"{}/>)",

@@ -117,7 +117,7 @@ TEST(Plot2D, MinMaxDecimationKeepsThePeak) {
     y.push_back(i == 12345 ? 10.0 : std::sin(i * 1e-3));
   }
   const auto keep = decimate_min_max(x, y, 500);
-  EXPECT_LT(keep.size(), 2100u);
+  EXPECT_LE(keep.size(), 2u * 500u + 2u);
   EXPECT_NE(std::find(keep.begin(), keep.end(), 12345u), keep.end());
   EXPECT_EQ(keep.front(), 0u);
   EXPECT_EQ(keep.back(), 19999u);

@@ -156,7 +156,7 @@ TEST_F(ValidateCli, BatchPrintsTable1WithRepeatedMeasuresLimits) {
   const fs::path list = dir_ / "kicks.txt";
   std::ofstream(list) << "# IMU_DIR SIDE FRONT [KICK|-] [LABEL]\n"
                       << "an-104-smoothed kick-104/side.txt kick-104/front.txt - seed 104\n"
-                      << "an-105-smoothed kick-105/side.txt kick-105/front.txt 0 seed 105\n";
+                      << "an-105-smoothed kick-105/side.txt kick-105/front.txt 1 seed 105\n";
   const auto r = run_cli("validate --batch " + list.string() + " --out " + (dir_ / "val-batch").string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("Table 1"), std::string::npos) << r.out;

@@ -257,7 +257,9 @@
       marker(pr, P[kick.peak], COL.imu, '#111', 'diamond', 6);
       // the two marker labels: right of their points, the left one moved to its point's left when they collide
       var sp = pr(P[kick.peak]), st = pr(P[kick.top]);
-      var peakText = 'peak speed ' + kick.speed[kick.peak].toFixed(2) + ' m/s', topText = 'backswing top';
+      var vPeak = kick.speed[kick.peak], inMps = document.body.classList.contains('mps');
+      var peakText = 'peak speed ' + (inMps ? vPeak.toFixed(2) + ' m/s' : (3.6 * vPeak).toFixed(1) + ' km/h');
+      var topText = 'backswing top';
       if (sp && st) {
         ctx.font = FONT;
         var lt = { x: st[0] + 10, y: st[1] - 12, w: ctx.measureText(topText).width, align: 'left' };
