@@ -40,6 +40,7 @@ io::AnalysisResult analysis_result(const PyResult& r) {
   out.recording = &r.analysis.recording;
   out.reconstruction = &r.analysis.reconstruction;
   out.kicks = r.analysis.kicks;
+  out.plausibility = r.analysis.plausibility;  // kicks.json's flags and rest_tilt_change_deg, as the CLI writes them
   out.warnings = r.analysis.warnings;
   return out;
 }
