@@ -1,5 +1,5 @@
 // `kicktrack analyze INPUT... --out DIR`: reconstruct every kick of a recording
-// and write the contract files (kicks.json, trajectory.csv; attitude.csv with
+// and write the contract files (kicks.json, kicks.csv, trajectory.csv; attitude.csv with
 // --attitude or --report, signals.csv with --signals or --report) atomically.
 #include <fmt/format.h>
 
@@ -26,6 +26,7 @@
 #include "kicktrack/pipeline/analyze.hpp"
 #include "kicktrack/report/report.hpp"
 #include "reader_options.hpp"
+#include "terminal.hpp"
 
 namespace kt::app {
 
@@ -44,11 +45,20 @@ struct AnalyzeOptions {
   bool signals = false;   // signals.csv (opt-in: it repeats the input; --report implies it)
   bool quiet = false;
   unsigned jobs = 0;
+  SessionInfo session;  // --player, --foot, --session-date
   io::ReadSettings read;
   AnalyzeSettings analyze;
 };
 
-/// One line per kick, then the warnings.
+/// What one input gave: the lines for stdout, the warnings for stderr.
+struct OneResult {
+  std::string summary;  ///< one line per kick, then the files written
+  std::vector<Warning> warnings;
+  std::vector<KickMetrics> kicks;  ///< warnings name the kick their time falls in
+  double t0_s = 0.0;               ///< the recording's first time stamp
+};
+
+/// One line per kick (number from 1, flags named).
 std::string summary(const std::string& input, const Analysis& a) {
   std::string s = fmt::format("{}: {} kick{} ({})\n", input, a.kicks.size(), a.kicks.size() == 1 ? "" : "s",
                               to_string(*a.reconstruction.method));
@@ -56,23 +66,42 @@ std::string summary(const std::string& input, const Analysis& a) {
     const KickMetrics& k = a.kicks[i];
     std::string sigma_v = k.peak_speed_sigma_mps ? fmt::format(" ± {:.2f}", *k.peak_speed_sigma_mps) : "";
     std::string sigma_h = k.backswing_height_sigma_m ? fmt::format(" ± {:.3f}", *k.backswing_height_sigma_m) : "";
+    std::string flags;
+    if (i < a.plausibility.size())
+      for (const std::string& f : a.plausibility[i].flags) flags += "  [" + f + "]";
     s += fmt::format(
         "  kick {}: {:.2f}-{:.2f} s  peak speed {:.2f}{} m/s at {:.2f} s  backswing height {:.3f}{} m at {:.2f} s  "
-        "path {:.2f} m{}\n",
+        "path {:.2f} m{}{}\n",
         i + 1, k.start_s, k.end_s, k.peak_speed_mps, sigma_v, k.peak_speed_time_s, k.backswing_height_m, sigma_h,
         k.backswing_top_time_s, k.path_length_m,
-        k.saturated_samples ? fmt::format("  ({} saturated samples)", k.saturated_samples) : "");
+        k.saturated_samples ? fmt::format("  ({} saturated samples)", k.saturated_samples) : "", flags);
   }
-  for (const Warning& w : a.warnings) s += fmt::format("  warning: {}\n", w.message);
   return s;
 }
 
-/// Analyzes one file into one folder; returns the summary text.
-std::string run_one(const std::string& input, const fs::path& out, const AnalyzeOptions& o) {
+/// The files an analysis folder holds after write_analysis (and the report).
+std::string written(const fs::path& out, const io::AnalysisResult& r, bool report) {
+  std::string s = fmt::format("  wrote {}, {}, {}", (out / "kicks.json").string(), (out / "kicks.csv").string(),
+                              (out / "trajectory.csv").string());
+  if (r.write_attitude && !r.reconstruction->trajectory.q_world_sensor.empty())
+    s += ", " + (out / "attitude.csv").string();
+  if (r.write_signals) s += ", " + (out / "signals.csv").string();
+  if (report) s += ", " + (out / "report" / "report.html").string();
+  return s + "\n";
+}
+
+/// Analyzes one file into one folder. `progress` (may be null) moves by 1 per
+/// stage when `stages`, else by 1 at the end.
+OneResult run_one(const std::string& input, const fs::path& out, const AnalyzeOptions& o, Progress* progress,
+                  bool stages) {
+  const std::string name = fs::path(input).filename().string();
+  if (progress && stages) progress->update(0.0, "reading " + name);
   ImuRecording rec = io::read_recording(input, o.read);
   AnalyzeSettings settings = o.analyze;
   if (!o.calibration_file.empty()) settings.calibration = calib::load_compatible_calibration(o.calibration_file, rec, o.read);
+  if (progress && stages) progress->update(1.0, fmt::format("reconstructing {} ({} samples)", name, rec.size()));
   const Analysis a = analyze(std::move(rec), settings);
+  if (progress && stages) progress->update(2.0, o.report ? "writing the files and the report" : "writing the files");
   io::AnalysisResult r;
   r.method = to_string(*a.reconstruction.method);
   r.sample_rate_hz = a.recording.nominal_rate_hz;
@@ -80,6 +109,8 @@ std::string run_one(const std::string& input, const fs::path& out, const Analyze
   r.recording = &a.recording;
   r.reconstruction = &a.reconstruction;
   r.kicks = a.kicks;
+  r.plausibility = a.plausibility;
+  r.session = o.session;
   r.warnings = a.warnings;
   r.write_attitude = o.attitude || o.report;  // the report's sensor axes along the path read attitude.csv
   r.write_signals = o.signals || o.report;  // the report's acceleration and angular-rate figures read signals.csv
@@ -90,10 +121,19 @@ std::string run_one(const std::string& input, const fs::path& out, const Analyze
     render = [&](const fs::path& staging) {
       io::AnalysisDir staged = io::read_analysis_dir(staging);
       staged.dir = out;  // messages name the folder the user asked for
-      report::write_report(staged, nullptr, staging / "report");
+      report::ProgressFn on_kick;
+      if (progress && stages)
+        on_kick = [&](std::size_t done, std::size_t total) {
+          progress->update(2.0 + static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(total, 1)),
+                           fmt::format("report: kick {} of {}", done, total));
+        };
+      report::write_report(staged, nullptr, staging / "report", {}, on_kick);
     };
   io::write_analysis(r, out, render);
-  return summary(input, a);
+  if (progress) progress->update(stages ? 3.0 : 0.0, "");
+  if (progress && !stages) progress->advance(1.0, name);
+  return {summary(input, a) + written(out, r, o.report), a.warnings, a.kicks,
+          a.recording.size() ? a.recording.t_s.front() : 0.0};
 }
 
 /// True for a file in an input folder that may be a recording: a visible
@@ -155,21 +195,26 @@ std::vector<fs::path> batch_outputs(const std::vector<std::string>& inputs, cons
 /// One input's outcome in a batch: the exit status it would have alone and the message.
 struct Outcome {
   int status = 0;  ///< 0 ok, 1 bad input, 3 internal error, 4 output not written
-  std::string text;
+  std::string text;  ///< the error message (status != 0)
+  OneResult result;  ///< status 0
 };
 
-Outcome run_caught(const std::string& input, const fs::path& out, const AnalyzeOptions& o) {
+Outcome run_caught(const std::string& input, const fs::path& out, const AnalyzeOptions& o, Progress* progress) {
+  Outcome r;
   try {
-    return {0, run_one(input, out, o)};
+    r.result = run_one(input, out, o, progress, false);
+    return r;
   } catch (const InputError& e) {
-    return {1, e.what()};
+    r = {1, e.what(), {}};
   } catch (const OutputError& e) {
-    return {4, std::string("cannot write the output: ") + e.what()};
+    r = {4, std::string("cannot write the output: ") + e.what(), {}};
   } catch (const std::bad_alloc&) {
-    return {3, input + ": out of memory"};
+    r = {3, input + ": out of memory", {}};
   } catch (const std::exception& e) {
-    return {3, input + ": internal error: " + e.what()};
+    r = {3, input + ": internal error: " + e.what(), {}};
   }
+  if (progress) progress->advance(1.0, fs::path(input).filename().string());
+  return r;
 }
 
 void run(const AnalyzeOptions& o_in) {
@@ -177,6 +222,7 @@ void run(const AnalyzeOptions& o_in) {
   const bool from_folder = expand_folders(o.inputs);
   check_options([&] {
     o.read.validate();
+    o.session.validate();
     o.analyze.method.method = parse_method(o.method);
     // the paper method's attitude per sample is only needed for attitude.csv (and the report's sensor axes)
     o.analyze.method.paper.attitude_per_sample = o.attitude || o.report;
@@ -186,8 +232,14 @@ void run(const AnalyzeOptions& o_in) {
   for (const std::string& in : o.inputs) check_not_inside(in, o.out_dir, "input");
   if (!o.calibration_file.empty()) check_not_inside(o.calibration_file, o.out_dir, "--calibration");
   if (o.inputs.size() == 1 && !from_folder) {
-    const std::string s = run_one(o.inputs[0], o.out_dir, o);
-    if (!o.quiet) fmt::print("{}", s);
+    OneResult one;
+    {
+      Progress progress(!o.quiet, 3.0);
+      one = run_one(o.inputs[0], o.out_dir, o, &progress, true);
+    }
+    if (!o.quiet) fmt::print("{}", one.summary);
+    std::fflush(stdout);
+    print_warnings(one.warnings, one.kicks, one.t0_s);
     return;
   }
   if (std::count(o.inputs.begin(), o.inputs.end(), std::string(io::kStdinName)) > 1)
@@ -197,18 +249,25 @@ void run(const AnalyzeOptions& o_in) {
   const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::vector<Outcome> outcomes(o.inputs.size());
   std::atomic<std::size_t> next{0};
-  auto worker = [&]() noexcept {
-    for (std::size_t i; (i = next++) < o.inputs.size();) outcomes[i] = run_caught(o.inputs[i], outs[i], o);
-  };
-  std::vector<std::thread> pool;
-  for (unsigned j = 0; j < std::min<std::size_t>(jobs, o.inputs.size()); ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  {
+    Progress progress(!o.quiet, static_cast<double>(o.inputs.size()));
+    progress.update(0.0, fmt::format("{} recordings", o.inputs.size()));
+    auto worker = [&]() noexcept {
+      for (std::size_t i; (i = next++) < o.inputs.size();) outcomes[i] = run_caught(o.inputs[i], outs[i], o, &progress);
+    };
+    std::vector<std::thread> pool;
+    for (unsigned j = 0; j < std::min<std::size_t>(jobs, o.inputs.size()); ++j) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  for (const Outcome& r : outcomes)
+    if (!o.quiet && r.status == 0) fmt::print("{}", r.result.summary);
+  std::fflush(stdout);
   std::size_t failed = 0;
   int worst = 0;  // internal error (3) over output (4) over bad input (1)
   for (std::size_t i = 0; i < o.inputs.size(); ++i) {
     const Outcome& r = outcomes[i];
     if (r.status == 0) {
-      if (!o.quiet) fmt::print("{}", r.text);
+      print_warnings(r.result.warnings, r.result.kicks, r.result.t0_s, fs::path(o.inputs[i]).filename().string() + ": ");
       continue;
     }
     fmt::print(stderr, "kicktrack: error: {}\n", clip_for_message(r.text, 600));
@@ -252,7 +311,12 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_flag("--signals", o->signals,
                 "also write signals.csv: the input in SI units with the stationary and saturated flags per sample");
   cmd->add_flag("--report", o->report, "also write the HTML report and SVG figures into DIR/report/ (implies --attitude and --signals)");
-  cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
+  cmd->add_flag("-q,--quiet", o->quiet, "no progress bar and no kick lines (warnings still go to stderr)");
+  cmd->add_option("--player", o->session.player, "player's name, stored in kicks.json and kicks.csv, shown in the report");
+  cmd->add_option("--foot", o->session.foot, "kicking foot the sensor is on")->check(CLI::IsMember({"left", "right"}));
+  cmd->add_option("--session-date", o->session.session_date,
+                  "date (and start time) of the recording's first sample: YYYY-MM-DD or YYYY-MM-DDTHH:MM[:SS]; "
+                  "with a time, kicks are shown at their clock time");
   cmd->add_option("-j,--jobs", o->jobs, "parallel jobs for several inputs (default: all cores)")->check(CLI::Range(0u, 1024u));
   add_reader_options(cmd, o->read);
 

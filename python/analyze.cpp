@@ -83,10 +83,15 @@ std::shared_ptr<PyResult> analyze_call(const py::object& recording, const std::s
   AnalyzeSettings settings = take_analyze_settings(kw, method);
   PyRecording r = recording_argument(recording, kw, accepted);
   settings.calibration = calibration_argument(kw, r);
+  SessionInfo session;  // the CLI's --player, --foot, --session-date
+  if (auto t = kw.text("player")) session.player = *t;
+  if (auto t = kw.text("foot")) session.foot = *t;
+  if (auto t = kw.text("session_date")) session.session_date = *t;
+  session.validate();
   kw.finish("analyze", accepted);
   const std::string frame = frame_name(settings.frame);
   py::gil_scoped_release unlocked;
-  return std::make_shared<PyResult>(make_result(analyze(std::move(r.rec), settings), frame));
+  return std::make_shared<PyResult>(make_result(analyze(std::move(r.rec), settings), frame, session));
 }
 
 }  // namespace
@@ -108,7 +113,8 @@ paper_gravity_window_s, paper_accel_deadband_mps2, paper_deadband_mode
 ('per-axis', 'norm'), paper_reset_samples, paper_velocity_threshold_mps,
 paper_velocity_threshold_use ('position', 'velocity', 'off'), paper_levelling
 ('exact', 'paper'), smoothed_level_ground_sigma_m, kick_min_peak_speed_mps,
-kick_min_backswing_height_m, kick_min_backswing_m, kick_min_peak_to_mean_speed.
+kick_min_backswing_height_m, kick_min_backswing_m, kick_min_peak_to_mean_speed; player, foot
+('left', 'right'), session_date ('YYYY-MM-DD' or 'YYYY-MM-DDTHH:MM[:SS]'), stored in kicks.json.
 
 A bad value raises kicktrack.InputError (a ValueError) with the command line's
 message; the GIL is released while the method runs, so threads analyse several

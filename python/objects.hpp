@@ -8,6 +8,7 @@
 
 #include "kicktrack/io/read.hpp"
 #include "kicktrack/io/write_results.hpp"
+#include "kicktrack/kick/session_info.hpp"
 #include "kicktrack/pipeline/analyze.hpp"
 
 namespace kt::python {
@@ -28,6 +29,7 @@ struct PyResult {
   std::string method;  ///< "smoothed", "paper" or "truth"
   std::string frame;   ///< "world" or "kick"
   std::string json;    ///< kicks.json (truth.json for the simulator's truth)
+  SessionInfo session;  ///< player, foot, session date (analyze's keywords)
   /// t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps per sample: the buffer of Result.trajectory.
   std::vector<double> trajectory_rows;
 };
@@ -35,7 +37,7 @@ struct PyResult {
 inline constexpr std::size_t kTrajectoryColumns = 7;
 
 /// The result of `a` (its kicks.json text and trajectory rows filled in; no GIL needed).
-PyResult make_result(Analysis a, const std::string& frame);
+PyResult make_result(Analysis a, const std::string& frame, const SessionInfo& session = {});
 
 /// io::AnalysisResult over `r` (what `kicktrack analyze` writes for it).
 io::AnalysisResult analysis_result(const PyResult& r);

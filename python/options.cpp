@@ -203,7 +203,10 @@ const std::vector<std::string>& analyze_option_names() {
                                               "kick_min_peak_speed_mps",
                                               "kick_min_backswing_height_m",
                                               "kick_min_backswing_m",
-                                              "kick_min_peak_to_mean_speed"};
+                                              "kick_min_peak_to_mean_speed",
+                                              "player",
+                                              "foot",
+                                              "session_date"};
   return names;
 }
 

@@ -13,11 +13,12 @@ namespace kt::python {
 
 static_assert(sizeof(Quat) == 4 * sizeof(double), "Quat must be four packed doubles (x, y, z, w)");
 
-PyResult make_result(Analysis a, const std::string& frame) {
+PyResult make_result(Analysis a, const std::string& frame, const SessionInfo& session) {
   PyResult r;
   r.analysis = std::move(a);
   r.method = r.analysis.reconstruction.method ? to_string(*r.analysis.reconstruction.method) : "truth";
   r.frame = frame;
+  r.session = session;
   const Trajectory& tr = r.analysis.reconstruction.trajectory;
   r.trajectory_rows.resize(tr.size() * kTrajectoryColumns);
   for (std::size_t k = 0; k < tr.size(); ++k) {
@@ -40,7 +41,9 @@ io::AnalysisResult analysis_result(const PyResult& r) {
   out.recording = &r.analysis.recording;
   out.reconstruction = &r.analysis.reconstruction;
   out.kicks = r.analysis.kicks;
+  out.plausibility = r.analysis.plausibility;  // kicks.json's flags and rest_tilt_change_deg, as the CLI writes them
   out.warnings = r.analysis.warnings;
+  out.session = r.session;
   return out;
 }
 

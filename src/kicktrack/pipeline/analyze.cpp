@@ -15,6 +15,7 @@ void AnalyzeSettings::validate() const {
   kicks.validate();
   if (!(max_gap_s > 0.0 && std::isfinite(max_gap_s))) throw InputError({}, "max_gap_s must be a positive time in s");
   if (!(min_segment_s >= 0.0 && std::isfinite(min_segment_s))) throw InputError({}, "min_segment_s must be >= 0 s");
+  plausibility.validate();
 }
 
 namespace {
@@ -34,6 +35,13 @@ void analyze_segment(const ImuRecording& seg, const AnalyzeSettings& s, std::siz
   }
   append(a.reconstruction, r);
   a.warnings.insert(a.warnings.end(), det.warnings.begin(), det.warnings.end());
+}
+
+/// The per-kick plausibility flags of the whole analysis (kick/plausibility.hpp) and their warnings.
+void add_plausibility(Analysis& a, const AnalyzeSettings& s) {
+  PlausibilityResult plausible = check_plausibility(a.recording, a.reconstruction, a.kicks, s.plausibility);
+  a.plausibility = std::move(plausible.kicks);
+  a.warnings.insert(a.warnings.end(), plausible.warnings.begin(), plausible.warnings.end());
 }
 
 std::string span_text(const ImuRecording& rec, const Segment& g) {
@@ -56,6 +64,7 @@ Analysis analyze(ImuRecording rec, const AnalyzeSettings& s) {
     a.warnings = a.recording.warnings;
     a.warnings.insert(a.warnings.end(), a.reconstruction.warnings.begin(), a.reconstruction.warnings.end());
     a.warnings.insert(a.warnings.end(), det.warnings.begin(), det.warnings.end());
+    add_plausibility(a, s);
     if (s.frame == OutputFrame::Kick) to_kick_frame(a.reconstruction, a.kicks);  // frame of the first kick
     require_finite(a.reconstruction, a.recording);
     return a;
@@ -106,6 +115,7 @@ Analysis analyze(ImuRecording rec, const AnalyzeSettings& s) {
                                                                       : " (" + first_error + ")"));
   a.warnings.insert(a.warnings.end(), a.reconstruction.warnings.begin(), a.reconstruction.warnings.end());
   a.warnings.insert(a.warnings.end(), kick_warnings.begin(), kick_warnings.end());
+  add_plausibility(a, s);
   return a;
 }
 
