@@ -67,8 +67,8 @@ void SmoothedSettings::validate() const {
   noise.validate();
   saturation_bridge.validate();
   high_g.validate();
-  if (!(partial_clip_noise_fraction >= 0.0 && partial_clip_noise_fraction <= 1.0))
-    throw InputError({}, "smoothed method: partial_clip_noise_fraction must be within 0..1");
+  require(partial_clip_noise_fraction >= 0.0 && partial_clip_noise_fraction <= 1.0, kSettingsName,
+          "partial_clip_noise_fraction must be within 0..1");
   require_positive(covariance_step_s, kSettingsName, "covariance_step_s");
   require_positive(still_covariance_step_s, kSettingsName, "still_covariance_step_s");
   require_positive(max_window_s, kSettingsName, "max_window_s");
