@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
 
 namespace kt::app {
 
@@ -21,9 +21,10 @@ void check_not_inside(const std::string& input, const std::string& out, const ch
   const fs::path o = fs::weakly_canonical(fs::absolute(out), ec);
   const auto [end_o, end_in] = std::mismatch(o.begin(), o.end(), in.begin(), in.end());
   if (end_o == o.end())  // every part of out is a leading part of the input
-    throw UsageError(fmt::format("{} {} is inside the --out folder {}, which is replaced whole by the output; "
-                                 "write the output elsewhere",
-                                 option, clip_for_message(input, 200), clip_for_message(out, 200)));
+    throw UsageError(
+        fmt::format("{} {} is inside the --out folder {}, which is replaced whole by the output; "
+                    "write the output elsewhere",
+                    option, clip_for_message(input, 200), clip_for_message(out, 200)));
 }
 
 namespace {

@@ -4,10 +4,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <functional>
-#include <cctype>
 #include <atomic>
+#include <cctype>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -37,7 +37,8 @@ namespace fs = std::filesystem;
 struct AnalyzeOptions {
   std::vector<std::string> inputs;
   std::string out_dir;
-  std::string method = to_string(MethodSettings{}.method);  // the library's default; --method paper is the reference paper
+  std::string method =
+      to_string(MethodSettings{}.method);  // the library's default; --method paper is the reference paper
   std::string frame = "world";
   std::string calibration_file;
   bool report = false;
@@ -98,7 +99,8 @@ OneResult run_one(const std::string& input, const fs::path& out, const AnalyzeOp
   if (progress && stages) progress->update(0.0, "reading " + name);
   ImuRecording rec = io::read_recording(input, o.read);
   AnalyzeSettings settings = o.analyze;
-  if (!o.calibration_file.empty()) settings.calibration = calib::load_compatible_calibration(o.calibration_file, rec, o.read);
+  if (!o.calibration_file.empty())
+    settings.calibration = calib::load_compatible_calibration(o.calibration_file, rec, o.read);
   if (progress && stages) progress->update(1.0, fmt::format("reconstructing {} ({} samples)", name, rec.size()));
   const Analysis a = analyze(std::move(rec), settings);
   if (progress && stages) progress->update(2.0, o.report ? "writing the files and the report" : "writing the files");
@@ -113,7 +115,7 @@ OneResult run_one(const std::string& input, const fs::path& out, const AnalyzeOp
   r.session = o.session;
   r.warnings = a.warnings;
   r.write_attitude = o.attitude || o.report;  // the report's sensor axes along the path read attitude.csv
-  r.write_signals = o.signals || o.report;  // the report's acceleration and angular-rate figures read signals.csv
+  r.write_signals = o.signals || o.report;    // the report's acceleration and angular-rate figures read signals.csv
   // the report is rendered from the staged analysis (read back as `kicktrack report` would) into
   // staging/report before anything is moved into place: the analysis and its report are all or nothing
   std::function<void(const fs::path&)> render;
@@ -144,7 +146,8 @@ bool looks_like_recording(const fs::directory_entry& e) {
   const std::string name = e.path().filename().string();
   if (name.empty() || name[0] == '.') return false;
   std::string ext = e.path().extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".csv" || ext == ".txt" || ext == ".tsv" || ext == ".dat" || ext == ".hex" || ext == ".log";
 }
 
@@ -166,8 +169,9 @@ bool expand_folders(std::vector<std::string>& inputs) {
       if (looks_like_recording(*it)) files.push_back(it->path().string());
     if (ec) throw InputError({in, {}, {}}, "cannot list the folder (" + ec.message() + ")");
     if (files.empty())
-      throw InputError({in, {}, {}}, "is a folder without recordings; *.csv, *.txt, *.tsv, *.dat, *.hex or *.log "
-                                     "files expected in it");
+      throw InputError({in, {}, {}},
+                       "is a folder without recordings; *.csv, *.txt, *.tsv, *.dat, *.hex or *.log "
+                       "files expected in it");
     std::sort(files.begin(), files.end());
     out.insert(out.end(), files.begin(), files.end());
   }
@@ -184,9 +188,10 @@ std::vector<fs::path> batch_outputs(const std::vector<std::string>& inputs, cons
     const std::string stem = in == io::kStdinName ? "stdin" : fs::path(in).stem().string();
     const auto [it, fresh] = first_of.emplace(stem, in);
     if (!fresh)
-      throw UsageError(fmt::format("'{}' and '{}' would both be written to {}; rename one (each input's folder is "
-                                   "named after its file)",
-                                   it->second, in, (fs::path(out_dir) / stem).string()));
+      throw UsageError(
+          fmt::format("'{}' and '{}' would both be written to {}; rename one (each input's folder is "
+                      "named after its file)",
+                      it->second, in, (fs::path(out_dir) / stem).string()));
     outs.push_back(fs::path(out_dir) / stem);
   }
   return outs;
@@ -194,7 +199,7 @@ std::vector<fs::path> batch_outputs(const std::vector<std::string>& inputs, cons
 
 /// One input's outcome in a batch: the exit status it would have alone and the message.
 struct Outcome {
-  int status = 0;  ///< 0 ok, 1 bad input, 3 internal error, 4 output not written
+  int status = 0;    ///< 0 ok, 1 bad input, 3 internal error, 4 output not written
   std::string text;  ///< the error message (status != 0)
   OneResult result;  ///< status 0
 };
@@ -267,7 +272,8 @@ void run(const AnalyzeOptions& o_in) {
   for (std::size_t i = 0; i < o.inputs.size(); ++i) {
     const Outcome& r = outcomes[i];
     if (r.status == 0) {
-      print_warnings(r.result.warnings, r.result.kicks, r.result.t0_s, fs::path(o.inputs[i]).filename().string() + ": ");
+      print_warnings(r.result.warnings, r.result.kicks, r.result.t0_s,
+                     fs::path(o.inputs[i]).filename().string() + ": ");
       continue;
     }
     fmt::print(stderr, "kicktrack: error: {}\n", clip_for_message(r.text, 600));
@@ -286,9 +292,11 @@ void run(const AnalyzeOptions& o_in) {
 
 void add_analyze_command(CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
-  auto* cmd = app.add_subcommand("analyze", "reconstruct the kicks of a recording and write kicks.json, trajectory.csv");
-  cmd->add_option("input", o->inputs,
-                  "recording file(s) ('-': standard input) or folder(s) of recordings; several are analyzed in parallel into DIR/<name>/")
+  auto* cmd =
+      app.add_subcommand("analyze", "reconstruct the kicks of a recording and write kicks.json, trajectory.csv");
+  cmd->add_option(
+         "input", o->inputs,
+         "recording file(s) ('-': standard input) or folder(s) of recordings; several are analyzed in parallel into DIR/<name>/")
       ->required()
       ->check(CLI::Validator(
           [](std::string& p) -> std::string {
@@ -310,14 +318,17 @@ void add_analyze_command(CLI::App& app) {
                 "also write attitude.csv: the sensor-to-world rotation per sample (t_s,qw,qx,qy,qz)");
   cmd->add_flag("--signals", o->signals,
                 "also write signals.csv: the input in SI units with the stationary and saturated flags per sample");
-  cmd->add_flag("--report", o->report, "also write the HTML report and SVG figures into DIR/report/ (implies --attitude and --signals)");
+  cmd->add_flag("--report", o->report,
+                "also write the HTML report and SVG figures into DIR/report/ (implies --attitude and --signals)");
   cmd->add_flag("-q,--quiet", o->quiet, "no progress bar and no kick lines (warnings still go to stderr)");
-  cmd->add_option("--player", o->session.player, "player's name, stored in kicks.json and kicks.csv, shown in the report");
+  cmd->add_option("--player", o->session.player,
+                  "player's name, stored in kicks.json and kicks.csv, shown in the report");
   cmd->add_option("--foot", o->session.foot, "kicking foot the sensor is on")->check(CLI::IsMember({"left", "right"}));
   cmd->add_option("--session-date", o->session.session_date,
                   "date (and start time) of the recording's first sample: YYYY-MM-DD or YYYY-MM-DDTHH:MM[:SS]; "
                   "with a time, kicks are shown at their clock time");
-  cmd->add_option("-j,--jobs", o->jobs, "parallel jobs for several inputs (default: all cores)")->check(CLI::Range(0u, 1024u));
+  cmd->add_option("-j,--jobs", o->jobs, "parallel jobs for several inputs (default: all cores)")
+      ->check(CLI::Range(0u, 1024u));
   add_reader_options(cmd, o->read);
 
   PaperSettings& p = o->analyze.method.paper;
@@ -328,43 +339,59 @@ void add_analyze_command(CLI::App& app) {
   const std::map<std::string, LevellingFormula> lev{{"exact", LevellingFormula::Exact},
                                                     {"paper", LevellingFormula::PaperEq8}};
   const char* g = "Paper method (--method paper)";
-  cmd->add_option("--paper-gravity-window-s", p.gravity_window_s, "gravity = mean of the first seconds (500 samples at 100 Hz)")
-      ->capture_default_str()->group(g);
+  cmd->add_option("--paper-gravity-window-s", p.gravity_window_s,
+                  "gravity = mean of the first seconds (500 samples at 100 Hz)")
+      ->capture_default_str()
+      ->group(g);
   cmd->add_option("--paper-accel-deadband-mps2", p.accel_deadband_mps2, "acceleration dead-band")
-      ->capture_default_str()->group(g);
+      ->capture_default_str()
+      ->group(g);
   cmd->add_option("--paper-deadband-mode", p.deadband_mode, "dead-band and velocity threshold per axis or on the norm")
-      ->transform(CLI::CheckedTransformer(modes))->group(g);
-  cmd->add_option("--paper-reset-samples", p.reset_after_zero_samples, "zero-acceleration samples (at 100 Hz) before the velocity reset")
-      ->capture_default_str()->group(g);
+      ->transform(CLI::CheckedTransformer(modes))
+      ->group(g);
+  cmd->add_option("--paper-reset-samples", p.reset_after_zero_samples,
+                  "zero-acceleration samples (at 100 Hz) before the velocity reset")
+      ->capture_default_str()
+      ->group(g);
   cmd->add_option("--paper-velocity-threshold-mps", p.velocity_threshold_mps, "velocity threshold")
-      ->capture_default_str()->group(g);
-  cmd->add_option("--paper-velocity-threshold-use", p.velocity_threshold_use,
-                  "what the velocity threshold acts on: position (input of the position integral), velocity (state), off")
-      ->transform(CLI::CheckedTransformer(uses))->group(g);
+      ->capture_default_str()
+      ->group(g);
+  cmd->add_option(
+         "--paper-velocity-threshold-use", p.velocity_threshold_use,
+         "what the velocity threshold acts on: position (input of the position integral), velocity (state), off")
+      ->transform(CLI::CheckedTransformer(uses))
+      ->group(g);
   cmd->add_option("--paper-levelling", p.levelling, "eq. (8) as printed (paper) or four-quadrant (exact)")
-      ->transform(CLI::CheckedTransformer(lev))->group(g);
+      ->transform(CLI::CheckedTransformer(lev))
+      ->group(g);
 
   SmoothedSettings& sm = o->analyze.method.smoothed;
   const char* sg = "Default method (--method smoothed, docs/method-smoothed.md)";
   cmd->add_option("--smoothed-level-ground-sigma-m", sm.noise.level_ground_sigma_m,
                   "1-sigma of the level-ground prior (the sensor is back at the first rest's height in every still "
                   "phase); 0 turns it off: stairs, slopes, a raised surface")
-      ->capture_default_str()->group(sg);
+      ->capture_default_str()
+      ->group(sg);
 
   KickSettings& k = o->analyze.kicks;
   const char* kg = "Kick detection";
-  cmd->add_option("--kick-min-peak-speed-mps", k.min_peak_speed_mps, "a motion is a kick when its peak speed reaches this")
-      ->capture_default_str()->group(kg);
+  cmd->add_option("--kick-min-peak-speed-mps", k.min_peak_speed_mps,
+                  "a motion is a kick when its peak speed reaches this")
+      ->capture_default_str()
+      ->group(kg);
   cmd->add_option("--kick-min-backswing-height-m", k.min_backswing_height_m,
                   "... and its backswing lifts the foot this high above the rest height")
-      ->capture_default_str()->group(kg);
+      ->capture_default_str()
+      ->group(kg);
   cmd->add_option("--kick-min-peak-to-mean-speed", k.min_peak_to_mean_speed,
                   "... and its peak speed is this many times the foot's mean horizontal speed over it (a running "
                   "stride: 2-3.4)")
-      ->capture_default_str()->group(kg);
+      ->capture_default_str()
+      ->group(kg);
   cmd->add_option("--kick-min-backswing-m", k.min_backswing_retreat_m,
                   "... and the foot first moves back by this (0: not required)")
-      ->capture_default_str()->group(kg);
+      ->capture_default_str()
+      ->group(kg);
   cmd->callback([o] { run(*o); });
 }
 

@@ -36,8 +36,10 @@ std::string v3(const Vec3& v, double k, const char* f = "{:+.3f}") {
 
 void print_summary(const calib::Calibration& c) {
   const double mg = 1e3 / c.gravity_mps2;
-  std::printf("%s\n", fmt::format("{} still poses found, {} used ({} model)", c.poses_found, c.poses_used, c.model).c_str());
-  std::printf("  #   start_s    end_s  samples  mean accel (g)              mean gyro (deg/s)           resid mg  status\n");
+  std::printf("%s\n",
+              fmt::format("{} still poses found, {} used ({} model)", c.poses_found, c.poses_used, c.model).c_str());
+  std::printf(
+      "  #   start_s    end_s  samples  mean accel (g)              mean gyro (deg/s)           resid mg  status\n");
   int i = 0;
   for (const calib::PoseReport& r : c.poses) {
     std::printf("%s\n", fmt::format("  {:<2} {:8.2f} {:8.2f} {:8d}  {:27} {:27} {:8.2f}  {}", i++, r.pose.start_s,
@@ -60,18 +62,19 @@ void print_summary(const calib::Calibration& c) {
                           .c_str());
   if (c.gyro_matrix_estimated) {
     const Mat3& M = c.gyro_matrix;
-    std::printf("%s\n", fmt::format("gyro matrix ({} turns)   [{:.5f} {:+.5f} {:+.5f}; {:+.5f} {:.5f} {:+.5f}; {:+.5f} {:+.5f} "
-                                    "{:.5f}], turn misfit {:.3f} -> {:.3f} deg RMS",
-                                    c.gyro_turns_used, M(0, 0), M(0, 1), M(0, 2), M(1, 0), M(1, 1), M(1, 2), M(2, 0),
-                                    M(2, 1), M(2, 2), c.gyro_residual_rms_before_rad * kRadToDeg,
-                                    c.gyro_residual_rms_after_rad * kRadToDeg)
-                            .c_str());
+    std::printf(
+        "%s\n",
+        fmt::format("gyro matrix ({} turns)   [{:.5f} {:+.5f} {:+.5f}; {:+.5f} {:.5f} {:+.5f}; {:+.5f} {:+.5f} "
+                    "{:.5f}], turn misfit {:.3f} -> {:.3f} deg RMS",
+                    c.gyro_turns_used, M(0, 0), M(0, 1), M(0, 2), M(1, 0), M(1, 1), M(1, 2), M(2, 0), M(2, 1), M(2, 2),
+                    c.gyro_residual_rms_before_rad * kRadToDeg, c.gyro_residual_rms_after_rad * kRadToDeg)
+            .c_str());
   }
   std::printf("%s\n", fmt::format("residual RMS before {:.2f} mg, after {:.3f} mg (noise floor {:.3f} mg); coverage: "
                                   "min eigenvalue {:.3f} (1/3 ideal), {} octants, largest empty cap {:.0f} deg",
                                   c.residual_rms_before_mps2 * mg, c.residual_rms_after_mps2 * mg,
-                                  c.residual_noise_floor_mps2 * mg, c.coverage.min_eigenvalue, c.coverage.octants_covered,
-                                  c.coverage.largest_empty_cap_deg)
+                                  c.residual_noise_floor_mps2 * mg, c.coverage.min_eigenvalue,
+                                  c.coverage.octants_covered, c.coverage.largest_empty_cap_deg)
                           .c_str());
   for (const Warning& w : c.warnings) std::fprintf(stderr, "warning [%s]: %s\n", w.code.c_str(), w.message.c_str());
 }
@@ -116,7 +119,9 @@ void add_calibrate_command(CLI::App& app) {
                   "from the turns between the poses")
       ->check(CLI::IsMember({"bias", "full"}))
       ->capture_default_str();
-  cmd->add_option("--min-pose-s", o->min_pose_s, "Shortest still pose, s")->check(positive_finite())->capture_default_str();
+  cmd->add_option("--min-pose-s", o->min_pose_s, "Shortest still pose, s")
+      ->check(positive_finite())
+      ->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "Print nothing but warnings and errors");
   add_reader_options(cmd, o->read);
   cmd->callback([o] { run(*o); });

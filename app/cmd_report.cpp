@@ -43,8 +43,9 @@ void check_same_analysis(const kt::io::AnalysisDir& analysis, const kt::report::
     if (!start) continue;
     bool found = false;
     for (const KickMetrics& m : analysis.kicks)
-      found = found || (std::abs(m.start_s - *start) <= tolerance_s && (!end || std::abs(m.end_s - *end) <= tolerance_s) &&
-                        (!peak || std::abs(m.peak_speed_mps - *peak) <= 0.05 * m.peak_speed_mps));
+      found =
+          found || (std::abs(m.start_s - *start) <= tolerance_s && (!end || std::abs(m.end_s - *end) <= tolerance_s) &&
+                    (!peak || std::abs(m.peak_speed_mps - *peak) <= 0.05 * m.peak_speed_mps));
     if (!found)
       throw InputError({validation_dir, {}, {}},
                        fmt::format("validates a kick at {:.3f} s (IMU peak speed {:.2f} m/s) that the analysis in "
@@ -60,14 +61,16 @@ void run_sessions(const ReportOptions& o) {
   std::vector<kt::io::AnalysisDir> sessions;
   for (const std::string& d : o.in) sessions.push_back(kt::io::read_analysis_dir(d));
   kt::app::Progress progress(!o.quiet, static_cast<double>(sessions.size()));
-  const auto files = kt::report::write_sessions_report(sessions, o.out, o.settings, [&](std::size_t done, std::size_t n) {
-    progress.update(static_cast<double>(done), fmt::format("session {} of {}", done, n));
-  });
+  const auto files =
+      kt::report::write_sessions_report(sessions, o.out, o.settings, [&](std::size_t done, std::size_t n) {
+        progress.update(static_cast<double>(done), fmt::format("session {} of {}", done, n));
+      });
   progress.clear();
   fmt::print("report: {} ({:.0f} kB) comparing {} sessions; each session's report in {}/<name>/report.html\n",
              files.html.string(), static_cast<double>(files.html_bytes) / 1024.0, sessions.size(), o.out);
-  for (const auto& s : sessions) kt::app::print_warnings(s.warnings, s.kicks, s.trajectory.size() ? s.trajectory.t_s.front() : 0.0,
-                                                         s.dir.filename().string() + ": ");
+  for (const auto& s : sessions)
+    kt::app::print_warnings(s.warnings, s.kicks, s.trajectory.size() ? s.trajectory.t_s.front() : 0.0,
+                            s.dir.filename().string() + ": ");
 }
 
 void run_report(const ReportOptions& o) {
@@ -83,9 +86,10 @@ void run_report(const ReportOptions& o) {
   kt::report::ReportFiles files;
   {
     kt::app::Progress progress(!o.quiet, static_cast<double>(std::max<std::size_t>(analysis.kicks.size(), 1)));
-    files = kt::report::write_report(analysis, validation.get(), o.out, o.settings, [&](std::size_t done, std::size_t n) {
-      progress.update(static_cast<double>(done), fmt::format("report: kick {} of {}", done, n));
-    });
+    files =
+        kt::report::write_report(analysis, validation.get(), o.out, o.settings, [&](std::size_t done, std::size_t n) {
+          progress.update(static_cast<double>(done), fmt::format("report: kick {} of {}", done, n));
+        });
   }
   fmt::print("report: {} ({:.0f} kB), {} SVG figures{}, {} kick{}{}\n", files.html.string(),
              static_cast<double>(files.html_bytes) / 1024.0, files.svgs.size(),

@@ -21,8 +21,8 @@
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/sim/simulate.hpp"
 #include "kicktrack/sim/write_simulation.hpp"
-#include "simulate_calibration_scenario.hpp"
 #include "kicktrack/validate/tracker_export.hpp"
+#include "simulate_calibration_scenario.hpp"
 
 namespace kt::app {
 
@@ -84,22 +84,23 @@ void run(const SimulateOptions& o) {
     const sim::Simulation s = sim::simulate(seed, settings);
     const std::filesystem::path dir = std::filesystem::path(o.out_dir) / fmt::format("kick-{}", seed);
     std::function<void(const std::filesystem::path&)> video;
-    if (o.video) video = [&](const std::filesystem::path& staging) {
-      Trajectory truth;  // at the true instants, on which the video clock offset is defined
-      truth.t_s = s.truth_t_s;
-      truth.p_world_m = s.truth.trajectory.p_world_m;
-      truth.v_world_mps = s.truth.trajectory.v_world_mps;
-      validate::VideoExportSettings vs = o.video_settings;
-      vs.seed = seed;
-      if (o.video_margin_s > 0.0 && !s.kicks.empty())
-        vs.filmed_truth_s = {{s.kicks.front().start_s - o.video_margin_s, s.kicks.back().end_s + o.video_margin_s}};
-      validate::write_video_exports(truth, vs, staging);
-    };
+    if (o.video)
+      video = [&](const std::filesystem::path& staging) {
+        Trajectory truth;  // at the true instants, on which the video clock offset is defined
+        truth.t_s = s.truth_t_s;
+        truth.p_world_m = s.truth.trajectory.p_world_m;
+        truth.v_world_mps = s.truth.trajectory.v_world_mps;
+        validate::VideoExportSettings vs = o.video_settings;
+        vs.seed = seed;
+        if (o.video_margin_s > 0.0 && !s.kicks.empty())
+          vs.filmed_truth_s = {{s.kicks.front().start_s - o.video_margin_s, s.kicks.back().end_s + o.video_margin_s}};
+        validate::write_video_exports(truth, vs, staging);
+      };
     sim::write_simulation(s, dir, video);
     if (!o.quiet) {
-      std::string line = fmt::format("{}: {} ({} samples at {:g} Hz, {:.1f} s)", dir.string(), settings.scenario,
-                                     s.recording.size(), settings.sensor.rate_hz,
-                                     s.recording.t_s.back() - s.recording.t_s.front());
+      std::string line =
+          fmt::format("{}: {} ({} samples at {:g} Hz, {:.1f} s)", dir.string(), settings.scenario, s.recording.size(),
+                      settings.sensor.rate_hz, s.recording.t_s.back() - s.recording.t_s.front());
       for (const sim::TrueKick& k : s.kicks)
         line += fmt::format("; kick {:.2f}-{:.2f} s peak {:.2f} m/s backswing {:.3f} m", k.metrics.start_s,
                             k.metrics.end_s, k.metrics.peak_speed_mps, k.metrics.backswing_height_m);
@@ -135,7 +136,8 @@ void add_simulate_command(CLI::App& app) {
                   "Group delay of the sensor's first-order output low-pass (s; default 0: the interval-end mean only)");
   cmd->add_flag("--quiet", opts->quiet, "Print nothing");
   cmd->add_flag("--video", opts->video, "Also write Tracker exports of the truth seen by a side and a front camera");
-  cmd->add_option("--video-fps", opts->video_settings.fps, "Frame rate of the simulated cameras")->capture_default_str();
+  cmd->add_option("--video-fps", opts->video_settings.fps, "Frame rate of the simulated cameras")
+      ->capture_default_str();
   cmd->add_option("--video-noise-m", opts->video_settings.noise_m, "Tracking noise per image axis (1 sigma, m)")
       ->capture_default_str();
   cmd->add_option("--video-offset-s", opts->video_settings.clock_offset_s, "Side camera clock minus IMU clock (s)")

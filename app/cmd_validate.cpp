@@ -15,10 +15,10 @@
 #include "commands.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/io/atomic_dir.hpp"
+#include "kicktrack/io/input_file.hpp"
 #include "kicktrack/io/read_results.hpp"
 #include "kicktrack/validate/validate_kick.hpp"
 #include "kicktrack/validate/validation_output.hpp"
-#include "kicktrack/io/input_file.hpp"
 
 namespace kt::app {
 
@@ -78,8 +78,7 @@ std::vector<Job> read_batch(const fs::path& list) {
     std::vector<std::string> f;
     for (std::string s; fields >> s;) f.push_back(s);
     if (f.empty()) continue;
-    if (f.size() < 3)
-      throw InputError({list.string(), n, {}}, "expected 'IMU_DIR SIDE FRONT [KICK|-] [LABEL]'");
+    if (f.size() < 3) throw InputError({list.string(), n, {}}, "expected 'IMU_DIR SIDE FRONT [KICK|-] [LABEL]'");
     Job j;
     j.in = {resolve(f[0]), resolve(f[1]), resolve(f[2]), ""};
     check_distinct_views(j.in.side_file, j.in.front_file);
@@ -90,7 +89,9 @@ std::vector<Job> read_batch(const fs::path& list) {
         if (used != f[3].size() || k < 1) throw std::invalid_argument(f[3]);
         j.kick = static_cast<std::size_t>(k - 1);  // kicks are numbered from 1, as in kicks.json
       } catch (const std::exception&) {
-        throw InputError({list.string(), n, {}}, "expected a kick number (1, 2, ... as in kicks.json) or '-' in the 4th field, got '" + f[3] + "'");
+        throw InputError(
+            {list.string(), n, {}},
+            "expected a kick number (1, 2, ... as in kicks.json) or '-' in the 4th field, got '" + f[3] + "'");
       }
     }
     for (std::size_t k = 4; k < f.size(); ++k) j.in.label += (k > 4 ? " " : "") + f[k];
@@ -103,8 +104,8 @@ std::vector<Job> read_batch(const fs::path& list) {
 
 ValidationSettings settings_from(ValidateOptions& o) {
   static const std::map<std::string, TimeAlignment> align{{"speed-correlation", TimeAlignment::speed_correlation},
-                                                         {"motion-start", TimeAlignment::motion_start},
-                                                         {"fixed", TimeAlignment::fixed}};
+                                                          {"motion-start", TimeAlignment::motion_start},
+                                                          {"fixed", TimeAlignment::fixed}};
   ValidationSettings s = o.settings;
   s.time_alignment = align.at(o.time_align);
   if (s.time_alignment == TimeAlignment::fixed && !o.time_offset_s)
@@ -119,8 +120,7 @@ ValidationSettings settings_from(ValidateOptions& o) {
   return s;
 }
 
-KickValidation run_one(const Job& job, const ValidateOptions& o, const TwoViewSettings& views,
-                       ValidationSettings s) {
+KickValidation run_one(const Job& job, const ValidateOptions& o, const TwoViewSettings& views, ValidationSettings s) {
   TrackerReadSettings side_read, front_read;
   side_read.delimiter = front_read.delimiter = parse_delimiter(o.delimiter);
   const DecimalSeparator dec = o.decimal == "point"   ? DecimalSeparator::point
@@ -193,7 +193,8 @@ void run(ValidateOptions& o) {
       failed.push_back({j.in, e.what()});
     }
   }
-  if (results.empty()) throw InputError({o.batch, {}, {}}, "no kick of the batch could be validated: " + failed.front().error);
+  if (results.empty())
+    throw InputError({o.batch, {}, {}}, "no kick of the batch could be validated: " + failed.front().error);
   io::AtomicOutputDir out(o.out);
   if (!batch) {
     write_file(out.file("validation.json"), validation_json(results.front(), inputs.front()));
@@ -223,15 +224,18 @@ void add_validate_command(CLI::App& app) {
   cmd->add_option("--side", o->side, "Tracker export of the side view (image x forward, y up)");
   cmd->add_option("--front", o->front, "Tracker export of the front view (image x kicker's left, y up)");
   cmd->add_option("--out", o->out, "output folder (validation.json, aligned.csv)")->required();
-  cmd->add_option("--batch", o->batch, "list of kicks, one 'IMU_DIR SIDE FRONT [KICK|-] [LABEL]' per line; prints Table 1");
+  cmd->add_option("--batch", o->batch,
+                  "list of kicks, one 'IMU_DIR SIDE FRONT [KICK|-] [LABEL]' per line; prints Table 1");
   cmd->add_flag("--keep-going", o->keep_going,
                 "batch: list a kick that cannot be validated under \"failed\" and go on with the others");
-  cmd->add_option("--kick", o->kick, "kick of kicks.json to validate (its number, from 1; default: the best-matching one)")
+  cmd->add_option("--kick", o->kick,
+                  "kick of kicks.json to validate (its number, from 1; default: the best-matching one)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--time-align", o->time_align, "speed-correlation (default), motion-start (the paper's) or fixed")
       ->check(CLI::IsMember({"speed-correlation", "motion-start", "fixed"}));
   cmd->add_option("--time-offset-s", o->time_offset_s, "video time minus IMU time, for --time-align fixed");
-  cmd->add_option("--motion-threshold-mps", o->settings.motion_threshold_mps, "speed that starts the motion (motion-start)");
+  cmd->add_option("--motion-threshold-mps", o->settings.motion_threshold_mps,
+                  "speed that starts the motion (motion-start)");
   cmd->add_option("--min-correlation", o->settings.min_correlation, "weakest accepted speed correlation");
   cmd->add_option("--origin", o->origin, "rest (align at the rest before the kick, default) or least-squares")
       ->check(CLI::IsMember({"rest", "least-squares"}));

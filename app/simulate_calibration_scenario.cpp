@@ -31,11 +31,12 @@ void simulate_calibration_scenario(const CalibrationScenarioOptions& o) {
     if (!o.quiet) {
       const double mg = 1e3 / kStandardGravity_mps2;
       const Vec3& b = cal.errors.accel_bias_mps2;
-      std::printf("%s\n", fmt::format("{}: calibration ({} samples at {:g} Hz, {} poses); accel bias [{:+.1f}, {:+.1f}, "
-                                      "{:+.1f}] mg",
-                                      dir.string(), cal.recording.size(), s.rate_hz, cal.pose_start_s.size(), b.x() * mg,
-                                      b.y() * mg, b.z() * mg)
-                              .c_str());
+      std::printf("%s\n",
+                  fmt::format("{}: calibration ({} samples at {:g} Hz, {} poses); accel bias [{:+.1f}, {:+.1f}, "
+                              "{:+.1f}] mg",
+                              dir.string(), cal.recording.size(), s.rate_hz, cal.pose_start_s.size(), b.x() * mg,
+                              b.y() * mg, b.z() * mg)
+                      .c_str());
     }
   }
 }

@@ -10,8 +10,10 @@
 namespace kt::app {
 
 Progress::Progress(bool enabled, double total)
-    : enabled_(enabled && isatty(fileno(stderr)) == 1), total_(total > 0.0 ? total : 1.0),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : enabled_(enabled && isatty(fileno(stderr)) == 1),
+      total_(total > 0.0 ? total : 1.0),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 Progress::~Progress() { clear(); }
 

@@ -26,9 +26,9 @@ struct PyRecording {
 /// CLI would write, made once while the GIL is released.
 struct PyResult {
   Analysis analysis;
-  std::string method;  ///< "smoothed", "paper" or "truth"
-  std::string frame;   ///< "world" or "kick"
-  std::string json;    ///< kicks.json (truth.json for the simulator's truth)
+  std::string method;   ///< "smoothed", "paper" or "truth"
+  std::string frame;    ///< "world" or "kick"
+  std::string json;     ///< kicks.json (truth.json for the simulator's truth)
   SessionInfo session;  ///< player, foot, session date (analyze's keywords)
   /// t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps per sample: the buffer of Result.trajectory.
   std::vector<double> trajectory_rows;

@@ -15,8 +15,8 @@
 // uncalibrated and scored in a second table ("through files"). The metrics are
 // defined in docs/accuracy-metrics.md. A benchmark, not a test: it prints
 // tables and writes JSON, and asserts nothing.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -34,15 +34,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../common/smoothed_overrides.hpp"
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/method.hpp"
-#include "../common/smoothed_overrides.hpp"
 #include "kicktrack/pipeline/analyze.hpp"
 #include "kicktrack/sim/simulate.hpp"
+#include "parallel_for.hpp"
 #include "scoring.hpp"
 #include "shared_calibration.hpp"
-#include "parallel_for.hpp"
 #include "summary.hpp"
 #include "through_files.hpp"
 
@@ -51,19 +51,23 @@ namespace {
 
 /// One benchmark scenario: a simulator scenario, possibly at another rate, and its seeds.
 struct BenchScenario {
-  std::string name;       ///< as printed ("fast-rate@1000Hz")
-  std::string sim_name;   ///< kt::sim scenario
-  double rate_hz = 0.0;   ///< 0: the scenario's own
+  std::string name;      ///< as printed ("fast-rate@1000Hz")
+  std::string sim_name;  ///< kt::sim scenario
+  double rate_hz = 0.0;  ///< 0: the scenario's own
   std::uint64_t base_seed = 0;
-  bool high_g = false;    ///< simulate the high-g channel too (its file row; the main recording is the same)
+  bool high_g = false;  ///< simulate the high-g channel too (its file row; the main recording is the same)
 };
 
 const std::vector<BenchScenario>& bench_scenarios() {
   static const std::vector<BenchScenario> table = {
-      {"paper", "paper", 0.0, 1000},          {"hard", "hard", 0.0, 2000, true},
-      {"fast-rate@400Hz", "fast-rate", 400.0, 3000}, {"fast-rate@1000Hz", "fast-rate", 1000.0, 3000},
-      {"any-mount", "any-mount", 0.0, 4000},  {"session", "session", 0.0, 5000},
-      {"runup", "runup", 0.0, 6000},          {"training", "training", 0.0, 7000},
+      {"paper", "paper", 0.0, 1000},
+      {"hard", "hard", 0.0, 2000, true},
+      {"fast-rate@400Hz", "fast-rate", 400.0, 3000},
+      {"fast-rate@1000Hz", "fast-rate", 1000.0, 3000},
+      {"any-mount", "any-mount", 0.0, 4000},
+      {"session", "session", 0.0, 5000},
+      {"runup", "runup", 0.0, 6000},
+      {"training", "training", 0.0, 7000},
       {"hard@1000Hz", "hard", 1000.0, 2000, true},
   };
   return table;
@@ -75,11 +79,11 @@ struct Options {
   std::vector<std::string> scenarios;  ///< empty: all
   std::vector<std::string> methods;    ///< empty: all
   std::string json_path = "bench-accuracy.json";
-  unsigned threads = 0;                ///< 0: hardware concurrency
+  unsigned threads = 0;  ///< 0: hardware concurrency
   bool calibration = true;
-  bool files = true;                   ///< the through-files rows
-  std::uint64_t seed_offset = 0;       ///< added to every base seed: a disjoint set for tuning
-  std::vector<std::string> smoothed_overrides;  ///< NAME=VALUE of SmoothedNoise fields (tuning)
+  bool files = true;                                ///< the through-files rows
+  std::uint64_t seed_offset = 0;                    ///< added to every base seed: a disjoint set for tuning
+  std::vector<std::string> smoothed_overrides;      ///< NAME=VALUE of SmoothedNoise fields (tuning)
   std::vector<std::string> sensor_error_overrides;  ///< NAME=VALUE of sim::SensorErrorRanges (ablation by error source)
 };
 
@@ -89,7 +93,7 @@ struct Options {
 void apply_sensor_error_overrides(sim::SensorErrorRanges& r, const std::vector<std::string>& overrides) {
   struct Field {
     const char* name;
-    double sim::SensorErrorRanges::* member;
+    double sim::SensorErrorRanges::*member;
   };
   static const Field fields[] = {{"accel_bias_mps2", &sim::SensorErrorRanges::accel_bias_mps2},
                                  {"gyro_bias_radps", &sim::SensorErrorRanges::gyro_bias_radps},
@@ -104,8 +108,9 @@ void apply_sensor_error_overrides(sim::SensorErrorRanges& r, const std::vector<s
     for (const Field& c : fields)
       if (name == c.name) f = &c;
     if (!parsed || f == nullptr)
-      throw InputError({}, "--sensor-error '" + o + "': expected NAME=NUMBER with NAME one of: accel_bias_mps2, gyro_bias_radps, "
-                           "accel_scale, gyro_scale, cross_axis");
+      throw InputError({}, "--sensor-error '" + o +
+                               "': expected NAME=NUMBER with NAME one of: accel_bias_mps2, gyro_bias_radps, "
+                               "accel_scale, gyro_scale, cross_axis");
     r.*(f->member) = v;
   }
   r.validate();
@@ -145,8 +150,8 @@ RecordingScore run_method(const sim::Simulation& sim, const ImuRecording& rec, M
 }
 
 /// The file rows of one recording (through_files.hpp), written and read in `dir`.
-void run_file_rows(const sim::Simulation& sim, const std::vector<Method>& methods, const std::vector<std::string>& inputs,
-                   const std::filesystem::path& dir, JobResult& r) {
+void run_file_rows(const sim::Simulation& sim, const std::vector<Method>& methods,
+                   const std::vector<std::string>& inputs, const std::filesystem::path& dir, JobResult& r) {
   r.file_rows.resize(inputs.size() * methods.size());
   r.file_seconds.assign(r.file_rows.size(), 0.0);
   r.file_refused.assign(inputs.size(), std::string());
@@ -180,7 +185,8 @@ JobResult run_job(const sim::Simulation& sim, const std::vector<Method>& methods
     return r;
   }
   for (std::size_t i = 0; i < methods.size(); ++i)
-    r.rows[methods.size() + i] = run_method(sim, sim.recording, methods[i], r.seconds[methods.size() + i], cal.calibration);
+    r.rows[methods.size() + i] =
+        run_method(sim, sim.recording, methods[i], r.seconds[methods.size() + i], cal.calibration);
   return r;
 }
 
@@ -199,7 +205,8 @@ nlohmann::json file_rows_json(const std::vector<JobResult>& results, const std::
       if (reason.empty() && !r.file_refused[i].empty()) reason = r.file_refused[i];
     for (std::size_t m = 0; m < methods.size(); ++m) {
       if (!reason.empty()) {
-        out.push_back({{"input", inputs[i]}, {"method", to_string(methods[m])}, {"available", false}, {"reason", reason}});
+        out.push_back(
+            {{"input", inputs[i]}, {"method", to_string(methods[m])}, {"available", false}, {"reason", reason}});
         continue;
       }
       std::vector<RecordingScore> scores;
@@ -221,9 +228,11 @@ nlohmann::json file_rows_json(const std::vector<JobResult>& results, const std::
       row.method += "@" + short_name(inputs[i]);
       rows.push_back(row);
     }
-    if (!reason.empty()) refused += fmt::format("                {}: unavailable, the reader refused the file: {}\n", inputs[i], reason);
+    if (!reason.empty())
+      refused += fmt::format("                {}: unavailable, the reader refused the file: {}\n", inputs[i], reason);
   }
-  std::fputs(format_table("   through files (written and read back, uncalibrated; xio: no range given)", rows).c_str(), stdout);
+  std::fputs(format_table("   through files (written and read back, uncalibrated; xio: no range given)", rows).c_str(),
+             stdout);
   std::fputs(refused.c_str(), stdout);
   return out;
 }
@@ -280,10 +289,11 @@ nlohmann::json run_scenario(const BenchScenario& bs, const Options& o, const std
       calibration_failures ? fmt::format(", {} calibrations refused", calibration_failures) : std::string());
   std::fputs(format_table(title, rows).c_str(), stdout);
   if (bs.sim_name == "paper")
-    std::fputs("                (for reference, Yu et al. 2022 Table 1, 10 real kicks against video: path 3.63 m, pos RMSE "
-               "0.07 m, vel RMSE 0.034 m/s along the kick, peak 7.468 vs 7.409 m/s 'error 4.0%' (of the means: 0.8%), "
-               "backswing 0.741 vs 0.756 m 'error 2.8%' (of the means: 2.0%); docs/accuracy-metrics.md section 7)\n",
-               stdout);
+    std::fputs(
+        "                (for reference, Yu et al. 2022 Table 1, 10 real kicks against video: path 3.63 m, pos RMSE "
+        "0.07 m, vel RMSE 0.034 m/s along the kick, peak 7.468 vs 7.409 m/s 'error 4.0%' (of the means: 0.8%), "
+        "backswing 0.741 vs 0.756 m 'error 2.8%' (of the means: 2.0%); docs/accuracy-metrics.md section 7)\n",
+        stdout);
   const nlohmann::json file_rows = file_rows_json(results, methods, inputs, recordings);
   std::fputs("\n", stdout);
   std::fflush(stdout);
@@ -320,11 +330,12 @@ int run(const Options& o_in) {
     for (const BenchScenario& s : bench_scenarios()) known |= (n == s.name || n == s.sim_name);
     if (!known) sim::scenario_settings(n);  // throws, listing the names
   }
-  std::printf("bench_accuracy: %d kicks per scenario, %u threads, columns: docs/accuracy-metrics.md\n"
-              "  det=1 share: kicks detected exactly once; path, peak, backswing IMU/true: paired means over\n"
-              "  detected kicks; RMSE over each true kick (heading aligned); err50/err95: median / 95th percentile\n"
-              "  of |relative error| over all true kicks, a missed kick counting 100%%.\n\n",
-              o.kicks, o.threads);
+  std::printf(
+      "bench_accuracy: %d kicks per scenario, %u threads, columns: docs/accuracy-metrics.md\n"
+      "  det=1 share: kicks detected exactly once; path, peak, backswing IMU/true: paired means over\n"
+      "  detected kicks; RMSE over each true kick (heading aligned); err50/err95: median / 95th percentile\n"
+      "  of |relative error| over all true kicks, a missed kick counting 100%%.\n\n",
+      o.kicks, o.threads);
   nlohmann::json out = {{"benchmark", "accuracy"},
                         {"kicks_per_scenario", o.kicks},
                         {"calibration_rows", o.calibration},
@@ -333,8 +344,9 @@ int run(const Options& o_in) {
                         {"smoothed_overrides", o.smoothed_overrides},
                         {"sensor_error_overrides", o.sensor_error_overrides}};
   if (!o.smoothed_overrides.empty() || !o.sensor_error_overrides.empty() || o.seed_offset != 0)
-    std::printf("  NOT the reported configuration: seed offset %llu, %zu --smoothed and %zu --sensor-error overrides\n\n",
-                static_cast<unsigned long long>(o.seed_offset), o.smoothed_overrides.size(), o.sensor_error_overrides.size());
+    std::printf(
+        "  NOT the reported configuration: seed offset %llu, %zu --smoothed and %zu --sensor-error overrides\n\n",
+        static_cast<unsigned long long>(o.seed_offset), o.smoothed_overrides.size(), o.sensor_error_overrides.size());
   nlohmann::json scen = nlohmann::json::array();
   for (const BenchScenario& s : chosen) scen.push_back(run_scenario(s, o, methods));
   out["scenarios"] = scen;
@@ -373,9 +385,10 @@ int main(int argc, char** argv) {
   app.add_option("--smoothed", o.smoothed_overrides,
                  "NAME=VALUE: override a field of the smoothed method's noise settings (SmoothedNoise), for tuning on "
                  "--seed-offset seeds (repeatable)");
-  app.add_option("--sensor-error", o.sensor_error_overrides,
-                 "NAME=VALUE: override a bound of the simulated sensor's errors (sim::SensorErrorRanges: accel_bias_mps2, "
-                 "gyro_bias_radps, accel_scale, gyro_scale, cross_axis), to see what each error source costs (repeatable)");
+  app.add_option(
+      "--sensor-error", o.sensor_error_overrides,
+      "NAME=VALUE: override a bound of the simulated sensor's errors (sim::SensorErrorRanges: accel_bias_mps2, "
+      "gyro_bias_radps, accel_scale, gyro_scale, cross_axis), to see what each error source costs (repeatable)");
   try {
     app.parse(argc, argv);
     kt::bench::apply_smoothed_overrides(kt::bench::g_smoothed, o.smoothed_overrides);

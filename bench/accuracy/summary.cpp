@@ -113,11 +113,12 @@ Row summarise(const std::string& method, bool calibrated, const std::vector<Reco
 
 std::string format_table(const std::string& title, const std::vector<Row>& rows) {
   std::string out = title + "\n";
-  out += fmt::format("{:<15} {:>6} {:>11} {:>13} {:>13} {:>27} {:>27}\n", "", "det=1", "path (m)",
-                     "pos RMSE (m)", "vel RMSE m/s", "peak speed (m/s)", "backswing height (m)");
-  out += fmt::format("{:<15} {:>6} {:>5} {:>5} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n",
-                     "method", "share", "IMU", "true", "med", "p95", "med", "p95", "IMU", "true", "err50", "err95",
-                     "IMU", "true", "err50", "err95");
+  out += fmt::format("{:<15} {:>6} {:>11} {:>13} {:>13} {:>27} {:>27}\n", "", "det=1", "path (m)", "pos RMSE (m)",
+                     "vel RMSE m/s", "peak speed (m/s)", "backswing height (m)");
+  out +=
+      fmt::format("{:<15} {:>6} {:>5} {:>5} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}\n",
+                  "method", "share", "IMU", "true", "med", "p95", "med", "p95", "IMU", "true", "err50", "err95", "IMU",
+                  "true", "err50", "err95");
   // A value that does not exist (no kick detected at all) prints as "-".
   auto f = [](double x, int width, int decimals) {
     return std::isfinite(x) ? fmt::format("{:>{}.{}f}", x, width, decimals) : fmt::format("{:>{}}", "-", width);
@@ -125,13 +126,13 @@ std::string format_table(const std::string& title, const std::vector<Row>& rows)
   auto pct = [&](double x) { return std::isfinite(x) ? f(100.0 * x, 5, 1) + "%" : f(x, 6, 1); };
   for (const Row& r : rows) {
     const std::string name = r.method + (r.calibrated ? "+calib" : "");
-    out += fmt::format("{:<15} {:>5.0f}% {} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", name,
-                       100.0 * r.detected_once_share, f(r.path_imu_m, 5, 2), f(r.path_true_m, 5, 2),
-                       f(r.position_rmse_m.median, 6, 3), f(r.position_rmse_m.p95, 6, 3),
-                       f(r.velocity_rmse_mps.median, 6, 3), f(r.velocity_rmse_mps.p95, 6, 3), f(r.peak_imu_mps, 6, 2),
-                       f(r.peak_true_mps, 6, 2), pct(r.peak_rel_error.median), pct(r.peak_rel_error.p95),
-                       f(r.backswing_imu_m, 6, 3), f(r.backswing_true_m, 6, 3), pct(r.backswing_rel_error.median),
-                       pct(r.backswing_rel_error.p95));
+    out +=
+        fmt::format("{:<15} {:>5.0f}% {} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", name, 100.0 * r.detected_once_share,
+                    f(r.path_imu_m, 5, 2), f(r.path_true_m, 5, 2), f(r.position_rmse_m.median, 6, 3),
+                    f(r.position_rmse_m.p95, 6, 3), f(r.velocity_rmse_mps.median, 6, 3),
+                    f(r.velocity_rmse_mps.p95, 6, 3), f(r.peak_imu_mps, 6, 2), f(r.peak_true_mps, 6, 2),
+                    pct(r.peak_rel_error.median), pct(r.peak_rel_error.p95), f(r.backswing_imu_m, 6, 3),
+                    f(r.backswing_true_m, 6, 3), pct(r.backswing_rel_error.median), pct(r.backswing_rel_error.p95));
   }
   out += fmt::format("{:<15} (kicks per row: {}; missed / split / false detections:", "",
                      rows.empty() ? 0 : rows.front().true_kicks);
@@ -142,9 +143,11 @@ std::string format_table(const std::string& title, const std::vector<Row>& rows)
   std::string sig;
   for (const Row& r : rows)
     if (r.sigma_kicks)
-      sig += fmt::format(" {}{}: rms z {:.2f} / {:.2f}, within 2 sigma {:.0f}% / {:.0f}%;", r.method, r.calibrated ? "+calib" : "",
-                         r.peak_z_rms, r.backswing_z_rms, 100.0 * r.peak_within_2sigma, 100.0 * r.backswing_within_2sigma);
-  if (!sig.empty()) out += fmt::format("{:<15} (sigmas, peak / backswing, z = error/sigma:{})\n", "", sig.substr(0, sig.size() - 1));
+      sig += fmt::format(" {}{}: rms z {:.2f} / {:.2f}, within 2 sigma {:.0f}% / {:.0f}%;", r.method,
+                         r.calibrated ? "+calib" : "", r.peak_z_rms, r.backswing_z_rms, 100.0 * r.peak_within_2sigma,
+                         100.0 * r.backswing_within_2sigma);
+  if (!sig.empty())
+    out += fmt::format("{:<15} (sigmas, peak / backswing, z = error/sigma:{})\n", "", sig.substr(0, sig.size() - 1));
   return out;
 }
 
@@ -163,11 +166,12 @@ nlohmann::json to_json(const Row& r) {
           {"true_kicks", r.true_kicks},
           {"detected_once", r.detected_once},
           {"detected_more_than_once", r.detected_more},
-          {"sigma_check", {{"kicks", r.sigma_kicks},
-                           {"peak_speed_z_rms", num(r.peak_z_rms)},
-                           {"backswing_height_z_rms", num(r.backswing_z_rms)},
-                           {"peak_speed_within_2_sigma", num(r.peak_within_2sigma)},
-                           {"backswing_height_within_2_sigma", num(r.backswing_within_2sigma)}}},
+          {"sigma_check",
+           {{"kicks", r.sigma_kicks},
+            {"peak_speed_z_rms", num(r.peak_z_rms)},
+            {"backswing_height_z_rms", num(r.backswing_z_rms)},
+            {"peak_speed_within_2_sigma", num(r.peak_within_2sigma)},
+            {"backswing_height_within_2_sigma", num(r.backswing_within_2sigma)}}},
           {"missed", r.missed},
           {"method_failures", r.method_failures},
           {"false_detections", r.false_detections},
@@ -197,12 +201,14 @@ nlohmann::json to_json(const KickScore& k) {
           {"detections", k.detections},
           {"method_failed", k.method_failed},
           {"saturated_samples", k.saturated_samples},
-          {"truth", {{"peak_speed_mps", k.true_peak_speed_mps},
-                     {"backswing_height_m", k.true_backswing_height_m},
-                     {"path_length_m", k.true_path_length_m}}},
-          {"imu", {{"peak_speed_mps", opt(k.peak_speed_mps)},
-                   {"backswing_height_m", opt(k.backswing_height_m)},
-                   {"path_length_m", opt(k.path_length_m)}}},
+          {"truth",
+           {{"peak_speed_mps", k.true_peak_speed_mps},
+            {"backswing_height_m", k.true_backswing_height_m},
+            {"path_length_m", k.true_path_length_m}}},
+          {"imu",
+           {{"peak_speed_mps", opt(k.peak_speed_mps)},
+            {"backswing_height_m", opt(k.backswing_height_m)},
+            {"path_length_m", opt(k.path_length_m)}}},
           {"position_rmse_m", opt(k.position_rmse_m)},
           {"velocity_rmse_mps", opt(k.velocity_rmse_mps)},
           {"velocity_rmse_along_kick_mps", opt(k.velocity_rmse_along_kick_mps)},

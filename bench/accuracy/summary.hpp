@@ -31,8 +31,8 @@ Stats stats_of(std::vector<double> values);
 double percentile(const std::vector<double>& sorted, double p);
 
 struct Row {
-  std::string method;        ///< "paper", "smoothed", ...
-  bool calibrated = false;   ///< analyzed after kt::calib::calibrate / apply_calibration
+  std::string method;       ///< "paper", "smoothed", ...
+  bool calibrated = false;  ///< analyzed after kt::calib::calibrate / apply_calibration
   std::size_t true_kicks = 0, detected_once = 0, detected_more = 0, missed = 0, method_failures = 0;
   int false_detections = 0;
   double detected_once_share = 0.0;

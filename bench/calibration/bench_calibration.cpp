@@ -93,33 +93,41 @@ int main(int argc, char** argv) {
           ++row.failures;
         }
       }
-      std::printf("%-6s %5d %6d | %6.3f %6.3f %7.3f | %6.4f %6.4f %7.4f | %6.4f %6.4f %7.4f | %13.2f | %13.4f | %12s | %d/%d (%d warned, %d errors, %d outlier poses)\n",
-                  model, poses, seeds, pct(row.bias_mg, 0.5), pct(row.bias_mg, 0.95), pct(row.bias_mg, 1.0),
-                  pct(row.scale_pct, 0.5), pct(row.scale_pct, 0.95), pct(row.scale_pct, 1.0), pct(row.mis_deg, 0.5),
-                  pct(row.mis_deg, 0.95), pct(row.mis_deg, 1.0), pct(row.resid_ratio, 0.5), pct(row.gyro_dps, 0.95),
-                  row.gyro_matrix_err.empty() ? "n/a" : fmt::format("{:.4f}", pct(row.gyro_matrix_err, 0.95)).c_str(), ok,
-                  seeds, row.warned, row.failures, row.outliers);
-      results.push_back({{"model", model},
-                         {"poses", poses},
-                         {"runs", seeds},
-                         {"bias_err_mg", {{"p50", pct(row.bias_mg, 0.5)}, {"p95", pct(row.bias_mg, 0.95)}, {"max", pct(row.bias_mg, 1.0)}}},
-                         {"scale_err_pct", {{"p50", pct(row.scale_pct, 0.5)}, {"p95", pct(row.scale_pct, 0.95)}, {"max", pct(row.scale_pct, 1.0)}}},
-                         {"misalignment_err_deg", {{"p50", pct(row.mis_deg, 0.5)}, {"p95", pct(row.mis_deg, 0.95)}, {"max", pct(row.mis_deg, 1.0)}}},
-                         {"pose_residual_over_noise_floor_p50", pct(row.resid_ratio, 0.5)},
-                         {"sample_residual_over_sample_noise_p50", pct(row.sample_ratio, 0.5)},
-                         {"gyro_bias_err_dps_p95", pct(row.gyro_dps, 0.95)},
-                         {"gyro_matrix_err_pct", {{"p50", pct(row.gyro_matrix_err, 0.5)}, {"p95", pct(row.gyro_matrix_err, 0.95)}, {"max", pct(row.gyro_matrix_err, 1.0)}}},
-                         {"within_targets", ok},
-                         {"with_warnings", row.warned},
-                         {"errors", row.failures},
-                         {"outlier_poses_rejected", row.outliers}});
+      std::printf(
+          "%-6s %5d %6d | %6.3f %6.3f %7.3f | %6.4f %6.4f %7.4f | %6.4f %6.4f %7.4f | %13.2f | %13.4f | %12s | %d/%d (%d warned, %d errors, %d outlier poses)\n",
+          model, poses, seeds, pct(row.bias_mg, 0.5), pct(row.bias_mg, 0.95), pct(row.bias_mg, 1.0),
+          pct(row.scale_pct, 0.5), pct(row.scale_pct, 0.95), pct(row.scale_pct, 1.0), pct(row.mis_deg, 0.5),
+          pct(row.mis_deg, 0.95), pct(row.mis_deg, 1.0), pct(row.resid_ratio, 0.5), pct(row.gyro_dps, 0.95),
+          row.gyro_matrix_err.empty() ? "n/a" : fmt::format("{:.4f}", pct(row.gyro_matrix_err, 0.95)).c_str(), ok,
+          seeds, row.warned, row.failures, row.outliers);
+      results.push_back(
+          {{"model", model},
+           {"poses", poses},
+           {"runs", seeds},
+           {"bias_err_mg",
+            {{"p50", pct(row.bias_mg, 0.5)}, {"p95", pct(row.bias_mg, 0.95)}, {"max", pct(row.bias_mg, 1.0)}}},
+           {"scale_err_pct",
+            {{"p50", pct(row.scale_pct, 0.5)}, {"p95", pct(row.scale_pct, 0.95)}, {"max", pct(row.scale_pct, 1.0)}}},
+           {"misalignment_err_deg",
+            {{"p50", pct(row.mis_deg, 0.5)}, {"p95", pct(row.mis_deg, 0.95)}, {"max", pct(row.mis_deg, 1.0)}}},
+           {"pose_residual_over_noise_floor_p50", pct(row.resid_ratio, 0.5)},
+           {"sample_residual_over_sample_noise_p50", pct(row.sample_ratio, 0.5)},
+           {"gyro_bias_err_dps_p95", pct(row.gyro_dps, 0.95)},
+           {"gyro_matrix_err_pct",
+            {{"p50", pct(row.gyro_matrix_err, 0.5)},
+             {"p95", pct(row.gyro_matrix_err, 0.95)},
+             {"max", pct(row.gyro_matrix_err, 1.0)}}},
+           {"within_targets", ok},
+           {"with_warnings", row.warned},
+           {"errors", row.failures},
+           {"outlier_poses_rejected", row.outliers}});
     }
   }
   // Robustness: one pose of an 18-pose recording disturbed by a steady extra
   // specific force along gravity (the support accelerating): is it the pose
   // rejected, and are the targets still met?
-  std::printf("\n%-6s %9s %6s | %-16s | %-16s | %-22s | %s\n", "model", "disturb", "runs", "right pose out", "other poses out",
-              "bias err mg p50/p95/max", "within targets");
+  std::printf("\n%-6s %9s %6s | %-16s | %-16s | %-22s | %s\n", "model", "disturb", "runs", "right pose out",
+              "other poses out", "bias err mg p50/p95/max", "within targets");
   nlohmann::json robust = nlohmann::json::array();
   for (double disturb_mg : {5.0, 15.0, 50.0}) {
     int right = 0, wrong = 0, ok = 0, errors = 0;
@@ -139,7 +147,8 @@ int main(int argc, char** argv) {
         const Calibration c = calibrate(sim.recording);
         for (const PoseReport& p : c.poses) {
           if (p.rejected != "outlier") continue;
-          const bool is_bad = p.pose.start_s >= sim.pose_start_s[bad] - 1e-9 && p.pose.end_s <= sim.pose_end_s[bad] + 1e-9;
+          const bool is_bad =
+              p.pose.start_s >= sim.pose_start_s[bad] - 1e-9 && p.pose.end_s <= sim.pose_end_s[bad] + 1e-9;
           (is_bad ? right : wrong) += 1;
         }
         const double b = (c.accel.bias_mps2 - sim.truth.bias_mps2).cwiseAbs().maxCoeff() * mg;
@@ -153,15 +162,16 @@ int main(int argc, char** argv) {
     }
     std::printf("%-6s %6.0f mg %6d | %16d | %16d | %6.3f %6.3f %7.3f | %d/%d (%d errors)\n", "full", disturb_mg, seeds,
                 right, wrong, pct(bias_mg, 0.5), pct(bias_mg, 0.95), pct(bias_mg, 1.0), ok, seeds, errors);
-    robust.push_back({{"model", "full"},
-                      {"poses", 18},
-                      {"disturbance_mg", disturb_mg},
-                      {"runs", seeds},
-                      {"disturbed_pose_rejected", right},
-                      {"other_poses_rejected", wrong},
-                      {"bias_err_mg", {{"p50", pct(bias_mg, 0.5)}, {"p95", pct(bias_mg, 0.95)}, {"max", pct(bias_mg, 1.0)}}},
-                      {"within_targets", ok},
-                      {"errors", errors}});
+    robust.push_back(
+        {{"model", "full"},
+         {"poses", 18},
+         {"disturbance_mg", disturb_mg},
+         {"runs", seeds},
+         {"disturbed_pose_rejected", right},
+         {"other_poses_rejected", wrong},
+         {"bias_err_mg", {{"p50", pct(bias_mg, 0.5)}, {"p95", pct(bias_mg, 0.95)}, {"max", pct(bias_mg, 1.0)}}},
+         {"within_targets", ok},
+         {"errors", errors}});
   }
   results = {{"accuracy", results}, {"one_disturbed_pose", robust}};
   std::ofstream(out) << results.dump(2) << '\n';

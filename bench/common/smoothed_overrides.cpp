@@ -43,10 +43,14 @@ void set_top(SmoothedSettings& s, double v) {
   s.*Member = v;
 }
 // The name is the member's own (no second spelling to drift apart).
-#define KT_NOISE_FIELD(f) Field{#f, std::is_integral_v<decltype(SmoothedNoise::f)>, &set_noise<&SmoothedNoise::f>}
-#define KT_TOP_FIELD(f) Field{#f, false, &set_top<&SmoothedSettings::f>}
-#define KT_BRIDGE_FIELD(f) Field{#f, true, &set_bridge<&SaturationBridgeSettings::f>}
-#define KT_BRIDGE_DURATION(f) Field{#f, false, &set_bridge_duration<&SaturationBridgeSettings::f>}
+#define KT_NOISE_FIELD(f) \
+  Field { #f, std::is_integral_v < decltype(SmoothedNoise::f)>, &set_noise < &SmoothedNoise::f> }
+#define KT_TOP_FIELD(f) \
+  Field { #f, false, &set_top < &SmoothedSettings::f> }
+#define KT_BRIDGE_FIELD(f) \
+  Field { #f, true, &set_bridge < &SaturationBridgeSettings::f> }
+#define KT_BRIDGE_DURATION(f) \
+  Field { #f, false, &set_bridge_duration < &SaturationBridgeSettings::f> }
 const Field kFields[] = {
     KT_NOISE_FIELD(accel_noise_density_mps2_per_sqrthz),
     KT_NOISE_FIELD(gyro_noise_density_radps_per_sqrthz),
@@ -101,7 +105,8 @@ void apply_smoothed_overrides(SmoothedSettings& settings, const std::vector<std:
       if (name == c.name && (!c.integer || value == std::round(value))) field = &c;
     if (!parsed || field == nullptr) {
       std::string names;
-      for (const Field& c : kFields) names += std::string(names.empty() ? "" : ", ") + c.name + (c.integer ? " (integer)" : "");
+      for (const Field& c : kFields)
+        names += std::string(names.empty() ? "" : ", ") + c.name + (c.integer ? " (integer)" : "");
       throw InputError({}, "--smoothed '" + o + "': expected NAME=NUMBER with NAME one of: " + names);
     }
     field->set(settings, value);

@@ -36,7 +36,8 @@ double at(const std::vector<double>& y, double rate_hz, double tau) {
 }
 
 Mat3 foot_frame(const std::array<Vec3, 6>& r, bool left) {
-  const Vec3 heel = r[left ? real::Mocap::LHeel : real::Mocap::RHeel], toe = r[left ? real::Mocap::LToe : real::Mocap::RToe],
+  const Vec3 heel = r[left ? real::Mocap::LHeel : real::Mocap::RHeel],
+             toe = r[left ? real::Mocap::LToe : real::Mocap::RToe],
              fm5 = r[left ? real::Mocap::LFm5 : real::Mocap::RFm5];
   const Vec3 x = (toe - heel).normalized();
   const Vec3 z = x.cross(fm5 - heel).normalized();
@@ -94,7 +95,8 @@ int main(int argc, char** argv) {
         if (!ok) continue;
         const Eigen::AngleAxisd d(Mat3(foot_frame(b, left) * foot_frame(a, left).transpose()));
         w_m[r] = d.angle() / (2.0 * h);
-        const int heel = left ? real::Mocap::LHeel : real::Mocap::RHeel, fm5 = left ? real::Mocap::LFm5 : real::Mocap::RFm5;
+        const int heel = left ? real::Mocap::LHeel : real::Mocap::RHeel,
+                  fm5 = left ? real::Mocap::LFm5 : real::Mocap::RFm5;
         v_m[r] = (0.5 * (b[heel] + b[fm5]) - 0.5 * (a[heel] + a[fm5])).norm() / (2.0 * h);
       }
       ImuRecording rec = real::read_gaitmap(root, left);
@@ -109,12 +111,17 @@ int main(int argc, char** argv) {
       std::vector<double> v_imu(rc.trajectory.size());
       for (std::size_t k = 0; k < v_imu.size(); ++k) v_imu[k] = rc.trajectory.v_world_mps[k].norm();
       const Scan sv = scan(v_m, v_imu, real::kGaitmapRateHz);
-      std::printf("gaitmap %-5s foot: |gyro| vs mocap |w|: best shift %+5.1f ms (rms %.3f rad/s; at 0 ms %.3f, at +2.44 ms %.3f)\n", name,
-                  sw.best_ms, sw.best_rms, sw.rms[80], 0.5 * (sw.rms[84] + sw.rms[85]));
-      std::printf("gaitmap %-5s foot: speed vs mocap (smoothed, samples as instants): best shift %+5.1f ms (rms %.3f m/s; at 0 ms %.3f)\n",
-                  name, sv.best_ms, sv.best_rms, sv.rms[80]);
-      out[name] = {{"gyro_best_shift_ms", sw.best_ms}, {"gyro_rms_radps", sw.rms}, {"speed_best_shift_ms", sv.best_ms},
-                   {"speed_rms_mps", sv.rms}, {"shift_ms", sw.shift_ms}};
+      std::printf(
+          "gaitmap %-5s foot: |gyro| vs mocap |w|: best shift %+5.1f ms (rms %.3f rad/s; at 0 ms %.3f, at +2.44 ms %.3f)\n",
+          name, sw.best_ms, sw.best_rms, sw.rms[80], 0.5 * (sw.rms[84] + sw.rms[85]));
+      std::printf(
+          "gaitmap %-5s foot: speed vs mocap (smoothed, samples as instants): best shift %+5.1f ms (rms %.3f m/s; at 0 ms %.3f)\n",
+          name, sv.best_ms, sv.best_rms, sv.rms[80]);
+      out[name] = {{"gyro_best_shift_ms", sw.best_ms},
+                   {"gyro_rms_radps", sw.rms},
+                   {"speed_best_shift_ms", sv.best_ms},
+                   {"speed_rms_mps", sv.rms},
+                   {"shift_ms", sw.shift_ms}};
     }
     std::ofstream(json_path) << out.dump(1) << "\n";
     std::printf("wrote %s\n", json_path.c_str());

@@ -72,7 +72,8 @@ inline PyshoeTruth read_pyshoe_truth(const std::string& root, const std::string&
 /// best rotation about the vertical and translation (least squares: the 2D
 /// Procrustes / Kabsch fit without scale).
 inline double aligned_mean_horizontal_error_m(const std::vector<Vec3>& est, const std::vector<Vec3>& truth) {
-  if (est.size() != truth.size() || est.empty()) throw std::runtime_error("pyshoe: estimate and truth differ in length");
+  if (est.size() != truth.size() || est.empty())
+    throw std::runtime_error("pyshoe: estimate and truth differ in length");
   const std::size_t n = est.size();
   double ex = 0, ey = 0, tx = 0, ty = 0;
   for (std::size_t i = 0; i < n; ++i) {

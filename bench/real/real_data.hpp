@@ -105,8 +105,9 @@ inline std::vector<Stride> read_gaitmap_strides(const std::string& root) {
 }
 
 struct StrideErrors {
-  std::vector<double> length_error_m;     ///< IMU stride length - mocap (heel/toe mean)
-  std::vector<double> clearance_error_m;  ///< IMU max rise - mocap rise of the sensor point (mean of heel and 5th metatarsal)
+  std::vector<double> length_error_m;  ///< IMU stride length - mocap (heel/toe mean)
+  std::vector<double>
+      clearance_error_m;  ///< IMU max rise - mocap rise of the sensor point (mean of heel and 5th metatarsal)
   std::vector<double> toe_clearance_error_m;  ///< IMU max rise - mocap toe rise
   std::vector<double> length_truth_m;
 };
@@ -115,8 +116,10 @@ struct StrideErrors {
 /// Lever arm: stride length is taken at min_vel (foot flat) where every foot
 /// point has moved the same; clearance compares the sensor (lateral, mid-foot)
 /// with the mid point of the heel and 5th-metatarsal markers.
-inline void compare_strides(const Trajectory& tr, const Mocap& mocap, const std::vector<Stride>& strides, bool left, StrideErrors& out) {
-  const int toe = left ? Mocap::LToe : Mocap::RToe, heel = left ? Mocap::LHeel : Mocap::RHeel, fm5 = left ? Mocap::LFm5 : Mocap::RFm5;
+inline void compare_strides(const Trajectory& tr, const Mocap& mocap, const std::vector<Stride>& strides, bool left,
+                            StrideErrors& out) {
+  const int toe = left ? Mocap::LToe : Mocap::RToe, heel = left ? Mocap::LHeel : Mocap::RHeel,
+            fm5 = left ? Mocap::LFm5 : Mocap::RFm5;
   auto row = [&](std::size_t imu_index) {
     const double t = static_cast<double>(imu_index) / kGaitmapRateHz;
     std::size_t r = static_cast<std::size_t>(std::lround(t * kGaitmapMocapRateHz));
@@ -165,12 +168,14 @@ struct TrackErrors {
 };
 
 inline TrackErrors compare_track(const Trajectory& tr, const Mocap& mocap, bool left) {
-  const int heel = left ? Mocap::LHeel : Mocap::RHeel, fm5 = left ? Mocap::LFm5 : Mocap::RFm5, toe = left ? Mocap::LToe : Mocap::RToe;
-  std::vector<Vec3> a, b;  // IMU, mocap
+  const int heel = left ? Mocap::LHeel : Mocap::RHeel, fm5 = left ? Mocap::LFm5 : Mocap::RFm5,
+            toe = left ? Mocap::LToe : Mocap::RToe;
+  std::vector<Vec3> a, b;          // IMU, mocap
   std::vector<double> dpsi, tpsi;  // heading IMU - mocap, time
   auto wrap = [](double x) { return std::atan2(std::sin(x), std::cos(x)); };
   for (std::size_t r = 0; r < mocap.rows.size(); ++r) {
-    const std::size_t i = static_cast<std::size_t>(std::lround(static_cast<double>(r) / kGaitmapMocapRateHz * kGaitmapRateHz));
+    const std::size_t i =
+        static_cast<std::size_t>(std::lround(static_cast<double>(r) / kGaitmapMocapRateHz * kGaitmapRateHz));
     if (i >= tr.size()) break;
     const Vec3 m = 0.5 * (mocap.rows[r][heel] + mocap.rows[r][fm5]);
     if (!m.allFinite()) continue;  // a marker lost for a frame

@@ -23,8 +23,8 @@
 //           clipped samples detect_saturation still flags there.
 //
 // A benchmark, not a test: it prints tables, writes JSON and asserts nothing.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <cmath>
@@ -40,9 +40,9 @@
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/method.hpp"
-#include "kicktrack/sensor/saturation.hpp"
 #include "kicktrack/motion/saturation_bridge.hpp"
 #include "kicktrack/pipeline/analyze.hpp"
+#include "kicktrack/sensor/saturation.hpp"
 #include "kicktrack/sim/simulate.hpp"
 #include "scoring.hpp"
 #include "shared_calibration.hpp"
@@ -50,7 +50,6 @@
 
 namespace kt::bench {
 namespace {
-
 
 struct Options {
   std::string scenario = "hard";
@@ -78,9 +77,9 @@ struct ClippedSample {
 
 struct RecordingResult {
   std::vector<ClippedSample> samples;
-  std::vector<ClippedSample> context;  ///< unclipped samples near a run (for --dump)
-  std::string windows;                 ///< CSV rows for --dump-windows
-  bool impact = false;                 ///< the kick hits a ball
+  std::vector<ClippedSample> context;                                     ///< unclipped samples near a run (for --dump)
+  std::string windows;                                                    ///< CSV rows for --dump-windows
+  bool impact = false;                                                    ///< the kick hits a ball
   std::size_t flagged_raw = 0, flagged_calibrated = 0, flagged_both = 0;  ///< saturated axis samples (--calibrated)
   RecordingScore without_bridge, with_bridge, oracle;
   std::size_t runs_bridged = 0, runs_left = 0, runs_rigid = 0;
@@ -119,13 +118,15 @@ RecordingResult run_recording(std::uint64_t seed, const sim::SimulationSettings&
       bool near = false;  // within 15 samples of a saturated one
       for (std::size_t j = k >= 15 ? k - 15 : 0; j < std::min(rec.size(), k + 16); ++j) near = near || sat[j];
       if (!near) continue;
-      const sim::SampledSignals sampled = sim::sampled_signals(sim.plan, sim.truth_t_s[k], settings.sensor.sampling(), no_clip);
+      const sim::SampledSignals sampled =
+          sim::sampled_signals(sim.plan, sim.truth_t_s[k], settings.sensor.sampling(), no_clip);
       const Vec3 &f = sampled.accel_unclipped_mps2, &w = sampled.gyro_radps;
       const Vec3 fa_true = sim::apply_accel_errors(sim.errors, f), wg_true = sim::apply_gyro_errors(sim.errors, w);
       const Vec3 &a = rec.accel_mps2[k], &g = rec.gyro_radps[k];
-      r.windows += fmt::format("{},{},{:.6f},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", seed, k,
-                               rec.t_s[k], static_cast<int>(sat[k]), a.x(), a.y(), a.z(), g.x(), g.y(), g.z(), fa_true.x(), fa_true.y(),
-                               fa_true.z(), wg_true.x(), wg_true.y(), wg_true.z());
+      r.windows += fmt::format(
+          "{},{},{:.6f},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", seed,
+          k, rec.t_s[k], static_cast<int>(sat[k]), a.x(), a.y(), a.z(), g.x(), g.y(), g.z(), fa_true.x(), fa_true.y(),
+          fa_true.z(), wg_true.x(), wg_true.y(), wg_true.z());
     }
   for (int axis = 0; axis < 6; ++axis) {
     double before = 0.0, after = 0.0;
@@ -133,14 +134,16 @@ RecordingResult run_recording(std::uint64_t seed, const sim::SimulationSettings&
     for (std::size_t k = 0; k < rec.size(); ++k) {
       const bool clipped = sat[k] & (1u << axis);
       bool near = false;  // within 6 samples of a clipped one: dumped as context
-      for (std::size_t j = k >= 6 ? k - 6 : 0; j < std::min(rec.size(), k + 7); ++j) near = near || (sat[j] & (1u << axis));
+      for (std::size_t j = k >= 6 ? k - 6 : 0; j < std::min(rec.size(), k + 7); ++j)
+        near = near || (sat[j] & (1u << axis));
       if (near && !clipped) {
         const int c = axis % 3;
         const double y = axis < 3 ? rec.accel_mps2[k][c] : rec.gyro_radps[k][c];
         r.context.push_back({seed, k, axis, rec.t_s[k], y, y, y});
       }
       if (clipped) {
-        const sim::SampledSignals sampled = sim::sampled_signals(sim.plan, sim.truth_t_s[k], settings.sensor.sampling(), no_clip);
+        const sim::SampledSignals sampled =
+            sim::sampled_signals(sim.plan, sim.truth_t_s[k], settings.sensor.sampling(), no_clip);
         const Vec3 &f = sampled.accel_unclipped_mps2, &w = sampled.gyro_radps;
         const Vec3 truth = axis < 3 ? sim::apply_accel_errors(sim.errors, f) : sim::apply_gyro_errors(sim.errors, w);
         const int c = axis % 3;
@@ -203,33 +206,50 @@ int main(int argc, char** argv) {
   using namespace kt;
   using namespace kt::bench;
   Options o;
-  CLI::App app{"Saturation bridge on the hard scenario, against the unclipped truth (bench/saturation/bench_saturation.cpp)"};
+  CLI::App app{
+      "Saturation bridge on the hard scenario, against the unclipped truth (bench/saturation/bench_saturation.cpp)"};
   app.add_option("--scenario", o.scenario, "Simulator scenario")->capture_default_str();
-  app.add_option("--base-seed", o.base_seed, "First seed (bench_accuracy: hard 2000, session 5000)")->capture_default_str();
+  app.add_option("--base-seed", o.base_seed, "First seed (bench_accuracy: hard 2000, session 5000)")
+      ->capture_default_str();
   app.add_option("--recordings", o.recordings, "Recordings (hard: one kick each)")->capture_default_str();
   app.add_option("--seed-offset", o.seed_offset, "Added to the base seed (tune on an offset, report on 0)");
   app.add_option("--threads", o.threads, "Worker threads");
   std::string model = "rigid-body";
   app.add_option("--model", model, "Accelerometer model: rigid-body or polynomial")->capture_default_str();
-  app.add_option("--rigid-context", o.bridge.rigid_context_s, "SaturationBridgeSettings::rigid_context_s")->capture_default_str();
-  app.add_option("--pivot-degree", o.bridge.rigid_pivot_degree, "SaturationBridgeSettings::rigid_pivot_degree")->capture_default_str();
-  app.add_option("--lever-degree", o.bridge.rigid_lever_degree,
-                 "SaturationBridgeSettings::rigid_lever_degree (1: lever r0 + r1 tau with the Coriolis term; 0: rigid body)")
+  app.add_option("--rigid-context", o.bridge.rigid_context_s, "SaturationBridgeSettings::rigid_context_s")
       ->capture_default_str();
-  app.add_option("--bridged-sigma-scale", o.bridged_sigma_scale, "SmoothedNoise::saturation_bridged_sigma_scale (lever-arm fit's sigma)")
+  app.add_option("--pivot-degree", o.bridge.rigid_pivot_degree, "SaturationBridgeSettings::rigid_pivot_degree")
       ->capture_default_str();
-  app.add_option("--robust", o.bridge.rigid_robust_iterations, "SaturationBridgeSettings::rigid_robust_iterations")->capture_default_str();
-  app.add_option("--context", o.bridge.context_samples, "SaturationBridgeSettings::context_samples")->capture_default_str();
-  app.add_option("--degree", o.bridge.polynomial_degree, "SaturationBridgeSettings::polynomial_degree")->capture_default_str();
+  app.add_option(
+         "--lever-degree", o.bridge.rigid_lever_degree,
+         "SaturationBridgeSettings::rigid_lever_degree (1: lever r0 + r1 tau with the Coriolis term; 0: rigid body)")
+      ->capture_default_str();
+  app.add_option("--bridged-sigma-scale", o.bridged_sigma_scale,
+                 "SmoothedNoise::saturation_bridged_sigma_scale (lever-arm fit's sigma)")
+      ->capture_default_str();
+  app.add_option("--robust", o.bridge.rigid_robust_iterations, "SaturationBridgeSettings::rigid_robust_iterations")
+      ->capture_default_str();
+  app.add_option("--context", o.bridge.context_samples, "SaturationBridgeSettings::context_samples")
+      ->capture_default_str();
+  app.add_option("--degree", o.bridge.polynomial_degree, "SaturationBridgeSettings::polynomial_degree")
+      ->capture_default_str();
   app.add_option("--max-run", o.bridge.max_run_s, "SaturationBridgeSettings::max_run_s")->capture_default_str();
-  app.add_option("--min-context", o.bridge.min_context_samples, "SaturationBridgeSettings::min_context_samples")->capture_default_str();
-  app.add_option("--max-full-scales", o.bridge.max_full_scales, "SaturationBridgeSettings::max_full_scales")->capture_default_str();
-  app.add_option("--bridged-excess", o.bridged_excess, "SmoothedNoise::saturation_bridged_excess_fraction")->capture_default_str();
-  app.add_option("--bridged-relative", o.bridged_relative, "SmoothedNoise::saturation_bridged_relative")->capture_default_str();
+  app.add_option("--min-context", o.bridge.min_context_samples, "SaturationBridgeSettings::min_context_samples")
+      ->capture_default_str();
+  app.add_option("--max-full-scales", o.bridge.max_full_scales, "SaturationBridgeSettings::max_full_scales")
+      ->capture_default_str();
+  app.add_option("--bridged-excess", o.bridged_excess, "SmoothedNoise::saturation_bridged_excess_fraction")
+      ->capture_default_str();
+  app.add_option("--bridged-relative", o.bridged_relative, "SmoothedNoise::saturation_bridged_relative")
+      ->capture_default_str();
   app.add_option("--excess", o.excess, "SmoothedNoise::saturation_excess_fraction (both rows)")->capture_default_str();
-  app.add_flag("--calibrated", o.calibrated, "Analyse after calib::apply_calibration of the same simulated sensor (the +calib rows)");
-  app.add_option("--dump", o.dump_path, "CSV of every clipped axis sample and its unclipped neighbours within 6 samples (seed, sample, axis, t, recorded, truth, bridged, clipped)");
-  app.add_option("--dump-windows", o.windows_path, "CSV of all six channels and the unclipped truth within 15 samples of a saturated sample");
+  app.add_flag("--calibrated", o.calibrated,
+               "Analyse after calib::apply_calibration of the same simulated sensor (the +calib rows)");
+  app.add_option(
+      "--dump", o.dump_path,
+      "CSV of every clipped axis sample and its unclipped neighbours within 6 samples (seed, sample, axis, t, recorded, truth, bridged, clipped)");
+  app.add_option("--dump-windows", o.windows_path,
+                 "CSV of all six channels and the unclipped truth within 15 samples of a saturated sample");
   app.add_option("--json", o.json_path, "JSON results file ('' for none)");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -268,25 +288,34 @@ int main(int argc, char** argv) {
       f_cal += r.flagged_calibrated;
       f_both += r.flagged_both;
     }
-    const Stats ra = stats_of(rel_accel), rg = stats_of(rel_gyro), mb = stats_of(miss_before), ma = stats_of(miss_after);
-    fmt::print("bench_saturation: {} scenario, {} recordings, seeds {}..{}; bridge: accel {} (context {}, pivot degree {}, {} passes), "
-               "polynomial context {}, degree {}, max run {}, min context {}, cap {:g} full scales; noise: excess {:g}, bridged {:g} (+ {:g} x added)\n",
-               o.scenario, o.recordings, o.base_seed + o.seed_offset, o.base_seed + o.seed_offset + o.recordings - 1, model,
-               o.bridge.rigid_context_s, o.bridge.rigid_pivot_degree, o.bridge.rigid_robust_iterations, o.bridge.context_samples, o.bridge.polynomial_degree, o.bridge.max_run_s, o.bridge.min_context_samples,
-               o.bridge.max_full_scales, o.excess, o.bridged_excess, o.bridged_relative);
-    fmt::print("declip: runs bridged {} (rigid body {}), left {}; |x̂ − x| / |x − clip| over clipped samples: accel n={} med {:.3f} p95 {:.3f}; "
-               "gyro n={} med {:.3f} p95 {:.3f}\n",
-               bridged_runs, rigid_runs, left_runs, ra.n, ra.median, ra.p95, rg.n, rg.median, rg.p95);
-    fmt::print("        missing velocity change per accel run (m/s): before med {:.3f} p95 {:.3f}; after med {:.3f} p95 {:.3f}\n",
-               mb.median, mb.p95, ma.median, ma.p95);
+    const Stats ra = stats_of(rel_accel), rg = stats_of(rel_gyro), mb = stats_of(miss_before),
+                ma = stats_of(miss_after);
+    fmt::print(
+        "bench_saturation: {} scenario, {} recordings, seeds {}..{}; bridge: accel {} (context {}, pivot degree {}, {} passes), "
+        "polynomial context {}, degree {}, max run {}, min context {}, cap {:g} full scales; noise: excess {:g}, bridged {:g} (+ {:g} x added)\n",
+        o.scenario, o.recordings, o.base_seed + o.seed_offset, o.base_seed + o.seed_offset + o.recordings - 1, model,
+        o.bridge.rigid_context_s, o.bridge.rigid_pivot_degree, o.bridge.rigid_robust_iterations,
+        o.bridge.context_samples, o.bridge.polynomial_degree, o.bridge.max_run_s, o.bridge.min_context_samples,
+        o.bridge.max_full_scales, o.excess, o.bridged_excess, o.bridged_relative);
+    fmt::print(
+        "declip: runs bridged {} (rigid body {}), left {}; |x̂ − x| / |x − clip| over clipped samples: accel n={} med {:.3f} p95 {:.3f}; "
+        "gyro n={} med {:.3f} p95 {:.3f}\n",
+        bridged_runs, rigid_runs, left_runs, ra.n, ra.median, ra.p95, rg.n, rg.median, rg.p95);
+    fmt::print(
+        "        missing velocity change per accel run (m/s): before med {:.3f} p95 {:.3f}; after med {:.3f} p95 {:.3f}\n",
+        mb.median, mb.p95, ma.median, ma.p95);
     if (o.calibrated)
-      fmt::print("calibrated: saturated axis samples flagged on the raw recording {}, on the calibrated one {}, on both {}; "
-                 "the kick rows below analyse the calibrated recording (declip figures: the raw one)\n",
-                 f_raw, f_cal, f_both);
+      fmt::print(
+          "calibrated: saturated axis samples flagged on the raw recording {}, on the calibrated one {}, on both {}; "
+          "the kick rows below analyse the calibrated recording (declip figures: the raw one)\n",
+          f_raw, f_cal, f_both);
     const Row r0 = summarise("no bridge", o.calibrated, without), r1 = summarise("bridge", o.calibrated, with);
     const Row r2 = summarise("truth", false, oracle);
-    fmt::print("{}", format_table("kicks (smoothed method; truth = the unclipped values in the clipped samples, the best a bridge can do)",
-                                  {r0, r1, r2}));
+    fmt::print(
+        "{}",
+        format_table(
+            "kicks (smoothed method; truth = the unclipped values in the clipped samples, the best a bridge can do)",
+            {r0, r1, r2}));
     for (bool impact : {false, true}) {
       std::vector<RecordingScore> a, b, c;
       for (const RecordingResult& r : results)
@@ -295,11 +324,13 @@ int main(int argc, char** argv) {
           b.push_back(r.with_bridge);
           c.push_back(r.oracle);
         }
-      const Row ra0 = summarise("no bridge", false, a), ra1 = summarise("bridge", false, b), ra2 = summarise("truth", false, c);
-      fmt::print("  {} ({} recordings): peak speed err50 {:.1f} % -> {:.1f} % (truth {:.1f} %), signed mean {:+.1f} % -> {:+.1f} % (truth {:+.1f} %)\n",
-                 impact ? "with ball impact" : "no impact      ", a.size(), 100.0 * ra0.peak_rel_error.median,
-                 100.0 * ra1.peak_rel_error.median, 100.0 * ra2.peak_rel_error.median, 100.0 * ra0.peak_signed_rel_error.mean,
-                 100.0 * ra1.peak_signed_rel_error.mean, 100.0 * ra2.peak_signed_rel_error.mean);
+      const Row ra0 = summarise("no bridge", false, a), ra1 = summarise("bridge", false, b),
+                ra2 = summarise("truth", false, c);
+      fmt::print(
+          "  {} ({} recordings): peak speed err50 {:.1f} % -> {:.1f} % (truth {:.1f} %), signed mean {:+.1f} % -> {:+.1f} % (truth {:+.1f} %)\n",
+          impact ? "with ball impact" : "no impact      ", a.size(), 100.0 * ra0.peak_rel_error.median,
+          100.0 * ra1.peak_rel_error.median, 100.0 * ra2.peak_rel_error.median, 100.0 * ra0.peak_signed_rel_error.mean,
+          100.0 * ra1.peak_signed_rel_error.mean, 100.0 * ra2.peak_signed_rel_error.mean);
     }
     for (const Row& r : {r0, r1, r2})
       fmt::print("  {:<10} pos RMSE med {:.1f} % of path; peak speed signed mean {:+.1f} %\n", r.method,
@@ -310,9 +341,11 @@ int main(int argc, char** argv) {
       f << "seed,sample,axis,t_s,recorded,truth,bridged,clipped\n";
       for (const RecordingResult& r : results) {
         for (const ClippedSample& s : r.samples)
-          f << fmt::format("{},{},{},{:.6f},{:.6g},{:.6g},{:.6g},1\n", s.seed, s.sample, s.axis, s.t_s, s.recorded, s.truth, s.bridged);
+          f << fmt::format("{},{},{},{:.6f},{:.6g},{:.6g},{:.6g},1\n", s.seed, s.sample, s.axis, s.t_s, s.recorded,
+                           s.truth, s.bridged);
         for (const ClippedSample& s : r.context)
-          f << fmt::format("{},{},{},{:.6f},{:.6g},{:.6g},{:.6g},0\n", s.seed, s.sample, s.axis, s.t_s, s.recorded, s.truth, s.bridged);
+          f << fmt::format("{},{},{},{:.6f},{:.6g},{:.6g},{:.6g},0\n", s.seed, s.sample, s.axis, s.t_s, s.recorded,
+                           s.truth, s.bridged);
       }
     }
     if (!o.windows_path.empty()) {

@@ -14,6 +14,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -22,10 +25,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 #include "synthetic.hpp"
@@ -77,12 +77,14 @@ RunResult run_child(const std::vector<std::string>& args) {
 
 /// `kicktrack analyze IN --out OUT --method M -q EXTRA...` run `repeats` times; the
 /// run with the least CPU time (status != 0 if any run failed; the output folder removed).
-RunResult best_of(const Options& o, int repeats, const fs::path& in, const std::string& method, const std::vector<std::string>& extra) {
+RunResult best_of(const Options& o, int repeats, const fs::path& in, const std::string& method,
+                  const std::vector<std::string>& extra) {
   const fs::path out = o.work / "out";
   RunResult best;
   for (int rep = 0; rep < repeats; ++rep) {
     fs::remove_all(out);
-    std::vector<std::string> args = {o.kicktrack, "analyze", in.string(), "--out", out.string(), "--method", method, "-q"};
+    std::vector<std::string> args = {o.kicktrack,  "analyze",  in.string(), "--out",
+                                     out.string(), "--method", method,      "-q"};
     args.insert(args.end(), extra.begin(), extra.end());
     const RunResult r = run_child(args);
     if (r.status != 0) {
@@ -99,12 +101,14 @@ RunResult best_of(const Options& o, int repeats, const fs::path& in, const std::
 /// The 1 kHz recording of `length_s` in another input format ("hex" or "csv"),
 /// generated on first use from the same tiled session; `args` gets the
 /// reader options analyze needs for it.
-fs::path recording_in_format(const Options& o, const std::string& format, double length_s, std::vector<std::string>& args) {
-  const fs::path p = o.work / fmt::format("{}-session-1000hz-{:g}s.{}", format, length_s, format == "hex" ? "txt" : "csv");
-  if (format == "hex")
-    args = {"--format", "icm20649-hex", "--accel-range-g", "30", "--gyro-range-dps", "4000"};
+fs::path recording_in_format(const Options& o, const std::string& format, double length_s,
+                             std::vector<std::string>& args) {
+  const fs::path p =
+      o.work / fmt::format("{}-session-1000hz-{:g}s.{}", format, length_s, format == "hex" ? "txt" : "csv");
+  if (format == "hex") args = {"--format", "icm20649-hex", "--accel-range-g", "30", "--gyro-range-dps", "4000"};
   else
-    args = {"--format", "csv", "--columns", "t,ax,ay,az,gx,gy,gz", "--accel-unit", "mps2", "--gyro-unit", "radps", "--time-unit", "s"};
+    args = {"--format", "csv",         "--columns", "t,ax,ay,az,gx,gy,gz", "--accel-unit",
+            "mps2",     "--gyro-unit", "radps",     "--time-unit",         "s"};
   if (!fs::exists(p)) {
     const kt::ImuRecording rec = kt::bench::tiled_session(1000.0, length_s);
     const std::string text = format == "hex" ? kt::bench::as_icm20649_hex(rec) : kt::bench::as_generic_csv(rec);
@@ -172,7 +176,8 @@ int main(int argc, char** argv) {
   }
   fs::create_directories(o.work);
   const std::vector<double> rates = {100.0, 1000.0};
-  std::vector<double> lengths = o.quick ? std::vector<double>{10.0, 60.0} : std::vector<double>{10.0, 60.0, 600.0, 3600.0};
+  std::vector<double> lengths =
+      o.quick ? std::vector<double>{10.0, 60.0} : std::vector<double>{10.0, 60.0, 600.0, 3600.0};
   lengths.erase(std::remove_if(lengths.begin(), lengths.end(), [&](double l) { return l > o.max_length_s; }),
                 lengths.end());
 
@@ -182,10 +187,11 @@ int main(int argc, char** argv) {
   j["kicktrack"] = o.kicktrack;
   j["runs"] = nlohmann::json::array();
   fmt::print("kicktrack analyze, whole program, one input (one core); {}\n", machine());
-  fmt::print("samples/s and MB/s per CPU second (cpu = user + sys of the child: one core, robust to other load;\n"
-             "sys = the kernel's part: page faults, writing into the page cache); wall = elapsed time;\n"
-             "growth = (CPU-time ratio) / (length ratio) against the previous row, 1 = linear; least CPU of 3 runs\n"
-             "(2 above 100 k samples)\n");
+  fmt::print(
+      "samples/s and MB/s per CPU second (cpu = user + sys of the child: one core, robust to other load;\n"
+      "sys = the kernel's part: page faults, writing into the page cache); wall = elapsed time;\n"
+      "growth = (CPU-time ratio) / (length ratio) against the previous row, 1 = linear; least CPU of 3 runs\n"
+      "(2 above 100 k samples)\n");
   fmt::print("{:>6} {:>7} {:>9} {:>8} {:>9} {:>8} {:>8} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9} {:>7}\n", "rate", "length",
              "samples", "input", "method", "wall", "cpu", "user", "sys", "samples/s", "MB/s", "peak RSS", "B/sample",
              "growth");
@@ -205,18 +211,27 @@ int main(int argc, char** argv) {
         const double bps = 1024.0 * static_cast<double>(best.max_rss_kb) / static_cast<double>(n);
         // growth: (time ratio) / (length ratio) against the previous length; 1 = linear.
         const double growth = prev_n > 0 ? (best.cpu_s / prev_cpu) / (static_cast<double>(n) / prev_n) : 0.0;
-        fmt::print("{:>4g}Hz {:>6g}s {:>9} {:>6.1f}MB {:>9} {:>7.3f}s {:>7.3f}s {:>6.3f}s {:>6.3f}s {:>11.0f} {:>8.1f} "
-                   "{:>7.1f}MB {:>9.0f} {:>7}\n",
-                   rate, length, n, mb, method, best.wall_s, best.cpu_s, best.user_s, best.sys_s, rate_sps, mb / best.cpu_s,
-                   best.max_rss_kb / 1024.0, bps, growth > 0 ? fmt::format("{:.2f}", growth) : "");
+        fmt::print(
+            "{:>4g}Hz {:>6g}s {:>9} {:>6.1f}MB {:>9} {:>7.3f}s {:>7.3f}s {:>6.3f}s {:>6.3f}s {:>11.0f} {:>8.1f} "
+            "{:>7.1f}MB {:>9.0f} {:>7}\n",
+            rate, length, n, mb, method, best.wall_s, best.cpu_s, best.user_s, best.sys_s, rate_sps, mb / best.cpu_s,
+            best.max_rss_kb / 1024.0, bps, growth > 0 ? fmt::format("{:.2f}", growth) : "");
         std::fflush(stdout);
-        j["runs"].push_back({{"method", method}, {"rate_hz", rate}, {"length_s", length}, {"samples", n},
-                             {"input_bytes", fs::file_size(in)}, {"wall_s", best.wall_s}, {"cpu_s", best.cpu_s},
-                             {"user_s", best.user_s}, {"sys_s", best.sys_s},
+        j["runs"].push_back({{"method", method},
+                             {"rate_hz", rate},
+                             {"length_s", length},
+                             {"samples", n},
+                             {"input_bytes", fs::file_size(in)},
+                             {"wall_s", best.wall_s},
+                             {"cpu_s", best.cpu_s},
+                             {"user_s", best.user_s},
+                             {"sys_s", best.sys_s},
                              {"samples_per_user_s", static_cast<double>(n) / best.user_s},
-                             {"samples_per_cpu_s", rate_sps}, {"samples_per_wall_s", static_cast<double>(n) / best.wall_s},
+                             {"samples_per_cpu_s", rate_sps},
+                             {"samples_per_wall_s", static_cast<double>(n) / best.wall_s},
                              {"input_mb_per_cpu_s", mb / best.cpu_s},
-                             {"peak_rss_bytes", 1024 * best.max_rss_kb}, {"peak_rss_bytes_per_sample", bps},
+                             {"peak_rss_bytes", 1024 * best.max_rss_kb},
+                             {"peak_rss_bytes_per_sample", bps},
                              {"growth_vs_previous", growth}});
         prev_cpu = best.cpu_s;
         prev_n = static_cast<double>(n);
@@ -227,9 +242,10 @@ int main(int argc, char** argv) {
   // Each reader: the longest 1 kHz recording in the other input formats (the x-io rows are above).
   const double reader_length = lengths.empty() ? 0.0 : lengths.back();
   if (reader_length > 0.0) {
-    fmt::print("\neach reader: {:g} s at 1 kHz in each input format (x-io CSV above), least CPU of 2 runs\n", reader_length);
-    fmt::print("{:>6} {:>9} {:>8} {:>9} {:>8} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9}\n", "format", "samples", "input", "method", "cpu",
-               "user", "sys", "samples/s", "MB/s", "peak RSS", "B/sample");
+    fmt::print("\neach reader: {:g} s at 1 kHz in each input format (x-io CSV above), least CPU of 2 runs\n",
+               reader_length);
+    fmt::print("{:>6} {:>9} {:>8} {:>9} {:>8} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9}\n", "format", "samples", "input",
+               "method", "cpu", "user", "sys", "samples/s", "MB/s", "peak RSS", "B/sample");
     j["readers"] = nlohmann::json::array();
     for (const std::string format : {"hex", "csv"}) {
       std::vector<std::string> reader_args;
@@ -241,13 +257,23 @@ int main(int argc, char** argv) {
         if (best.status != 0) return 1;
         const double sps = static_cast<double>(n) / best.cpu_s;
         const double bps = 1024.0 * static_cast<double>(best.max_rss_kb) / static_cast<double>(n);
-        fmt::print("{:>6} {:>9} {:>6.1f}MB {:>9} {:>7.3f}s {:>6.3f}s {:>6.3f}s {:>11.0f} {:>8.1f} {:>7.1f}MB {:>9.0f}\n", format, n, mb,
-                   method, best.cpu_s, best.user_s, best.sys_s, sps, mb / best.cpu_s, best.max_rss_kb / 1024.0, bps);
+        fmt::print(
+            "{:>6} {:>9} {:>6.1f}MB {:>9} {:>7.3f}s {:>6.3f}s {:>6.3f}s {:>11.0f} {:>8.1f} {:>7.1f}MB {:>9.0f}\n",
+            format, n, mb, method, best.cpu_s, best.user_s, best.sys_s, sps, mb / best.cpu_s, best.max_rss_kb / 1024.0,
+            bps);
         std::fflush(stdout);
-        j["readers"].push_back({{"format", format}, {"method", method}, {"rate_hz", 1000.0}, {"length_s", reader_length},
-                                {"samples", n}, {"input_bytes", fs::file_size(in)}, {"cpu_s", best.cpu_s},
-                                {"user_s", best.user_s}, {"sys_s", best.sys_s}, {"samples_per_cpu_s", sps},
-                                {"input_mb_per_cpu_s", mb / best.cpu_s}, {"peak_rss_bytes", 1024 * best.max_rss_kb},
+        j["readers"].push_back({{"format", format},
+                                {"method", method},
+                                {"rate_hz", 1000.0},
+                                {"length_s", reader_length},
+                                {"samples", n},
+                                {"input_bytes", fs::file_size(in)},
+                                {"cpu_s", best.cpu_s},
+                                {"user_s", best.user_s},
+                                {"sys_s", best.sys_s},
+                                {"samples_per_cpu_s", sps},
+                                {"input_mb_per_cpu_s", mb / best.cpu_s},
+                                {"peak_rss_bytes", 1024 * best.max_rss_kb},
                                 {"peak_rss_bytes_per_sample", bps}});
       }
     }
@@ -282,9 +308,13 @@ int main(int argc, char** argv) {
     const double sps = static_cast<double>(copies * n_one) / r.wall_s;
     fmt::print("{:>10} {:>7.3f}s {:>7.3f}s {:>11.0f} {:>8.2f}x\n", jobs == "1" ? "1" : "all cores", r.wall_s, r.cpu_s,
                sps, wall_1 / r.wall_s);
-    j["parallel"].push_back({{"jobs", jobs == "1" ? 1u : std::thread::hardware_concurrency()}, {"inputs", copies},
-                             {"samples", copies * n_one}, {"wall_s", r.wall_s}, {"cpu_s", r.cpu_s},
-                             {"samples_per_s", sps}, {"speedup", wall_1 / r.wall_s},
+    j["parallel"].push_back({{"jobs", jobs == "1" ? 1u : std::thread::hardware_concurrency()},
+                             {"inputs", copies},
+                             {"samples", copies * n_one},
+                             {"wall_s", r.wall_s},
+                             {"cpu_s", r.cpu_s},
+                             {"samples_per_s", sps},
+                             {"speedup", wall_1 / r.wall_s},
                              {"peak_rss_bytes", 1024 * r.max_rss_kb}});
   }
   std::ofstream(o.json) << j.dump(2) << "\n";

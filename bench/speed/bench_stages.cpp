@@ -13,12 +13,12 @@
 // samples, about 20 MB of x-io CSV) is large enough not to sit in cache.
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <memory>
 #include <string>
-#include <unistd.h>
 
 #include "kicktrack/io/read.hpp"
 #include "kicktrack/io/write_results.hpp"
@@ -26,11 +26,11 @@
 #include "kicktrack/motion/attitude/rotation_vector.hpp"
 #include "kicktrack/motion/method.hpp"
 #include "kicktrack/motion/paper/paper_stages.hpp"
-#include "kicktrack/sensor/saturation.hpp"
 #include "kicktrack/motion/smoothed/eskf_smoother.hpp"
 #include "kicktrack/motion/smoothed/initial_alignment.hpp"
 #include "kicktrack/motion/stationary/shoe_detector.hpp"
 #include "kicktrack/pipeline/analyze.hpp"
+#include "kicktrack/sensor/saturation.hpp"
 #include "synthetic.hpp"
 
 namespace {
@@ -110,7 +110,8 @@ void BM_attitude_coning_per_step(benchmark::State& state) {
     Vec3 alpha_prev = Vec3::Zero();
     a.q_world_sensor[0] = a.q_mid[0] = q;
     for (std::size_t k = 1; k < r.size(); ++k) {
-      const AttitudeStep st = attitude_step(q, r.gyro_radps[k], r.t_s[k] - r.t_s[k - 1], alpha_prev, AttitudeUpdate::ConingCorrected);
+      const AttitudeStep st =
+          attitude_step(q, r.gyro_radps[k], r.t_s[k] - r.t_s[k - 1], alpha_prev, AttitudeUpdate::ConingCorrected);
       q = a.q_world_sensor[k] = st.q_end;
       a.q_mid[k] = st.q_mid;
       alpha_prev = st.alpha;

@@ -1,11 +1,11 @@
 #include "synthetic.hpp"
 
+#include <unistd.h>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/core/units.hpp"

@@ -44,6 +44,8 @@ inline std::string slurp(const std::filesystem::path& f) {
 
 /// A fresh empty temporary folder for one test (per process), removed at the
 /// end of the process.
-inline std::filesystem::path fresh_dir(const std::string& name) { return fresh_temp_dir("kicktrack-test-", name, true); }
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  return fresh_temp_dir("kicktrack-test-", name, true);
+}
 
 }  // namespace kt::test

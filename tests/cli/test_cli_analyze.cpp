@@ -48,7 +48,8 @@ TEST(CliAnalyze, BundledExampleWritesTheContractFiles) {
     EXPECT_EQ(traj.substr(0, traj.find('\n')), "t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps");
     const auto rows = static_cast<std::size_t>(std::count(traj.begin(), traj.end(), '\n')) - 1;
     EXPECT_EQ(rows, j["samples"].get<std::size_t>());
-    const std::string row1 = traj.substr(traj.find('\n') + 1, traj.find('\n', traj.find('\n') + 1) - traj.find('\n') - 1);
+    const std::string row1 =
+        traj.substr(traj.find('\n') + 1, traj.find('\n', traj.find('\n') + 1) - traj.find('\n') - 1);
     EXPECT_NE(row1.find(",0.000000,0.000000,0.000000,"), std::string::npos) << row1;
     // No staging folder left next to the output.
     for (const auto& e : fs::directory_iterator(out.parent_path()))
@@ -67,10 +68,12 @@ TEST(CliAnalyze, DefaultMethodIsSmoothedAndMatchesTheExampleTruth) {
   const auto& k = j["kicks"][0];
   const auto& t = truth["kicks"][0];
   // The simulator's truth for this kick (8.14 m/s, 0.697 m): the default method within 2 % and 3 %.
-  EXPECT_NEAR(k["peak_speed_mps"].get<double>(), t["peak_speed_mps"].get<double>(), 0.02 * t["peak_speed_mps"].get<double>());
+  EXPECT_NEAR(k["peak_speed_mps"].get<double>(), t["peak_speed_mps"].get<double>(),
+              0.02 * t["peak_speed_mps"].get<double>());
   EXPECT_NEAR(k["backswing_height_m"].get<double>(), t["backswing_height_m"].get<double>(),
               0.03 * t["backswing_height_m"].get<double>());
-  EXPECT_NEAR(k["path_length_m"].get<double>(), t["path_length_m"].get<double>(), 0.05 * t["path_length_m"].get<double>());
+  EXPECT_NEAR(k["path_length_m"].get<double>(), t["path_length_m"].get<double>(),
+              0.05 * t["path_length_m"].get<double>());
 }
 
 struct BadInput {
@@ -106,14 +109,14 @@ const std::string kColumns = xio("0,0,0,0,0,0,1\n0.01,0,0,0,0,1\n");
 const std::string kNan = xio("0,0,0,0,0,0,1\n0.01,0,0,nan,0,0,1\n");
 const std::string kBackwards = xio("0,0,0,0,0,0,1\n0.02,0,0,0,0,0,1\n0.01,0,0,0,0,0,1\n");
 
-INSTANTIATE_TEST_SUITE_P(
-    Each, CliBadInput,
-    ::testing::Values(BadInput{"missing", nullptr, "missing.csv"}, BadInput{"empty", "", "empty.csv"},
-                      BadInput{"nonnumeric", kNonNumeric.c_str(), "nonnumeric.csv:3"},
-                      BadInput{"columns", kColumns.c_str(), "columns.csv:3"},
-                      BadInput{"nan", kNan.c_str(), "nan.csv:3"},
-                      BadInput{"backwards", kBackwards.c_str(), "backwards.csv:4"}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Each, CliBadInput,
+                         ::testing::Values(BadInput{"missing", nullptr, "missing.csv"},
+                                           BadInput{"empty", "", "empty.csv"},
+                                           BadInput{"nonnumeric", kNonNumeric.c_str(), "nonnumeric.csv:3"},
+                                           BadInput{"columns", kColumns.c_str(), "columns.csv:3"},
+                                           BadInput{"nan", kNan.c_str(), "nan.csv:3"},
+                                           BadInput{"backwards", kBackwards.c_str(), "backwards.csv:4"}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(CliAnalyze, AFailedRunLeavesAnExistingOutputFolderAsItWas) {
   const fs::path dir = fresh_dir("keep");
@@ -249,7 +252,8 @@ TEST(CliAnalyze, PeakToMeanSpeedRuleFromTheCommandLine) {
   const auto j = nlohmann::json::parse(slurp(out / "kicks.json"));
   EXPECT_EQ(j["kicks"].size(), 0u);
   bool stride = false;
-  for (const auto& w : j["warnings"]) stride |= w["code"] == "no_kick" && w["message"].get<std::string>().find("strid") != std::string::npos;
+  for (const auto& w : j["warnings"])
+    stride |= w["code"] == "no_kick" && w["message"].get<std::string>().find("strid") != std::string::npos;
   EXPECT_TRUE(stride) << j.dump(2);
   const fs::path bad = fresh_dir("ratio-bad") / "r";
   const auto b = run_cli("analyze " + kExample + " --kick-min-peak-to-mean-speed -1 --out " + bad.string());

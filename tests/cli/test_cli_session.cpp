@@ -61,7 +61,8 @@ TEST(CliSession, KicksCsvWithPlayerFootAndClockTime) {
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   const auto csv = lines(slurp(dir / "a" / "kicks.csv"));
   ASSERT_EQ(csv.size(), 2u) << slurp(dir / "a" / "kicks.csv");
-  EXPECT_EQ(csv[0].rfind("kick,start (s),start (mm:ss),clock time,peak speed (m/s),peak speed (km/h),", 0), 0u) << csv[0];
+  EXPECT_EQ(csv[0].rfind("kick,start (s),start (mm:ss),clock time,peak speed (m/s),peak speed (km/h),", 0), 0u)
+      << csv[0];
   const auto head = split_csv_simple(csv[0]), row = split_csv_simple(csv[1]);
   ASSERT_EQ(head.size(), row.size()) << csv[1];
   auto col = [&](const std::string& name) {
@@ -89,7 +90,8 @@ TEST(CliSession, BadSessionOptionsAreRejected) {
   const fs::path dir = fresh_dir("session-bad");
   const auto foot = run_split("analyze " + kExample + " --out " + (dir / "a").string() + " --foot middle", dir);
   EXPECT_EQ(foot.status, 2) << foot.err;
-  const auto date = run_split("analyze " + kExample + " --out " + (dir / "b").string() + " --session-date 1.3.2026", dir);
+  const auto date =
+      run_split("analyze " + kExample + " --out " + (dir / "b").string() + " --session-date 1.3.2026", dir);
   EXPECT_NE(date.status, 0);
   EXPECT_NE(date.err.find("session_date"), std::string::npos) << date.err;
   EXPECT_FALSE(fs::exists(dir / "b"));
@@ -180,24 +182,30 @@ TEST(CliSession, ValidateNumbersKicksFromOneAsAnalyzeDoes) {
   const fs::path dir = fresh_dir("session-validate");
   ASSERT_EQ(run_split("simulate --seed 104 --video --quiet --out " + (dir / "sim").string(), dir).status, 0);
   const fs::path k = dir / "sim" / "kick-104";
-  ASSERT_EQ(run_split("analyze " + (k / "recording.xio.csv").string() + " --out " + (dir / "a").string(), dir).status, 0);
+  ASSERT_EQ(run_split("analyze " + (k / "recording.xio.csv").string() + " --out " + (dir / "a").string(), dir).status,
+            0);
   const std::string views = " --side " + (k / "side.txt").string() + " --front " + (k / "front.txt").string();
-  const auto r = run_split("validate --imu " + (dir / "a").string() + views + " --kick 1 --out " + (dir / "v").string(), dir);
+  const auto r =
+      run_split("validate --imu " + (dir / "a").string() + views + " --kick 1 --out " + (dir / "v").string(), dir);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_EQ(r.out.rfind("kick 1 (IMU ", 0), 0u) << r.out;
   const auto j = nlohmann::json::parse(slurp(dir / "v" / "validation.json"));
   EXPECT_EQ(j["kick"], 1);
   EXPECT_FALSE(j.contains("kick_index"));
-  const auto zero = run_split("validate --imu " + (dir / "a").string() + views + " --kick 0 --out " + (dir / "v0").string(), dir);
+  const auto zero =
+      run_split("validate --imu " + (dir / "a").string() + views + " --kick 0 --out " + (dir / "v0").string(), dir);
   EXPECT_NE(zero.status, 0);
-  const auto two = run_split("validate --imu " + (dir / "a").string() + views + " --kick 2 --out " + (dir / "v2").string(), dir);
+  const auto two =
+      run_split("validate --imu " + (dir / "a").string() + views + " --kick 2 --out " + (dir / "v2").string(), dir);
   EXPECT_NE(two.status, 0);
   EXPECT_NE(two.err.find("there is no kick 2; the analysis has 1 (numbered from 1)"), std::string::npos) << two.err;
 }
 
 TEST(CliSession, ReportComparesSessionsSideBySide) {
   const fs::path dir = fresh_dir("session-compare");
-  ASSERT_EQ(run_split("simulate --seed 11 --count 2 --scenario session --quiet --out " + (dir / "sim").string(), dir).status, 0);
+  ASSERT_EQ(
+      run_split("simulate --seed 11 --count 2 --scenario session --quiet --out " + (dir / "sim").string(), dir).status,
+      0);
   for (const auto& [seed, player, foot] : {std::tuple{"11", "Ana", "left"}, std::tuple{"12", "Ben", "right"}})
     ASSERT_EQ(run_split("analyze " + (dir / "sim" / (std::string("kick-") + seed) / "recording.xio.csv").string() +
                             " -q --out " + (dir / player).string() + " --player " + player + " --foot " + foot +
@@ -205,9 +213,8 @@ TEST(CliSession, ReportComparesSessionsSideBySide) {
                         dir)
                   .status,
               0);
-  const auto r = run_split("report --in " + (dir / "Ana").string() + " " + (dir / "Ben").string() + " --out " +
-                               (dir / "cmp").string(),
-                           dir);
+  const auto r = run_split(
+      "report --in " + (dir / "Ana").string() + " " + (dir / "Ben").string() + " --out " + (dir / "cmp").string(), dir);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("comparing 2 sessions"), std::string::npos) << r.out;
   EXPECT_EQ(r.err.find('\r'), std::string::npos);
@@ -218,8 +225,8 @@ TEST(CliSession, ReportComparesSessionsSideBySide) {
   EXPECT_TRUE(fs::exists(dir / "cmp" / "Ana" / "report.html"));
   EXPECT_TRUE(fs::exists(dir / "cmp" / "Ben" / "kicks_speed.svg"));
   // --validation belongs to one session
-  const auto bad = run_split("report --in " + (dir / "Ana").string() + " " + (dir / "Ben").string() +
-                                 " --validation " + dir.string() + " --out " + (dir / "cmp2").string(),
+  const auto bad = run_split("report --in " + (dir / "Ana").string() + " " + (dir / "Ben").string() + " --validation " +
+                                 dir.string() + " --out " + (dir / "cmp2").string(),
                              dir);
   EXPECT_EQ(bad.status, 1);
   EXPECT_FALSE(fs::exists(dir / "cmp2"));

@@ -176,7 +176,8 @@ TEST(CliTrust, AnOutputFolderHoldingTheInputIsRefused) {
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("is inside the --out folder"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(kick / "recording.hex.txt"));
-  EXPECT_EQ(run_cli("analyze " + (kick / "recording.hex.txt").string() + " -q --out " + (kick / "a").string()).status, 0);
+  EXPECT_EQ(run_cli("analyze " + (kick / "recording.hex.txt").string() + " -q --out " + (kick / "a").string()).status,
+            0);
   EXPECT_EQ(run_cli("report --in " + (kick / "a").string() + " --out " + kick.string()).status, 2);
   EXPECT_TRUE(fs::exists(kick / "a" / "kicks.json"));
 }
@@ -186,7 +187,9 @@ TEST(CliTrust, AReportRefusesTheValidationOfAnotherAnalysis) {
   const std::string s = (root / "s").string();
   ASSERT_EQ(run_cli("simulate --seed 1 --count 2 --video --quiet --out " + s).status, 0);
   for (const std::string k : {"1", "2"})
-    ASSERT_EQ(run_cli("analyze " + s + "/kick-" + k + "/recording.hex.txt -q --out " + (root / ("a" + k)).string()).status, 0);
+    ASSERT_EQ(
+        run_cli("analyze " + s + "/kick-" + k + "/recording.hex.txt -q --out " + (root / ("a" + k)).string()).status,
+        0);
   const auto v = run_cli("validate --imu " + (root / "a1").string() + " --side " + s + "/kick-1/side.txt --front " + s +
                          "/kick-1/front.txt --out " + (root / "v1").string());
   ASSERT_EQ(v.status, 0) << v.out;

@@ -10,7 +10,8 @@ namespace kt::test {
 /// A recording of a sensor whose attitude q_world_sensor(t) and world
 /// acceleration a_world(t) are given; gyro from the given body rate.
 /// World frame z up; gravity (0, 0, -g); specific force f = R^T (a - g).
-inline ImuRecording ideal_recording(double rate_hz, double duration_s, const std::function<Quat(double)>& q_world_sensor,
+inline ImuRecording ideal_recording(double rate_hz, double duration_s,
+                                    const std::function<Quat(double)>& q_world_sensor,
                                     const std::function<Vec3(double)>& omega_sensor_radps,
                                     const std::function<Vec3(double)>& a_world_mps2) {
   ImuRecording rec;

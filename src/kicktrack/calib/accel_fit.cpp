@@ -133,8 +133,7 @@ Vec3 fit_sphere_centre(const std::vector<Vec3>& points) {
   return x.head<3>();
 }
 
-AccelFit fit_accel_paper(const std::vector<Vec3>& a, const std::vector<double>& noise_var,
-                         const AccelFitSettings& s) {
+AccelFit fit_accel_paper(const std::vector<Vec3>& a, const std::vector<double>& noise_var, const AccelFitSettings& s) {
   s.validate();
   require_poses(a, 6, "paper");
   const double g = s.gravity_mps2;
@@ -150,8 +149,9 @@ AccelFit fit_accel_paper(const std::vector<Vec3>& a, const std::vector<double>& 
   }
   const Vec3 u = A.colPivHouseholderQr().solve(y);
   if ((u.array() <= 0.0).any())
-    throw InputError({}, "paper accelerometer model: the still poses do not determine a per-axis scale "
-                         "(they do not span the three axes)");
+    throw InputError({},
+                     "paper accelerometer model: the still poses do not determine a per-axis scale "
+                     "(they do not span the three axes)");
   Vec3 L = u.cwiseSqrt().cwiseInverse();
   // Step 3: normalisation, mean calibrated magnitude = g.
   double mean_mag = 0.0;
@@ -168,8 +168,7 @@ AccelFit fit_accel_paper(const std::vector<Vec3>& a, const std::vector<double>& 
   return fit;
 }
 
-AccelFit fit_accel_full(const std::vector<Vec3>& a, const std::vector<double>& noise_var,
-                        const AccelFitSettings& s) {
+AccelFit fit_accel_full(const std::vector<Vec3>& a, const std::vector<double>& noise_var, const AccelFitSettings& s) {
   s.validate();
   require_poses(a, 9, "full");
   const double g = s.gravity_mps2;

@@ -54,28 +54,28 @@ namespace kt::calib {
 
 struct AccelModel {
   Vec3 bias_mps2 = Vec3::Zero();
-  Vec3 scale = Vec3::Ones();              ///< k_x, k_y, k_z of K
-  Vec3 misalignment = Vec3::Zero();       ///< t_yx, t_zx, t_zy of T (dimensionless, ~rad)
+  Vec3 scale = Vec3::Ones();         ///< k_x, k_y, k_z of K
+  Vec3 misalignment = Vec3::Zero();  ///< t_yx, t_zx, t_zy of T (dimensionless, ~rad)
 
-  Mat3 misalignment_matrix() const;       ///< T
-  Mat3 matrix() const;                    ///< T K
+  Mat3 misalignment_matrix() const;  ///< T
+  Mat3 matrix() const;               ///< T K
   Vec3 apply(const Vec3& raw_mps2) const { return matrix() * (raw_mps2 - bias_mps2); }
 };
 
-using Params9 = Eigen::Matrix<double, 9, 1>;   ///< [b (3), k (3), t (3)]
+using Params9 = Eigen::Matrix<double, 9, 1>;  ///< [b (3), k (3), t (3)]
 using Cov9 = Eigen::Matrix<double, 9, 9>;
 
 struct AccelFitSettings {
   double gravity_mps2 = kStandardGravity_mps2;  ///< |true specific force| in a still pose
   int max_iterations = 100;
-  double step_tolerance = 1e-12;                ///< stop when |Δθ| below this
+  double step_tolerance = 1e-12;  ///< stop when |Δθ| below this
 
   void validate() const;
 };
 
 struct AccelFit {
   AccelModel model;
-  Cov9 covariance = Cov9::Zero();         ///< of [b, k, t]; rows of unfitted parameters are 0
+  Cov9 covariance = Cov9::Zero();  ///< of [b, k, t]; rows of unfitted parameters are 0
   Vec3 bias_sigma_mps2 = Vec3::Zero();
   Vec3 scale_sigma = Vec3::Zero();
   Vec3 misalignment_sigma = Vec3::Zero();
@@ -85,7 +85,7 @@ struct AccelFit {
   bool variance_from_noise_only = false;     ///< n == p: no residual degrees of freedom
   int iterations = 0;
   bool converged = false;
-  double condition_number = 0.0;             ///< of J^T J (scaled), large = poorly determined
+  double condition_number = 0.0;  ///< of J^T J (scaled), large = poorly determined
 };
 
 /// `pose_noise_var_mps2sq`: per pose, the variance of the noise of its mean

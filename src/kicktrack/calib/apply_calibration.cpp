@@ -50,7 +50,8 @@ ImuRecording apply_calibration(const ImuRecording& rec, const Calibration& cal) 
   if (rec.gyro_full_scale_radps) {
     double fs = *rec.gyro_full_scale_radps;
     for (int i = 0; i < 3; ++i)
-      fs = std::min(fs, std::abs(cal.gyro_matrix(i, i)) * (*rec.gyro_full_scale_radps - std::abs(cal.gyro_bias_radps(i))));
+      fs = std::min(fs,
+                    std::abs(cal.gyro_matrix(i, i)) * (*rec.gyro_full_scale_radps - std::abs(cal.gyro_bias_radps(i))));
     out.gyro_full_scale_radps = fs;
   }
   const std::optional<int> ra = accel_range_g_of(rec);

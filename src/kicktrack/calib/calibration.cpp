@@ -1,8 +1,8 @@
 #include "kicktrack/calib/calibration.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/core/require.hpp"
@@ -58,7 +58,8 @@ void screen_poses(const ImuRecording& rec, const CalibrationSettings& s, Calibra
     if (p.accel_peak_fraction_of_full_scale >= s.saturation_fraction ||
         p.gyro_peak_fraction_of_full_scale >= s.saturation_fraction) {
       r.rejected = "saturated";
-      warn(c, "pose_saturated", fmt::format("still pose at {:.2f}-{:.2f} s reaches full scale; not used", t, p.end_s), t);
+      warn(c, "pose_saturated", fmt::format("still pose at {:.2f}-{:.2f} s reaches full scale; not used", t, p.end_s),
+           t);
     } else if (std::abs(mag - g) > s.gravity_tolerance * g) {
       r.rejected = "not_gravity";
       warn(c, "pose_not_gravity",
@@ -74,8 +75,8 @@ void screen_poses(const ImuRecording& rec, const CalibrationSettings& s, Calibra
     } else if ((p.gyro_mean_radps - gyro_median).norm() > s.pose_rotation_radps) {
       r.rejected = "rotating";
       warn(c, "pose_rotating",
-           fmt::format("still pose at {:.2f}-{:.2f} s turns at {:.2f} deg/s relative to the others: motion; not used", t,
-                       p.end_s, (p.gyro_mean_radps - gyro_median).norm() * kRadToDeg),
+           fmt::format("still pose at {:.2f}-{:.2f} s turns at {:.2f} deg/s relative to the others: motion; not used",
+                       t, p.end_s, (p.gyro_mean_radps - gyro_median).norm() * kRadToDeg),
            t);
     } else {
       r.used = true;
@@ -153,7 +154,8 @@ std::optional<OutlierCandidate> worst_pose(const Calibration& c, const Calibrati
 std::string rejection_summary(const Calibration& c) {
   std::string out;
   for (const PoseReport& r : c.poses)
-    if (!r.used) out += fmt::format("{}{:.1f}-{:.1f} s {}", out.empty() ? "" : ", ", r.pose.start_s, r.pose.end_s, r.rejected);
+    if (!r.used)
+      out += fmt::format("{}{:.1f}-{:.1f} s {}", out.empty() ? "" : ", ", r.pose.start_s, r.pose.end_s, r.rejected);
   return out.empty() ? "" : " (rejected: " + out + ")";
 }
 
@@ -251,9 +253,8 @@ void pose_residuals_and_gyro_bias(const ImuRecording& rec, Calibration& c) {
   c.gyro_bias_radps = gyro_sum / static_cast<double>(n_used);
   Vec3 spread = Vec3::Zero();
   for (const Vec3& m : gyro_means) spread += (m - c.gyro_bias_radps).cwiseProduct(m - c.gyro_bias_radps);
-  c.gyro_bias_sigma_radps = (spread / static_cast<double>(std::max<std::size_t>(1, n_used - 1)) /
-                             static_cast<double>(n_used))
-                                .cwiseSqrt();
+  c.gyro_bias_sigma_radps =
+      (spread / static_cast<double>(std::max<std::size_t>(1, n_used - 1)) / static_cast<double>(n_used)).cwiseSqrt();
 }
 
 /// Gyroscope matrix from the turns between the used poses (gyro_fit.hpp).
@@ -340,7 +341,8 @@ void CalibrationSettings::validate() const {
   require(pose_rotation_radps > 0.0, what, "pose_rotation_radps must be > 0");
   require(gravity_tolerance > 0.0 && gravity_tolerance < 1.0, what, "gravity_tolerance must be in (0, 1)");
   require(saturation_fraction > 0.0 && saturation_fraction <= 1.0, what, "saturation_fraction must be in (0, 1]");
-  require(outlier_factor > 1.0 && outlier_floor_mps2 >= 0.0, what, "outlier_factor must be > 1, outlier_floor_mps2 >= 0");
+  require(outlier_factor > 1.0 && outlier_floor_mps2 >= 0.0, what,
+          "outlier_factor must be > 1, outlier_floor_mps2 >= 0");
   require(max_outlier_rounds >= 0, what, "max_outlier_rounds must be >= 0");
   require(min_coverage_eigenvalue >= 0.0 && warn_coverage_eigenvalue >= min_coverage_eigenvalue, what,
           "need 0 <= min_coverage_eigenvalue <= warn_coverage_eigenvalue");

@@ -33,12 +33,12 @@
 namespace kt::calib {
 
 enum class AccelModelKind { Paper, Full };
-std::string to_string(AccelModelKind k);         ///< "paper", "full"
+std::string to_string(AccelModelKind k);                    ///< "paper", "full"
 AccelModelKind parse_accel_model(const std::string& name);  ///< throws kt::InputError
 
 /// Bias: only the gyroscope bias. Full: also M_g from the turns between poses.
 enum class GyroModelKind { Bias, Full };
-std::string to_string(GyroModelKind k);          ///< "bias", "full"
+std::string to_string(GyroModelKind k);                   ///< "bias", "full"
 GyroModelKind parse_gyro_model(const std::string& name);  ///< throws kt::InputError
 
 struct CalibrationSettings {
@@ -79,17 +79,17 @@ struct CalibrationSettings {
 struct PoseReport {
   StillPose pose;
   bool used = false;
-  std::string rejected;            ///< empty when used, else "saturated", "not_gravity", "moving", "rotating", "outlier"
+  std::string rejected;  ///< empty when used, else "saturated", "not_gravity", "moving", "rotating", "outlier"
   double residual_before_mps2 = 0.0;  ///< |a_p| - g
   double residual_after_mps2 = 0.0;   ///< |a_c,p| - g (also for rejected poses)
 };
 
 struct Calibration {
   int format_version = 1;
-  std::string model = "full";      ///< "paper" or "full"
-  std::string source;              ///< the recording it was computed from
-  std::string format;              ///< the recording's format
-  std::optional<int> accel_range_g;     ///< range setting of the recording (hex input), else unknown
+  std::string model = "full";        ///< "paper" or "full"
+  std::string source;                ///< the recording it was computed from
+  std::string format;                ///< the recording's format
+  std::optional<int> accel_range_g;  ///< range setting of the recording (hex input), else unknown
   std::optional<int> gyro_range_dps;
   std::optional<double> temperature_c;  ///< none of the supported formats carries it
   double gravity_mps2 = kStandardGravity_mps2;
@@ -100,16 +100,16 @@ struct Calibration {
   Vec3 accel_misalignment_sigma = Vec3::Zero();
   Vec3 gyro_bias_radps = Vec3::Zero();
   Vec3 gyro_bias_sigma_radps = Vec3::Zero();
-  Mat3 gyro_matrix = Mat3::Identity();        ///< M_g (gyro_fit.hpp)
+  Mat3 gyro_matrix = Mat3::Identity();  ///< M_g (gyro_fit.hpp)
   Mat3 gyro_matrix_sigma = Mat3::Zero();
   bool gyro_matrix_estimated = false;
   std::size_t gyro_turns_used = 0;
   double gyro_residual_rms_before_rad = 0.0;  ///< turn direction misfit with M_g = I
   double gyro_residual_rms_after_rad = 0.0;
 
-  double residual_rms_before_mps2 = 0.0;   ///< over used poses, |a_p| - g
-  double residual_rms_after_mps2 = 0.0;    ///< over used poses, |a_c,p| - g
-  double residual_noise_floor_mps2 = 0.0;  ///< RMS noise of a pose-mean magnitude (what "after" can reach)
+  double residual_rms_before_mps2 = 0.0;        ///< over used poses, |a_p| - g
+  double residual_rms_after_mps2 = 0.0;         ///< over used poses, |a_c,p| - g
+  double residual_noise_floor_mps2 = 0.0;       ///< RMS noise of a pose-mean magnitude (what "after" can reach)
   double sample_residual_rms_after_mps2 = 0.0;  ///< over every sample of the used poses
   double sample_noise_mps2 = 0.0;               ///< per-sample noise along gravity, RMS over poses
   double condition_number = 0.0;
@@ -121,7 +121,7 @@ struct Calibration {
   std::size_t poses_used = 0;
   std::vector<PoseReport> poses;
   SphereCoverage coverage;
-  StillPoseDetection detection;   ///< thresholds used (poses are in `poses`)
+  StillPoseDetection detection;  ///< thresholds used (poses are in `poses`)
   std::vector<Warning> warnings;
 };
 

@@ -34,7 +34,8 @@ Vec3 get_vec(const json& j, const char* key, const std::string& src) {
   Vec3 v;
   for (int i = 0; i < 3; ++i) {
     const json& e = j.at(key).at(static_cast<std::size_t>(i));
-    if (!e.is_number()) throw InputError({src, {}, {}}, std::string("calibration file: '") + key + "' holds a non-number");
+    if (!e.is_number())
+      throw InputError({src, {}, {}}, std::string("calibration file: '") + key + "' holds a non-number");
     v(i) = e.get<double>();
   }
   return v;
@@ -65,8 +66,9 @@ json to_json(const Calibration& c) {
   j["gyro_range_dps"] = opt(c.gyro_range_dps);
   j["temperature_c"] = opt(c.temperature_c);
   j["gravity_mps2"] = g;
-  j["correction"] = "a_c = T K (a - bias), T = [[1,0,0],[t_yx,1,0],[t_zx,t_zy,1]], K = diag(scale); "
-                    "w_c = gyro matrix (w - gyro bias)";
+  j["correction"] =
+      "a_c = T K (a - bias), T = [[1,0,0],[t_yx,1,0],[t_zx,t_zy,1]], K = diag(scale); "
+      "w_c = gyro matrix (w - gyro bias)";
   json a;
   a["bias_mps2"] = vec(c.accel.bias_mps2);
   a["bias_sigma_mps2"] = vec(c.accel_bias_sigma_mps2);
@@ -106,10 +108,11 @@ json to_json(const Calibration& c) {
               {"converged", c.converged},
               {"condition_number", c.condition_number},
               {"uncertainty_from_noise_only", c.uncertainty_from_noise_only}};
-  j["coverage"] = {{"min_eigenvalue", c.coverage.min_eigenvalue},
-                   {"min_eigenvalue_of", "second moment (1/n) sum u u^T of unit pose gravity directions; 1/3 ideal, 0 = one plane"},
-                   {"octants_covered", c.coverage.octants_covered},
-                   {"largest_empty_cap_deg", c.coverage.largest_empty_cap_deg}};
+  j["coverage"] = {
+      {"min_eigenvalue", c.coverage.min_eigenvalue},
+      {"min_eigenvalue_of", "second moment (1/n) sum u u^T of unit pose gravity directions; 1/3 ideal, 0 = one plane"},
+      {"octants_covered", c.coverage.octants_covered},
+      {"largest_empty_cap_deg", c.coverage.largest_empty_cap_deg}};
   j["still_detection"] = {{"accel_noise_floor_mps2", c.detection.accel_noise_floor_mps2},
                           {"gyro_noise_floor_radps", c.detection.gyro_noise_floor_radps},
                           {"accel_threshold_mps2", c.detection.accel_threshold_mps2},
@@ -144,7 +147,7 @@ namespace {
 // +-3 %, cross-axis 2 %, gyro offset +-5 deg/s); beyond them the file is
 // corrupt or belongs to something else.
 constexpr double kMaxAccelBias_g = 0.5;
-constexpr double kMaxScaleError = 0.2;      // |scale - 1|
+constexpr double kMaxScaleError = 0.2;  // |scale - 1|
 constexpr double kMaxMisalignment_rad = 0.1;
 constexpr double kMaxGyroBias_dps = 30.0;
 constexpr double kMinGravity_mps2 = 9.7, kMaxGravity_mps2 = 9.9;  // Earth's surface: 9.76-9.84
@@ -155,17 +158,21 @@ void check_plausible(const Calibration& c, const std::string& src) {
   };
   const auto off_diag_max = [](const Mat3& m) { return (m - Mat3(m.diagonal().asDiagonal())).cwiseAbs().maxCoeff(); };
   if (c.accel.bias_mps2.cwiseAbs().maxCoeff() > kMaxAccelBias_g * kStandardGravity_mps2)
-    fail(fmt::format("accelerometer bias {:.3g} g is beyond {:g} g", c.accel.bias_mps2.cwiseAbs().maxCoeff() / kStandardGravity_mps2, kMaxAccelBias_g));
+    fail(fmt::format("accelerometer bias {:.3g} g is beyond {:g} g",
+                     c.accel.bias_mps2.cwiseAbs().maxCoeff() / kStandardGravity_mps2, kMaxAccelBias_g));
   if ((c.accel.scale.array() - 1.0).abs().maxCoeff() > kMaxScaleError)
     fail(fmt::format("an accelerometer scale is off 1 by more than {:g}", kMaxScaleError));
   if (c.accel.misalignment.cwiseAbs().maxCoeff() > kMaxMisalignment_rad)
     fail(fmt::format("an accelerometer misalignment is beyond {:g} rad", kMaxMisalignment_rad));
   if (c.gyro_bias_radps.cwiseAbs().maxCoeff() * kRadToDeg > kMaxGyroBias_dps)
-    fail(fmt::format("gyroscope bias {:.3g} deg/s is beyond {:g} deg/s", c.gyro_bias_radps.cwiseAbs().maxCoeff() * kRadToDeg, kMaxGyroBias_dps));
-  if ((c.gyro_matrix.diagonal().array() - 1.0).abs().maxCoeff() > kMaxScaleError || off_diag_max(c.gyro_matrix) > kMaxMisalignment_rad)
+    fail(fmt::format("gyroscope bias {:.3g} deg/s is beyond {:g} deg/s",
+                     c.gyro_bias_radps.cwiseAbs().maxCoeff() * kRadToDeg, kMaxGyroBias_dps));
+  if ((c.gyro_matrix.diagonal().array() - 1.0).abs().maxCoeff() > kMaxScaleError ||
+      off_diag_max(c.gyro_matrix) > kMaxMisalignment_rad)
     fail("the gyroscope matrix is far from the identity");
   if (!(c.gravity_mps2 >= kMinGravity_mps2 && c.gravity_mps2 <= kMaxGravity_mps2))
-    fail(fmt::format("gravity_mps2 {:g} is not Earth's ({:g}-{:g})", c.gravity_mps2, kMinGravity_mps2, kMaxGravity_mps2));
+    fail(fmt::format("gravity_mps2 {:g} is not Earth's ({:g}-{:g})", c.gravity_mps2, kMinGravity_mps2,
+                     kMaxGravity_mps2));
 }
 
 }  // namespace
@@ -220,8 +227,8 @@ Calibration calibration_from_json(const json& j, const std::string& src) {
     c.poses_used = j.value("poses_used", std::size_t{0});
     if (j.contains("warnings") && j.at("warnings").is_array())
       for (const json& x : j.at("warnings"))
-        c.warnings.push_back(Warning{x.value("code", std::string()), x.value("message", std::string()),
-                                     get_opt<double>(x, "time_s")});
+        c.warnings.push_back(
+            Warning{x.value("code", std::string()), x.value("message", std::string()), get_opt<double>(x, "time_s")});
     return c;
   } catch (const json::exception& e) {
     throw InputError({src, {}, {}}, "calibration file: " + io::json_error_text(e));
@@ -242,7 +249,8 @@ void write_calibration(const Calibration& cal, const std::string& path) {
   // a name of this process only (PID and a counter): concurrent runs never share a temporary file
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path tmp =
-      target.parent_path() / fmt::format(".{}.tmp-{}-{}", target.filename().string().substr(0, 200), ::getpid(), counter++);
+      target.parent_path() /
+      fmt::format(".{}.tmp-{}-{}", target.filename().string().substr(0, 200), ::getpid(), counter++);
   const auto fail = [&](const std::string& what) {
     std::error_code rm;
     std::filesystem::remove(tmp, rm);

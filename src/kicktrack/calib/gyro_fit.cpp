@@ -27,7 +27,8 @@ struct Turn {
 
 Mat3 integrate(const Turn& t, const Mat3& M) {
   Quat q = Quat::Identity();
-  for (std::size_t k = 0; k < t.rate_radps.size(); ++k) q = (q * quat_exp(M * t.rate_radps[k] * t.dt_s[k])).normalized();
+  for (std::size_t k = 0; k < t.rate_radps.size(); ++k)
+    q = (q * quat_exp(M * t.rate_radps[k] * t.dt_s[k])).normalized();
   return q.toRotationMatrix();
 }
 
@@ -35,7 +36,8 @@ Eigen::VectorXd residuals(const std::vector<Turn>& turns, const Params& p) {
   const Mat3 M = to_matrix(p);
   Eigen::VectorXd r(3 * static_cast<Eigen::Index>(turns.size()));
   for (std::size_t i = 0; i < turns.size(); ++i)
-    r.segment<3>(3 * static_cast<Eigen::Index>(i)) = turns[i].u_to - integrate(turns[i], M).transpose() * turns[i].u_from;
+    r.segment<3>(3 * static_cast<Eigen::Index>(i)) =
+        turns[i].u_to - integrate(turns[i], M).transpose() * turns[i].u_from;
   return r;
 }
 

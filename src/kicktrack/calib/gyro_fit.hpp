@@ -28,19 +28,19 @@
 namespace kt::calib {
 
 struct GyroFitSettings {
-  std::size_t min_turns = 8;          ///< fewer usable turns: no fit (gyro scale not estimated)
-  double min_turn_rad = 0.35;         ///< turns smaller than this (20 deg) carry no scale information
-  double saturation_fraction = 0.999; ///< a turn reaching this fraction of full scale is skipped
+  std::size_t min_turns = 8;           ///< fewer usable turns: no fit (gyro scale not estimated)
+  double min_turn_rad = 0.35;          ///< turns smaller than this (20 deg) carry no scale information
+  double saturation_fraction = 0.999;  ///< a turn reaching this fraction of full scale is skipped
   int max_iterations = 50;
   void validate() const;  ///< throws kt::InputError naming the bad field
 };
 
 struct GyroFit {
-  bool estimated = false;              ///< false: too few turns (matrix = I)
-  Mat3 matrix = Mat3::Identity();      ///< M_g
-  Mat3 matrix_sigma = Mat3::Zero();    ///< standard uncertainty of each entry
+  bool estimated = false;            ///< false: too few turns (matrix = I)
+  Mat3 matrix = Mat3::Identity();    ///< M_g
+  Mat3 matrix_sigma = Mat3::Zero();  ///< standard uncertainty of each entry
   std::size_t turns_used = 0;
-  std::size_t turns_skipped = 0;       ///< saturated or too small
+  std::size_t turns_skipped = 0;         ///< saturated or too small
   double residual_rms_before_rad = 0.0;  ///< RMS over turns of the direction misfit |u_j - R^T u_i| with M_g = I
   double residual_rms_after_rad = 0.0;
   int iterations = 0;

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "kicktrack/calib/coverage.hpp"
 #include "kicktrack/core/error.hpp"
@@ -127,7 +127,8 @@ SimulatedCalibration simulate_calibration(const CalibrationSimSettings& s) {
   auto emit = [&](const Quat& q, const Vec3& omega) {
     const double t = static_cast<double>(rec.size()) * dt;
     const Vec3 f = q.conjugate() * Vec3(0.0, 0.0, g);
-    Vec3 a = Da * f + out.errors.accel_bias_mps2 + sigma_a * Vec3(noise_rng.normal(), noise_rng.normal(), noise_rng.normal());
+    Vec3 a = Da * f + out.errors.accel_bias_mps2 +
+             sigma_a * Vec3(noise_rng.normal(), noise_rng.normal(), noise_rng.normal());
     Vec3 w = Dw * omega + out.errors.gyro_bias_radps +
              sigma_w * Vec3(noise_rng.normal(), noise_rng.normal(), noise_rng.normal());
     if (s.quantise)

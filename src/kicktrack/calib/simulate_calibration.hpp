@@ -36,8 +36,8 @@ namespace kt::calib {
 
 struct SensorErrorsTruth {
   Vec3 accel_bias_mps2 = Vec3::Zero();
-  Vec3 accel_scale_error = Vec3::Zero();           ///< s_a: reads (1 + s) times the truth
-  Mat3 accel_misalignment_rad = Mat3::Zero();      ///< A_a, zero diagonal
+  Vec3 accel_scale_error = Vec3::Zero();       ///< s_a: reads (1 + s) times the truth
+  Mat3 accel_misalignment_rad = Mat3::Zero();  ///< A_a, zero diagonal
   Vec3 gyro_bias_radps = Vec3::Zero();
   Vec3 gyro_scale_error = Vec3::Zero();
   Mat3 gyro_misalignment_rad = Mat3::Zero();

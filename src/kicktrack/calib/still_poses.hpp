@@ -25,14 +25,14 @@
 namespace kt::calib {
 
 struct StillPoseSettings {
-  double window_s = 0.25;             ///< sliding window of the motion statistic
-  double min_duration_s = 1.0;        ///< a still pose lasts at least this long (after trimming)
-  double trim_s = 0.1;                ///< dropped at both ends of a still run
-  double noise_floor_quantile = 0.05; ///< which quantile of the windowed deviation is the noise floor
-  double noise_floor_factor = 4.0;    ///< still when the windowed deviation <= factor * noise floor
-  double min_accel_std_mps2 = 0.01;   ///< thresholds never below these (noise-free input)
+  double window_s = 0.25;              ///< sliding window of the motion statistic
+  double min_duration_s = 1.0;         ///< a still pose lasts at least this long (after trimming)
+  double trim_s = 0.1;                 ///< dropped at both ends of a still run
+  double noise_floor_quantile = 0.05;  ///< which quantile of the windowed deviation is the noise floor
+  double noise_floor_factor = 4.0;     ///< still when the windowed deviation <= factor * noise floor
+  double min_accel_std_mps2 = 0.01;    ///< thresholds never below these (noise-free input)
   double min_gyro_std_radps = 0.002;
-  double max_accel_std_mps2 = 0.1;    ///< and never above these (a recording that never stops)
+  double max_accel_std_mps2 = 0.1;  ///< and never above these (a recording that never stops)
   double max_gyro_std_radps = 0.03;
 
   void validate() const;  ///< throws kt::InputError naming the bad field
@@ -43,7 +43,7 @@ struct StillPose {
   std::size_t first_sample = 0;
   std::size_t end_sample = 0;  ///< one past the last sample
   double start_s = 0.0;
-  double end_s = 0.0;          ///< time of the last sample
+  double end_s = 0.0;  ///< time of the last sample
   Vec3 accel_mean_mps2 = Vec3::Zero();
   Vec3 gyro_mean_radps = Vec3::Zero();
   Vec3 accel_std_mps2 = Vec3::Zero();  ///< per-axis standard deviation over the whole pose
@@ -57,9 +57,9 @@ struct StillPose {
 
 struct StillPoseDetection {
   std::vector<StillPose> poses;
-  double accel_noise_floor_mps2 = 0.0;   ///< quantile of the windowed deviation
+  double accel_noise_floor_mps2 = 0.0;  ///< quantile of the windowed deviation
   double gyro_noise_floor_radps = 0.0;
-  double accel_threshold_mps2 = 0.0;     ///< thresholds used
+  double accel_threshold_mps2 = 0.0;  ///< thresholds used
   double gyro_threshold_radps = 0.0;
 };
 

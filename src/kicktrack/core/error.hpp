@@ -16,9 +16,9 @@ namespace kt {
 class InputError : public std::runtime_error {
  public:
   struct Where {
-    std::string file;                  ///< path as given by the user, may be empty
-    std::optional<std::size_t> line;   ///< 1-based line number in the file
-    std::optional<std::size_t> sample; ///< 0-based sample index
+    std::string file;                   ///< path as given by the user, may be empty
+    std::optional<std::size_t> line;    ///< 1-based line number in the file
+    std::optional<std::size_t> sample;  ///< 0-based sample index
   };
 
   InputError(Where where, const std::string& what_expected);

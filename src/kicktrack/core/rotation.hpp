@@ -57,8 +57,6 @@ inline Vec3 quat_log(const Quat& q_in) {
 
 /// The rotation about world z (yaw only) that is closest to R, i.e. the
 /// heading part of an attitude. Used to align heading between trajectories.
-inline Mat3 rot_z(double yaw_rad) {
-  return Eigen::AngleAxisd(yaw_rad, Vec3::UnitZ()).toRotationMatrix();
-}
+inline Mat3 rot_z(double yaw_rad) { return Eigen::AngleAxisd(yaw_rad, Vec3::UnitZ()).toRotationMatrix(); }
 
 }  // namespace kt

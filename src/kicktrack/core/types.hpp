@@ -14,8 +14,8 @@ namespace kt {
 /// stamps, saturated samples, no kick found...). Returned as data, never
 /// printed by the library.
 struct Warning {
-  std::string code;     ///< stable machine-readable id, e.g. "time_gap", "saturation", "no_kick"
-  std::string message;  ///< human sentence, includes times in s where relevant
+  std::string code;              ///< stable machine-readable id, e.g. "time_gap", "saturation", "no_kick"
+  std::string message;           ///< human sentence, includes times in s where relevant
   std::optional<double> time_s;  ///< where in the recording, if it has one place
 };
 
@@ -46,12 +46,12 @@ enum class SampleTiming {
 /// accel_mps2 is specific force (what an accelerometer measures: +9.81 on the
 /// axis pointing up when still), gyro_radps the body angular rate.
 struct ImuRecording {
-  std::string source;                 ///< file path or a description, for messages
-  std::string format;                 ///< "icm20649-hex", "xio-csv", "csv", "simulated"
-  std::vector<double> t_s;            ///< sample times as in the input (non-decreasing)
-  std::vector<Vec3> accel_mps2;       ///< specific force, sensor frame
-  std::vector<Vec3> gyro_radps;       ///< angular rate, sensor frame
-  double nominal_rate_hz = 0.0;       ///< from --rate-hz, or the median of the time steps
+  std::string source;            ///< file path or a description, for messages
+  std::string format;            ///< "icm20649-hex", "xio-csv", "csv", "simulated"
+  std::vector<double> t_s;       ///< sample times as in the input (non-decreasing)
+  std::vector<Vec3> accel_mps2;  ///< specific force, sensor frame
+  std::vector<Vec3> gyro_radps;  ///< angular rate, sensor frame
+  double nominal_rate_hz = 0.0;  ///< from --rate-hz, or the median of the time steps
   /// Full-scale limits when known (hex input: the range setting's 32767 LSB;
   /// CSV: --accel-range-g / --gyro-range-dps); samples at or beyond them are
   /// saturated (sensor/saturation.hpp).
@@ -68,7 +68,7 @@ struct ImuRecording {
   /// Where the main accelerometer saturates, the methods use these values.
   std::vector<Vec3> high_g_accel_mps2;
   std::optional<double> high_g_full_scale_mps2;  ///< its full scale when known (--high-g-range-g)
-  std::vector<Warning> warnings;      ///< found while reading (gaps, repeated time stamps)
+  std::vector<Warning> warnings;                 ///< found while reading (gaps, repeated time stamps)
   /// Per-sample saturation of the RAW sensor axes, set by a transformation that
   /// moves the values off their clip levels (the calibration,
   /// calib::apply_calibration); empty: kt::detect_saturation looks at the values.

@@ -7,7 +7,8 @@
 namespace kt::io {
 namespace {
 
-constexpr std::array<std::string_view, kSlotCount> kSlotNames = {"t", "ax", "ay", "az", "gx", "gy", "gz", "hax", "hay", "haz"};
+constexpr std::array<std::string_view, kSlotCount> kSlotNames = {"t",  "ax", "ay",  "az",  "gx",
+                                                                 "gy", "gz", "hax", "hay", "haz"};
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -41,7 +42,8 @@ ColumnSpec parse_column_spec(const std::string& spec) {
   }
   for (int s = kAx; s <= kGz; ++s)
     if (!seen[static_cast<std::size_t>(s)])
-      throw InputError({}, "--columns '" + spec + "': missing '" + std::string(kSlotNames[static_cast<std::size_t>(s)]) +
+      throw InputError({}, "--columns '" + spec + "': missing '" +
+                               std::string(kSlotNames[static_cast<std::size_t>(s)]) +
                                "'; all of ax, ay, az, gx, gy, gz are needed (t is optional)");
   const int high_g = seen[kHax] + seen[kHay] + seen[kHaz];
   if (high_g != 0 && high_g != 3)

@@ -43,7 +43,7 @@ struct ReadSettings {
   /// Sample rate (Hz) when there is no time column (hex default 100); with a time
   /// column it must agree with the time stamps' rate (within 5 %).
   std::optional<double> rate_hz;
-  std::string columns;          ///< generic CSV column names, e.g. "t,ax,ay,az,gx,gy,gz"; "-" skips
+  std::string columns;  ///< generic CSV column names, e.g. "t,ax,ay,az,gx,gy,gz"; "-" skips
   AccelUnit accel_unit = AccelUnit::Auto;
   GyroUnit gyro_unit = GyroUnit::Auto;
   TimeUnit time_unit = TimeUnit::S;
@@ -75,9 +75,9 @@ Format parse_format(const std::string& name);  ///< "auto", "icm20649-hex", "xio
 
 // Names of the option values (CLI --accel-unit, --gyro-unit, --time-unit).
 // The parse_* functions throw kt::InputError listing the accepted names.
-std::string to_string(AccelUnit u);            ///< "auto", "g", "mps2"
-std::string to_string(GyroUnit u);             ///< "auto", "dps", "radps"
-std::string to_string(TimeUnit u);             ///< "s", "ms", "us", "ns"
+std::string to_string(AccelUnit u);  ///< "auto", "g", "mps2"
+std::string to_string(GyroUnit u);   ///< "auto", "dps", "radps"
+std::string to_string(TimeUnit u);   ///< "s", "ms", "us", "ns"
 AccelUnit parse_accel_unit(const std::string& name);
 GyroUnit parse_gyro_unit(const std::string& name);
 TimeUnit parse_time_unit(const std::string& name);
@@ -94,7 +94,7 @@ int hex_gyro_range_dps(const ReadSettings& settings);
 /// IntervalEnd for the ICM-20649 hex log and x-io CSV (decimating MEMS parts that
 /// average each output period), Instant for generic CSV (unknown source).
 SampleTiming default_sample_timing(Format format);
-std::string to_string(SampleTiming timing);            ///< "instant", "interval-end"
+std::string to_string(SampleTiming timing);  ///< "instant", "interval-end"
 SampleTiming parse_sample_timing(const std::string& name);
 
 }  // namespace kt::io

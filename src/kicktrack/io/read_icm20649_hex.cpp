@@ -3,8 +3,8 @@
 // digits each (separated by blanks or commas, or 24 digits in a row),
 // optionally after a leading time column (decimal, in --time-unit, default s).
 // Decoding and sensitivities: hex_codec.hpp.
-#include <array>
 #include <fmt/format.h>
+#include <array>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/core/units.hpp"
@@ -126,8 +126,7 @@ ImuRecording parse_icm20649_hex(std::string_view text, const std::string& source
       const Token& w = tok[k];
       if (w.n != 24)
         fail_at(source, c.line,
-                fmt::format("{} has {} hex digits; 24 expected (six 4-digit words in a row)", quote({w.p, w.n}),
-                            w.n));
+                fmt::format("{} has {} hex digits; 24 expected (six 4-digit words in a row)", quote({w.p, w.n}), w.n));
       for (std::size_t i = 0; i < 6; ++i) raw[i] = word_or_fail(w.p + 4 * i, i, source, c.line);
     }
     rec.accel_mps2.emplace_back(raw[0] * accel_si_per_lsb, raw[1] * accel_si_per_lsb, raw[2] * accel_si_per_lsb);

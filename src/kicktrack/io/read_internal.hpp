@@ -21,9 +21,9 @@ struct TableLayout {
   std::vector<int> slot_of_column;  ///< Slot (column_spec.hpp) per column, kSkip for ignored ones
   std::size_t n_columns = 0;        ///< every row must have exactly this many fields
   bool has_time = false;
-  bool has_high_g = false;          ///< slots kHax..kHaz are filled: rows go to rec.high_g_accel_mps2 too
+  bool has_high_g = false;  ///< slots kHax..kHaz are filled: rows go to rec.high_g_accel_mps2 too
   double seconds_per_time_unit = 1.0;
-  std::string columns_origin;       ///< for messages: "the header (line 1)", "--columns", ...
+  std::string columns_origin;  ///< for messages: "the header (line 1)", "--columns", ...
 };
 
 /// Parses every content row from `first` (the first data row) to the end of

@@ -22,10 +22,16 @@ ImuRecording parse_recording(std::string_view raw_text, const std::string& sourc
   const Format format = settings.format == Format::Auto ? detect_format(text, source) : settings.format;
   ImuRecording rec;
   switch (format) {
-    case Format::Icm20649Hex: rec = detail::parse_icm20649_hex(text, source, settings); break;
-    case Format::XioCsv: rec = detail::parse_xio_csv(text, source, settings); break;
+    case Format::Icm20649Hex:
+      rec = detail::parse_icm20649_hex(text, source, settings);
+      break;
+    case Format::XioCsv:
+      rec = detail::parse_xio_csv(text, source, settings);
+      break;
     case Format::Csv:
-    case Format::Auto: rec = detail::parse_csv(text, source, settings); break;
+    case Format::Auto:
+      rec = detail::parse_csv(text, source, settings);
+      break;
   }
   rec.sample_timing = settings.sample_timing.value_or(default_sample_timing(format));
   rec.sensor_delay_s = settings.sensor_delay_s.value_or(0.0);

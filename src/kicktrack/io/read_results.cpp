@@ -17,9 +17,7 @@ using json = nlohmann::json;
 
 namespace {
 
-std::string slurp(const fs::path& file) {
-  return read_input_file(file.string());
-}
+std::string slurp(const fs::path& file) { return read_input_file(file.string()); }
 
 /// A numeric CSV with one header line; returns rows of exactly `columns` values
 /// (more columns allowed when allow_extra).
@@ -141,7 +139,8 @@ Trajectory read_trajectory_csv(const fs::path& file) {
 }
 
 AnalysisDir read_analysis_dir(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw InputError({dir.string(), {}, {}}, "expected an analysis folder written by `kicktrack analyze`");
+  if (!fs::is_directory(dir))
+    throw InputError({dir.string(), {}, {}}, "expected an analysis folder written by `kicktrack analyze`");
   AnalysisDir a = parse_kicks_json(slurp(dir / "kicks.json"), (dir / "kicks.json").string());
   a.dir = dir;
   a.trajectory = read_trajectory_csv(dir / "trajectory.csv");

@@ -25,13 +25,13 @@ struct AnalysisDir {
   std::string frame;  ///< "world" or "kick"
   double sample_rate_hz = 0.0;
   std::vector<Warning> warnings;
-  std::vector<KickMetrics> kicks;  ///< fields of kicks.json (indices recomputed from times)
-  std::vector<KickPlausibility> plausibility;  ///< one per kick ("flags", "rest_tilt_change_deg")
-  SessionInfo session;             ///< "player", "foot", "session_date" (empty when absent or null)
-  std::string source;              ///< the recording analyzed ("source"; may be empty)
-  double duration_s = 0.0;         ///< of the recording ("duration_s"; 0 when absent)
-  Trajectory trajectory;           ///< q_world_sensor filled from attitude.csv when present
-  ImuRecording signals;            ///< from signals.csv when present (else empty)
+  std::vector<KickMetrics> kicks;                   ///< fields of kicks.json (indices recomputed from times)
+  std::vector<KickPlausibility> plausibility;       ///< one per kick ("flags", "rest_tilt_change_deg")
+  SessionInfo session;                              ///< "player", "foot", "session_date" (empty when absent or null)
+  std::string source;                               ///< the recording analyzed ("source"; may be empty)
+  double duration_s = 0.0;                          ///< of the recording ("duration_s"; 0 when absent)
+  Trajectory trajectory;                            ///< q_world_sensor filled from attitude.csv when present
+  ImuRecording signals;                             ///< from signals.csv when present (else empty)
   std::vector<std::uint8_t> stationary, saturated;  ///< from signals.csv when present
 };
 

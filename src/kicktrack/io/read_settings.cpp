@@ -1,7 +1,7 @@
 // ReadSettings::validate() and the names of the option values.
+#include <fmt/format.h>
 #include <array>
 #include <cmath>
-#include <fmt/format.h>
 #include <utility>
 
 #include "kicktrack/core/error.hpp"
@@ -61,9 +61,11 @@ int hex_gyro_range_dps(const ReadSettings& s) {
 SampleTiming default_sample_timing(Format format) {
   switch (format) {
     case Format::Icm20649Hex:
-    case Format::XioCsv: return SampleTiming::IntervalEnd;
+    case Format::XioCsv:
+      return SampleTiming::IntervalEnd;
     case Format::Csv:
-    case Format::Auto: break;
+    case Format::Auto:
+      break;
   }
   return SampleTiming::Instant;
 }
@@ -84,13 +86,14 @@ void ReadSettings::validate() const {
     (void)hex_gyro_range_dps(*this);
   }
   if (sensor_delay_s && !(std::isfinite(*sensor_delay_s) && *sensor_delay_s >= 0.0 && *sensor_delay_s < 1.0))
-    throw InputError({}, fmt::format("--sensor-delay-s {}: a group delay in s, >= 0 and below 1, expected", *sensor_delay_s));
+    throw InputError(
+        {}, fmt::format("--sensor-delay-s {}: a group delay in s, >= 0 and below 1, expected", *sensor_delay_s));
   if (rate_hz && !(*rate_hz >= kMinPlausibleRate_hz && *rate_hz <= kMaxPlausibleRate_hz))
     throw InputError({}, fmt::format("--rate-hz {:g}: a positive sample rate from {:g} to {:g} Hz expected", *rate_hz,
                                      kMinPlausibleRate_hz, kMaxPlausibleRate_hz));
   if (!(std::isfinite(gap_warning_periods) && gap_warning_periods > 1.0))
-    throw InputError({}, fmt::format("gap_warning_periods {}: more than 1 sample period expected",
-                                     gap_warning_periods));
+    throw InputError({},
+                     fmt::format("gap_warning_periods {}: more than 1 sample period expected", gap_warning_periods));
   if (!columns.empty()) (void)parse_column_spec(columns);
 }
 
@@ -105,10 +108,14 @@ TimeUnit parse_time_unit(const std::string& name) { return parse_name(kTimeUnits
 
 double seconds_per(TimeUnit u) {
   switch (u) {
-    case TimeUnit::S: return 1.0;
-    case TimeUnit::Ms: return 1e-3;
-    case TimeUnit::Us: return 1e-6;
-    case TimeUnit::Ns: return 1e-9;
+    case TimeUnit::S:
+      return 1.0;
+    case TimeUnit::Ms:
+      return 1e-3;
+    case TimeUnit::Us:
+      return 1e-6;
+    case TimeUnit::Ns:
+      return 1e-9;
   }
   return 1.0;
 }

@@ -46,8 +46,8 @@ void parse_table_rows(Cursor c, const TableLayout& layout, ImuRecording& rec) {
       if (fields != layout.n_columns) {
         const bool last = c.p >= c.end;
         fail_at(rec.source, c.line,
-                fmt::format("{} field{} but {} expected (as in {}){}", fields, fields == 1 ? "" : "s",
-                            layout.n_columns, layout.columns_origin,
+                fmt::format("{} field{} but {} expected (as in {}){}", fields, fields == 1 ? "" : "s", layout.n_columns,
+                            layout.columns_origin,
                             last && fields < layout.n_columns ? "; the last line looks truncated" : ""));
       }
     }

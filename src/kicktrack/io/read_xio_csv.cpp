@@ -3,8 +3,8 @@
 // further columns (magnetometer, quaternions...) do not matter:
 //   Time (s) | Timestamp (us), Gyroscope X|Y|Z (deg/s), Accelerometer X|Y|Z (g)
 // Units are those of the header (g, deg/s); --accel-unit/--gyro-unit do not apply.
-#include <array>
 #include <fmt/format.h>
+#include <array>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/io/column_spec.hpp"

@@ -2,11 +2,11 @@
 
 #include "kicktrack/io/sensor_checks.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fmt/format.h>
 #include <vector>
 
 #include "kicktrack/core/error.hpp"
@@ -135,18 +135,18 @@ void finish_times(ImuRecording& rec, std::optional<double> rate_hz, double gap_w
       longest_at_s = t[i - 1];
     }
     if (gaps <= kGapsListed)
-      rec.warnings.push_back({"time_gap",
-                              fmt::format("time gap of {:.6g} s ({:.1f} sample periods) after {:.6g} s", dt,
-                                          dt / period_s, t[i - 1]),
-                              t[i - 1]});
+      rec.warnings.push_back(
+          {"time_gap",
+           fmt::format("time gap of {:.6g} s ({:.1f} sample periods) after {:.6g} s", dt, dt / period_s, t[i - 1]),
+           t[i - 1]});
   }
   if (gaps > kGapsListed)
-    rec.warnings.push_back({"time_gap",
-                            fmt::format("{} time gaps in all (steps above {} periods of {:.6g} s); {} more not listed; "
-                                        "the longest is {:.6g} s after {:.6g} s",
-                                        gaps, gap_warning_periods, period_s, gaps - kGapsListed, longest_s,
-                                        longest_at_s),
-                            longest_at_s});
+    rec.warnings.push_back(
+        {"time_gap",
+         fmt::format("{} time gaps in all (steps above {} periods of {:.6g} s); {} more not listed; "
+                     "the longest is {:.6g} s after {:.6g} s",
+                     gaps, gap_warning_periods, period_s, gaps - kGapsListed, longest_s, longest_at_s),
+         longest_at_s});
 }
 
 double median_accel_norm(const ImuRecording& rec) { return quantile(sampled_norms(rec.accel_mps2), 0.5); }
@@ -170,7 +170,8 @@ AccelUnit resolve_accel_unit(ImuRecording& rec, AccelUnit declared, const std::s
                                            "(use --accel-unit g?)",
                                            where, median));
       return declared;
-    case AccelUnit::Auto: break;
+    case AccelUnit::Auto:
+      break;
   }
   AccelUnit unit;
   if (looks_like_g(median)) unit = AccelUnit::G;
@@ -197,9 +198,10 @@ GyroUnit resolve_gyro_unit(ImuRecording& rec, GyroUnit declared, AccelUnit accel
     reason = fmt::format("99th percentile of |w| = {:.3g}, more than 50 rad/s is beyond a foot's motion", p99);
   } else {
     unit = accel == AccelUnit::G ? GyroUnit::Dps : GyroUnit::Radps;
-    reason = fmt::format("99th percentile of |w| = {:.3g} fits either unit; taken to match the accelerometer's "
-                         "{} ({})",
-                         p99, accel == AccelUnit::G ? "g" : "m/s^2", accel == AccelUnit::G ? "x-io style" : "SI");
+    reason = fmt::format(
+        "99th percentile of |w| = {:.3g} fits either unit; taken to match the accelerometer's "
+        "{} ({})",
+        p99, accel == AccelUnit::G ? "g" : "m/s^2", accel == AccelUnit::G ? "x-io style" : "SI");
   }
   rec.warnings.push_back({"inferred_unit",
                           fmt::format("gyroscope unit inferred as {}: {} (give --gyro-unit to override)",
@@ -291,18 +293,19 @@ void check_sensor_alive(ImuRecording& rec) {
                                        "to {:g}): the unit is wrong (m/s^2 given as g?), or the sensor is faulty or "
                                        "saturated",
                                        median_g, kMinMedianAccel_g, kMaxMedianAccel_g));
-  const char* names[6] = {"accelerometer x", "accelerometer y", "accelerometer z", "gyroscope x", "gyroscope y", "gyroscope z"};
+  const char* names[6] = {"accelerometer x", "accelerometer y", "accelerometer z",
+                          "gyroscope x",     "gyroscope y",     "gyroscope z"};
   std::string stuck;
   for (int k = 0; k < 6; ++k) {
     const bool constant = k < 3 ? amin[k] == amax[k] : gmin[k - 3] == gmax[k - 3];
     if (constant) stuck += (stuck.empty() ? "" : ", ") + std::string(names[k]);
   }
   if (!stuck.empty())
-    rec.warnings.push_back({"stuck_axis", fmt::format("{} never change{} over the {} samples: a stuck or missing "
-                                                      "channel; the reconstruction cannot be trusted",
-                                                      stuck, stuck.find(',') == std::string::npos ? "s" : "", n),
+    rec.warnings.push_back({"stuck_axis",
+                            fmt::format("{} never change{} over the {} samples: a stuck or missing "
+                                        "channel; the reconstruction cannot be trusted",
+                                        stuck, stuck.find(',') == std::string::npos ? "s" : "", n),
                             std::nullopt});
 }
 
 }  // namespace kt::io
-

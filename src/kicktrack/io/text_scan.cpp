@@ -89,16 +89,16 @@ void fail_at(const std::string& source, std::size_t line, const std::string& wha
 }
 
 std::string describe(const Dialect& d) {
-  std::string s = d.sep == ',' ? "comma-separated"
-                  : d.sep == ';' ? "semicolon-separated"
+  std::string s = d.sep == ','    ? "comma-separated"
+                  : d.sep == ';'  ? "semicolon-separated"
                   : d.sep == '\t' ? "tab-separated"
                                   : "whitespace-separated";
   if (d.decimal_comma) s += ", decimal comma";
   return s;
 }
 
-void fail_field(const std::string& source, std::size_t line, const char* row_start, const char* end,
-                const Dialect& d, std::size_t field, bool not_finite) {
+void fail_field(const std::string& source, std::size_t line, const char* row_start, const char* end, const Dialect& d,
+                std::size_t field, bool not_finite) {
   // Find the text of field number `field` (1-based) for the message.
   const char* e = line_end(row_start, end);
   const char* q = row_start;

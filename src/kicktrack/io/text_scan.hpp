@@ -2,8 +2,8 @@
 // Low-level scanning of recording text: lines, blank / '#' comment lines, and
 // delimited rows of numbers parsed with std::from_chars (no allocation per
 // field). Shared by the CSV readers; hot paths are inline.
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -89,7 +89,8 @@ inline std::uint32_t eight_digits_value(std::uint64_t w) {
   w -= 0x3030303030303030ULL;
   w = (w * 10) + (w >> 8);  // each even byte: 10 * d_i + d_{i+1}
   w = (((w & 0x000000FF000000FFULL) * (100 + (1000000ULL << 32))) +
-       (((w >> 16) & 0x000000FF000000FFULL) * (1 + (10000ULL << 32)))) >> 32;
+       (((w >> 16) & 0x000000FF000000FFULL) * (1 + (10000ULL << 32)))) >>
+      32;
   return static_cast<std::uint32_t>(w);
 }
 
@@ -108,8 +109,7 @@ inline const char* accumulate_digits(const char* p, const char* end, unsigned lo
     // A carry out of a non-digit byte can only corrupt the bytes after it: the first
     // non-digit (the lowest flagged byte) is always found correctly.
     const std::uint64_t x = w ^ 0x3030303030303030ULL;
-    const std::uint64_t non_digit =
-        (x & 0xF0F0F0F0F0F0F0F0ULL) | ((x + 0x0606060606060606ULL) & 0x1010101010101010ULL);
+    const std::uint64_t non_digit = (x & 0xF0F0F0F0F0F0F0F0ULL) | ((x + 0x0606060606060606ULL) & 0x1010101010101010ULL);
     if (non_digit == 0) {
       m = m * 100000000ULL + eight_digits_value(w);
       p += 8;

@@ -1,11 +1,11 @@
 #include "kicktrack/io/write_recording.hpp"
 
+#include <fmt/format.h>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
-#include <fmt/format.h>
+#include <cstring>
 #include <stdexcept>
 
 #include "kicktrack/core/error.hpp"
@@ -72,10 +72,10 @@ void check_finite(const ImuRecording& rec, const std::string& path) {
 
 void check_sizes(const ImuRecording& rec, const std::string& path) {
   if (rec.accel_mps2.size() != rec.t_s.size() || rec.gyro_radps.size() != rec.t_s.size())
-    throw InputError({path, {}, {}}, fmt::format("recording '{}' has {} times, {} accel and {} gyro samples; equal "
-                                                 "lengths expected",
-                                                 rec.source, rec.t_s.size(), rec.accel_mps2.size(),
-                                                 rec.gyro_radps.size()));
+    throw InputError({path, {}, {}},
+                     fmt::format("recording '{}' has {} times, {} accel and {} gyro samples; equal "
+                                 "lengths expected",
+                                 rec.source, rec.t_s.size(), rec.accel_mps2.size(), rec.gyro_radps.size()));
   check_finite(rec, path);
 }
 
@@ -85,8 +85,9 @@ void write_xio_csv(const ImuRecording& rec, const std::string& path) {
   check_sizes(rec, path);
   BlockWriter w(path);
   std::string& out = w.buffer();
-  out += "Time (s),Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),"
-         "Accelerometer X (g),Accelerometer Y (g),Accelerometer Z (g)\n";
+  out +=
+      "Time (s),Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),"
+      "Accelerometer X (g),Accelerometer Y (g),Accelerometer Z (g)\n";
   for (std::size_t i = 0; i < rec.t_s.size(); ++i) {
     append_shortest(out, rec.t_s[i]);
     for (int k = 0; k < 3; ++k) {
@@ -107,11 +108,11 @@ void write_icm20649_hex(const ImuRecording& rec, const std::string& path, int ac
   const auto accel_lsb = accel_lsb_per_g(accel_range_g);
   const auto gyro_lsb = gyro_lsb_per_dps(gyro_range_dps);
   if (!accel_lsb)
-    throw InputError({}, fmt::format("accelerometer range {} g: the ICM-20649 ranges are 4, 8, 16 or 30 g",
-                                     accel_range_g));
+    throw InputError({},
+                     fmt::format("accelerometer range {} g: the ICM-20649 ranges are 4, 8, 16 or 30 g", accel_range_g));
   if (!gyro_lsb)
-    throw InputError({}, fmt::format("gyro range {} deg/s: the ICM-20649 ranges are 500, 1000, 2000 or 4000 deg/s",
-                                     gyro_range_dps));
+    throw InputError(
+        {}, fmt::format("gyro range {} deg/s: the ICM-20649 ranges are 500, 1000, 2000 or 4000 deg/s", gyro_range_dps));
   check_sizes(rec, path);
   const double accel_si_per_lsb = kStandardGravity_mps2 / *accel_lsb;
   const double gyro_si_per_lsb = kDegToRad / *gyro_lsb;

@@ -22,7 +22,7 @@ struct AnalysisResult {
   std::vector<KickMetrics> kicks;
   std::vector<KickPlausibility> plausibility;  ///< one per kick, or empty (no flags)
   SessionInfo session;                         ///< player, foot, session date (may be empty)
-  std::vector<Warning> warnings;  ///< all warnings (reader, method, kick detection, plausibility)
+  std::vector<Warning> warnings;               ///< all warnings (reader, method, kick detection, plausibility)
   /// Also write attitude.csv (q_world_sensor per sample, when the method gives one;
   /// `analyze --attitude`, implied by --report). Not a contract file: 52 B/sample.
   bool write_attitude = false;

@@ -36,7 +36,10 @@ std::vector<Segment> motion_segments(const Reconstruction& rec, const KickSettin
   // Still runs shorter than min_still_s do not split motion; a running
   // stance (2) always does: it is short by nature.
   for (std::size_t k = 0; k < n;) {
-    if (!still[k]) { ++k; continue; }
+    if (!still[k]) {
+      ++k;
+      continue;
+    }
     std::size_t j = k;
     bool stance = false;
     while (j < n && still[j]) stance |= still[j++] == 2;
@@ -46,7 +49,10 @@ std::vector<Segment> motion_segments(const Reconstruction& rec, const KickSettin
   }
   std::vector<Segment> segs;
   for (std::size_t k = 0; k < n;) {
-    if (still[k]) { ++k; continue; }
+    if (still[k]) {
+      ++k;
+      continue;
+    }
     std::size_t j = k;
     while (j < n && !still[j]) ++j;
     const std::size_t start = k > 0 ? k - 1 : 0;
@@ -120,20 +126,33 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
   std::size_t slow = 0, unrested = 0, low = 0, forward_only = 0, stride = 0;
   for (const Segment& seg : motion_segments(rec, s)) {
     KickMetrics m = kick_metrics(rec, seg.start, seg.end);
-    if (m.peak_speed_mps < s.min_peak_speed_mps) { ++slow; continue; }
+    if (m.peak_speed_mps < s.min_peak_speed_mps) {
+      ++slow;
+      continue;
+    }
     // The motion runs from rest to rest, so its peak speed lies inside it. A
     // peak on the first or last (still) sample means the reconstruction's
     // velocity did not come back to rest (drift cut off by a reset), not a kick.
-    if (m.peak_index == seg.start || m.peak_index == seg.end) { ++unrested; continue; }
+    if (m.peak_index == seg.start || m.peak_index == seg.end) {
+      ++unrested;
+      continue;
+    }
     // A kick's backswing lifts the foot (knee flexion) before the fast forward
     // swing; a walking step barely does. The height is the metric's own
     // backswing height (top before the peak minus the rest height at start).
-    if (m.backswing_height_m < s.min_backswing_height_m) { ++low; continue; }
+    if (m.backswing_height_m < s.min_backswing_height_m) {
+      ++low;
+      continue;
+    }
     // A running stride also lifts the foot and reaches 2-3.4x the running
     // speed at mid-swing; a kick's peak is far above the foot's mean speed
     // over its motion (docs/kick-metrics.md, "Strides and kicks").
-    const double mean_speed = horizontal(tr.p_world_m[seg.end] - tr.p_world_m[seg.start]).norm() / (tr.t_s[seg.end] - tr.t_s[seg.start]);
-    if (m.peak_speed_mps < s.min_peak_to_mean_speed * mean_speed) { ++stride; continue; }
+    const double mean_speed =
+        horizontal(tr.p_world_m[seg.end] - tr.p_world_m[seg.start]).norm() / (tr.t_s[seg.end] - tr.t_s[seg.start]);
+    if (m.peak_speed_mps < s.min_peak_to_mean_speed * mean_speed) {
+      ++stride;
+      continue;
+    }
     // Optionally the foot must also retreat against the kick direction between
     // its start and the peak.
     if (s.min_backswing_retreat_m > 0.0) {
@@ -141,7 +160,10 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
       const Vec3 p0 = tr.p_world_m[seg.start];
       for (std::size_t k = seg.start; k <= m.peak_index; ++k)
         retreat = std::min(retreat, horizontal(tr.p_world_m[k] - p0).dot(m.kick_direction_world));
-      if (-retreat < s.min_backswing_retreat_m) { ++forward_only; continue; }
+      if (-retreat < s.min_backswing_retreat_m) {
+        ++forward_only;
+        continue;
+      }
     }
     if (m.saturated_samples > 0)
       out.warnings.push_back({"saturation",
@@ -153,13 +175,13 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
   if (out.kicks.empty()) {
     std::string why = "no kick found";
     if (slow + unrested + low + forward_only + stride > 0)
-      why += ": " + std::to_string(slow) + " motion(s) slower than " + std::to_string(s.min_peak_speed_mps) +
-             " m/s, " + std::to_string(unrested) + " fastest at a still end (velocity not at rest), " + std::to_string(low) + " with a backswing lower than " +
-             std::to_string(s.min_backswing_height_m) + " m (steps?) and " + std::to_string(forward_only) +
-             " without a backswing retreat of " + std::to_string(s.min_backswing_retreat_m) + " m, " + std::to_string(stride) +
+      why += ": " + std::to_string(slow) + " motion(s) slower than " + std::to_string(s.min_peak_speed_mps) + " m/s, " +
+             std::to_string(unrested) + " fastest at a still end (velocity not at rest), " + std::to_string(low) +
+             " with a backswing lower than " + std::to_string(s.min_backswing_height_m) + " m (steps?) and " +
+             std::to_string(forward_only) + " without a backswing retreat of " +
+             std::to_string(s.min_backswing_retreat_m) + " m, " + std::to_string(stride) +
              " running stride(s) (peak below " + std::to_string(s.min_peak_to_mean_speed) + "x the mean speed)";
-    else
-      why += ": the sensor never moved between still phases";
+    else why += ": the sensor never moved between still phases";
     out.warnings.push_back({"no_kick", why, std::nullopt});
   }
   return out;

@@ -20,7 +20,7 @@ struct KickMetrics {
   Vec3 backswing_top_position_m = Vec3::Zero();
   double path_length_m = 0.0;  ///< sum of |p_k - p_{k-1}| from start_s to end_s
   std::size_t start_index = 0, end_index = 0, peak_index = 0, backswing_top_index = 0;
-  std::size_t saturated_samples = 0;  ///< samples in [start, end] with any saturated axis
+  std::size_t saturated_samples = 0;               ///< samples in [start, end] with any saturated axis
   std::optional<double> peak_speed_sigma_mps;      ///< 1-sigma, when the method gives covariance
   std::optional<double> backswing_height_sigma_m;  ///< 1-sigma, when the method gives covariance
   /// Unit horizontal direction of the kick (world frame): horizontal

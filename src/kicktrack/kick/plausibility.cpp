@@ -1,8 +1,8 @@
 #include "kicktrack/kick/plausibility.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "kicktrack/core/require.hpp"
 #include "kicktrack/kick/session_info.hpp"

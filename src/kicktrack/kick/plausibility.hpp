@@ -23,10 +23,10 @@
 namespace kt {
 
 struct PlausibilitySettings {
-  double max_foot_speed_mps = 40.0;         ///< above this a peak speed is not a foot's
-  double max_rest_tilt_change_deg = 25.0;   ///< resting tilt change that means the sensor moved, deg
-  double rest_window_s = 0.5;               ///< still samples averaged next to a kick, s
-  double min_rest_s = 0.1;                  ///< a still phase shorter than this gives no tilt, s
+  double max_foot_speed_mps = 40.0;        ///< above this a peak speed is not a foot's
+  double max_rest_tilt_change_deg = 25.0;  ///< resting tilt change that means the sensor moved, deg
+  double rest_window_s = 0.5;              ///< still samples averaged next to a kick, s
+  double min_rest_s = 0.1;                 ///< a still phase shorter than this gives no tilt, s
 
   void validate() const;  ///< throws kt::InputError naming the field
 };

@@ -7,8 +7,8 @@
 namespace kt {
 
 struct SessionInfo {
-  std::string player;        ///< free text; empty = not given
-  std::string foot;          ///< "left", "right" or empty
+  std::string player;  ///< free text; empty = not given
+  std::string foot;    ///< "left", "right" or empty
   /// "YYYY-MM-DD" or "YYYY-MM-DDTHH:MM[:SS]" (local time of the recording's
   /// first sample); empty = not given.
   std::string session_date;

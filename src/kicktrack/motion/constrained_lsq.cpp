@@ -11,8 +11,9 @@ namespace {
 /// minimum-norm least-squares solution of (A Q2) z = b - A Q1 R^-T d_W; the multipliers
 /// of A^T (A x - b) = C_W^T l are l = R^-1 Q1^T A^T (A x - b). Works on A itself, not on
 /// A^T A, so the conditioning is A's.
-void solve_working_set(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::MatrixXd& C, const Eigen::VectorXd& d,
-                       const std::vector<Eigen::Index>& w, Eigen::VectorXd& x, Eigen::VectorXd& lambda) {
+void solve_working_set(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::MatrixXd& C,
+                       const Eigen::VectorXd& d, const std::vector<Eigen::Index>& w, Eigen::VectorXd& x,
+                       Eigen::VectorXd& lambda) {
   const Eigen::Index n = A.cols(), q = static_cast<Eigen::Index>(w.size());
   if (q == 0) {
     x = A.completeOrthogonalDecomposition().solve(b);

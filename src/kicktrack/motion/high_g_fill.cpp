@@ -11,21 +11,24 @@ namespace kt {
 
 void HighGSettings::validate() const {
   auto fail = [](const std::string& what) { throw InputError({}, "high-g accelerometer: " + what); };
-  if (!(noise_density_mps2_per_sqrthz >= 0.0) || !std::isfinite(noise_density_mps2_per_sqrthz)) fail("noise_density_mps2_per_sqrthz must be >= 0");
+  if (!(noise_density_mps2_per_sqrthz >= 0.0) || !std::isfinite(noise_density_mps2_per_sqrthz))
+    fail("noise_density_mps2_per_sqrthz must be >= 0");
   if (!(lsb_mps2 >= 0.0) || !std::isfinite(lsb_mps2)) fail("lsb_mps2 must be >= 0");
   if (!(full_scale_fraction > 0.0 && full_scale_fraction <= 1.0)) fail("full_scale_fraction must be in (0, 1]");
   if (!(min_fit_accel_mps2 >= 0.0) || !std::isfinite(min_fit_accel_mps2)) fail("min_fit_accel_mps2 must be >= 0");
   if (min_fit_samples < 3) fail("min_fit_samples must be >= 3");
 }
 
-HighGFill fill_from_high_g(const ImuRecording& rec, const std::vector<SaturationMask>& saturated, const HighGSettings& s) {
+HighGFill fill_from_high_g(const ImuRecording& rec, const std::vector<SaturationMask>& saturated,
+                           const HighGSettings& s) {
   s.validate();
   HighGFill out;
   const std::size_t n = rec.size();
   if (rec.high_g_accel_mps2.size() != n || saturated.size() != n || n == 0) return out;
   const double limit = rec.high_g_full_scale_mps2 ? s.full_scale_fraction * *rec.high_g_full_scale_mps2 : HUGE_VAL;
   const double rate_hz = rec.nominal_rate_hz > 0.0 ? rec.nominal_rate_hz : 100.0;
-  const double noise_var = s.noise_density_mps2_per_sqrthz * s.noise_density_mps2_per_sqrthz * 0.5 * rate_hz + s.lsb_mps2 * s.lsb_mps2 / 12.0;
+  const double noise_var = s.noise_density_mps2_per_sqrthz * s.noise_density_mps2_per_sqrthz * 0.5 * rate_hz +
+                           s.lsb_mps2 * s.lsb_mps2 / 12.0;
   for (int axis = 0; axis < 3; ++axis) {
     // h = (1 + s) x + o over the samples where both are valid.
     Eigen::Matrix2d N = Eigen::Matrix2d::Zero();
@@ -41,14 +44,16 @@ HighGFill fill_from_high_g(const ImuRecording& rec, const std::vector<Saturation
       positive += x > 0.0;
     }
     double scale = 0.0, offset = 0.0, fit_var = 0.0, scale_var = 0.0;
-    if (count >= static_cast<std::size_t>(s.min_fit_samples) && positive > 0 && positive < count && std::abs(N.determinant()) > 0.0) {
+    if (count >= static_cast<std::size_t>(s.min_fit_samples) && positive > 0 && positive < count &&
+        std::abs(N.determinant()) > 0.0) {
       const Eigen::Vector2d beta = N.ldlt().solve(r);
       scale = beta(0);
       offset = beta(1);
       double sse = 0.0;
       for (std::size_t k = 0; k < n; ++k) {
         const double x = rec.accel_mps2[k][axis], h = rec.high_g_accel_mps2[k][axis];
-        if ((saturated[k] & saturation_bit(axis)) || std::abs(h) >= limit || std::abs(x) < s.min_fit_accel_mps2) continue;
+        if ((saturated[k] & saturation_bit(axis)) || std::abs(h) >= limit || std::abs(x) < s.min_fit_accel_mps2)
+          continue;
         const double e = h - (1.0 + scale) * x - offset;
         sse += e * e;
       }
@@ -67,7 +72,8 @@ HighGFill fill_from_high_g(const ImuRecording& rec, const std::vector<Saturation
       out.filled[k] |= saturation_bit(axis);
     }
   }
-  std::stable_sort(out.values.begin(), out.values.end(), [](const BridgedValue& a, const BridgedValue& b) { return a.sample < b.sample; });
+  std::stable_sort(out.values.begin(), out.values.end(),
+                   [](const BridgedValue& a, const BridgedValue& b) { return a.sample < b.sample; });
   return out;
 }
 

@@ -42,13 +42,14 @@ struct HighGSettings {
 };
 
 struct HighGFill {
-  std::vector<BridgedValue> values;         ///< filled samples with their sigma, by sample
-  std::vector<SaturationMask> filled;       ///< per sample the channels filled (empty: none)
-  Vec3 offset_mps2 = Vec3::Zero();          ///< o per axis
-  Vec3 scale_error = Vec3::Zero();          ///< s per axis
+  std::vector<BridgedValue> values;    ///< filled samples with their sigma, by sample
+  std::vector<SaturationMask> filled;  ///< per sample the channels filled (empty: none)
+  Vec3 offset_mps2 = Vec3::Zero();     ///< o per axis
+  Vec3 scale_error = Vec3::Zero();     ///< s per axis
 };
 
 /// The fill above; nothing when the recording has no high-g channel.
-HighGFill fill_from_high_g(const ImuRecording& rec, const std::vector<SaturationMask>& saturated, const HighGSettings& settings);
+HighGFill fill_from_high_g(const ImuRecording& rec, const std::vector<SaturationMask>& saturated,
+                           const HighGSettings& settings);
 
 }  // namespace kt

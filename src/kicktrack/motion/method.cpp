@@ -11,8 +11,10 @@ void MethodSettings::validate() const {
 
 std::string to_string(Method m) {
   switch (m) {
-    case Method::Paper: return "paper";
-    case Method::Smoothed: return "smoothed";
+    case Method::Paper:
+      return "paper";
+    case Method::Smoothed:
+      return "smoothed";
   }
   return "?";
 }
@@ -28,8 +30,10 @@ std::vector<Method> all_methods() { return {Method::Paper, Method::Smoothed}; }
 Reconstruction reconstruct(const ImuRecording& rec, const MethodSettings& settings) {
   settings.validate();
   switch (settings.method) {
-    case Method::Paper: return reconstruct_paper(rec, settings.paper);
-    case Method::Smoothed: return reconstruct_smoothed(rec, settings.smoothed);
+    case Method::Paper:
+      return reconstruct_paper(rec, settings.paper);
+    case Method::Smoothed:
+      return reconstruct_smoothed(rec, settings.smoothed);
   }
   throw InputError({}, "unknown method");
 }

@@ -4,7 +4,8 @@
 
 namespace kt {
 
-void advance_trajectory(Trajectory& tr, double advance_s, std::vector<double>* speed_sigma, std::vector<Vec3>* p_sigma) {
+void advance_trajectory(Trajectory& tr, double advance_s, std::vector<double>* speed_sigma,
+                        std::vector<Vec3>* p_sigma) {
   assert(advance_s >= 0.0 && "the true instant is never after the time stamp");
   const std::size_t n = tr.size();
   if (!(advance_s > 0.0) || n < 2) return;
@@ -31,7 +32,8 @@ void advance_trajectory(Trajectory& tr, double advance_s, std::vector<double>* s
     const double a = h > 0.0 ? (tau - tr.t_s[j]) / h : 0.0;
     const Vec3 p0 = tr.p_world_m[j], p1 = tr.p_world_m[j + 1], v0 = tr.v_world_mps[j], v1 = tr.v_world_mps[j + 1];
     const double a2 = a * a, a3 = a2 * a;
-    tr.p_world_m[k] = (2 * a3 - 3 * a2 + 1) * p0 + (a3 - 2 * a2 + a) * h * v0 + (-2 * a3 + 3 * a2) * p1 + (a3 - a2) * h * v1;
+    tr.p_world_m[k] =
+        (2 * a3 - 3 * a2 + 1) * p0 + (a3 - 2 * a2 + a) * h * v0 + (-2 * a3 + 3 * a2) * p1 + (a3 - a2) * h * v1;
     tr.v_world_mps[k] = (1.0 - a) * v0 + a * v1;
     if (has_q) tr.q_world_sensor[k] = tr.q_world_sensor[j].slerp(a, tr.q_world_sensor[j + 1]);
     if (has_s) (*speed_sigma)[k] = (1.0 - a) * (*speed_sigma)[j] + a * (*speed_sigma)[j + 1];

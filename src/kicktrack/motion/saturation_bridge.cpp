@@ -29,7 +29,7 @@ void SaturationBridgeSettings::validate() const {
 
 namespace {
 
-constexpr double kHuberK = 2.0;               // Huber threshold, in robust sigmas
+constexpr double kHuberK = 2.0;                // Huber threshold, in robust sigmas
 constexpr double kRobustSigmaFloorMps2 = 1.0;  // below the model error of any real kick
 
 /// The settings' durations in samples of the recording.
@@ -41,8 +41,8 @@ struct Limits {
 Limits limits_of(const ImuRecording& rec, const SaturationBridgeSettings& s) {
   const double span = rec.size() > 1 ? rec.t_s.back() - rec.t_s.front() : 0.0;
   const double rate = rec.nominal_rate_hz > 0.0 ? rec.nominal_rate_hz
-                      : span > 0.0             ? static_cast<double>(rec.size() - 1) / span
-                                               : 100.0;
+                      : span > 0.0              ? static_cast<double>(rec.size() - 1) / span
+                                                : 100.0;
   Limits l;
   l.rigid_context = static_cast<std::size_t>(std::max(2.0, std::round(s.rigid_context_s * rate)));
   l.max_run = static_cast<std::size_t>(std::max(0.0, std::round(s.max_run_s * rate)));
@@ -55,8 +55,8 @@ double value_of(const ImuRecording& rec, std::size_t k, int axis) {
 }
 
 /// Clamps a fitted value onto the clipped run and records it (header: x̂_k).
-void store(const ImuRecording& rec, std::size_t k, int axis, double fitted, double full_scale, const SaturationBridgeSettings& s,
-           SaturationBridgeResult& out, double sigma = 0.0, bool truncate = false) {
+void store(const ImuRecording& rec, std::size_t k, int axis, double fitted, double full_scale,
+           const SaturationBridgeSettings& s, SaturationBridgeResult& out, double sigma = 0.0, bool truncate = false) {
   const double recorded = value_of(rec, k, axis);
   const double sign = recorded >= 0.0 ? 1.0 : -1.0;
   const double cap = std::max(s.max_full_scales * full_scale, std::abs(recorded));
@@ -67,7 +67,8 @@ void store(const ImuRecording& rec, std::size_t k, int axis, double fitted, doub
   if (truncate && sigma > 0.0) {
     const double alpha = (std::abs(recorded) - level) / sigma;
     const double tail = 0.5 * std::erfc(alpha / std::sqrt(2.0));
-    const double lambda = tail > 1e-300 ? std::exp(-0.5 * alpha * alpha) / std::sqrt(2.0 * std::numbers::pi) / tail : alpha + 1.0 / alpha;
+    const double lambda =
+        tail > 1e-300 ? std::exp(-0.5 * alpha * alpha) / std::sqrt(2.0 * std::numbers::pi) / tail : alpha + 1.0 / alpha;
     level += sigma * lambda;
     sigma *= std::sqrt(std::max(1.0 + alpha * lambda - lambda * lambda, 0.0));
   }
@@ -80,8 +81,8 @@ void store(const ImuRecording& rec, std::size_t k, int axis, double fitted, doub
 
 /// Least-squares polynomial through the context, evaluated on a..b; false when
 /// the context does not determine it.
-bool fit_polynomial(const ImuRecording& rec, int axis, const std::vector<std::size_t>& context, std::size_t a, std::size_t b,
-                    int degree, std::vector<double>& fitted) {
+bool fit_polynomial(const ImuRecording& rec, int axis, const std::vector<std::size_t>& context, std::size_t a,
+                    std::size_t b, int degree, std::vector<double>& fitted) {
   const double t_mid = 0.5 * (rec.t_s[a] + rec.t_s[b]);
   const double h = 0.5 * (rec.t_s[context.back()] - rec.t_s[context.front()]);
   if (!(h > 0.0)) return false;
@@ -109,14 +110,16 @@ bool fit_polynomial(const ImuRecording& rec, int axis, const std::vector<std::si
 }
 
 /// Bridges the run a..b of one axis with the polynomial model, or counts it as left.
-void polynomial_run(const ImuRecording& rec, const std::vector<SaturationMask>& saturated, int axis, std::size_t a, std::size_t b,
-                    double full_scale, const SaturationBridgeSettings& s, const Limits& lim, SaturationBridgeResult& out) {
+void polynomial_run(const ImuRecording& rec, const std::vector<SaturationMask>& saturated, int axis, std::size_t a,
+                    std::size_t b, double full_scale, const SaturationBridgeSettings& s, const Limits& lim,
+                    SaturationBridgeResult& out) {
   const std::size_t n = rec.size(), run = b - a + 1;
   const SaturationMask bit = saturation_bit(axis);
   const auto c = static_cast<std::size_t>(s.context_samples);
   std::vector<std::size_t> context;
   std::size_t left = 0, right = 0;
-  for (std::size_t i = a; i > 0 && left < c && !(saturated[i - 1] & bit); --i, ++left) context.insert(context.begin(), i - 1);
+  for (std::size_t i = a; i > 0 && left < c && !(saturated[i - 1] & bit); --i, ++left)
+    context.insert(context.begin(), i - 1);
   for (std::size_t i = b + 1; i < n && right < c && !(saturated[i] & bit); ++i, ++right) context.push_back(i);
   const int degree = std::min(s.polynomial_degree, static_cast<int>(context.size()) - 1);
   std::vector<double> fitted;
@@ -133,7 +136,8 @@ void polynomial_run(const ImuRecording& rec, const std::vector<SaturationMask>& 
 
 /// Calls f(a, b) for every run of `bit` in saturated[from..to].
 template <class F>
-void for_each_run(const std::vector<SaturationMask>& saturated, SaturationMask bit, std::size_t from, std::size_t to, F&& f) {
+void for_each_run(const std::vector<SaturationMask>& saturated, SaturationMask bit, std::size_t from, std::size_t to,
+                  F&& f) {
   for (std::size_t k = from; k <= to && k < saturated.size(); ++k) {
     if (!(saturated[k] & bit)) continue;
     const std::size_t a = k;
@@ -178,22 +182,29 @@ struct LeverModel {
 
 /// Bridges the accelerometer cluster a..b with the lever-arm model; false
 /// (nothing stored) when the model cannot be used there.
-bool rigid_body_cluster(const ImuRecording& rec, const std::vector<SaturationMask>& saturated, std::size_t a, std::size_t b,
-                        const std::vector<BridgedValue>& gyro_values, const std::vector<SaturationMask>& gyro_bridged,
-                        const Vec3& full_scale, const SaturationBridgeSettings& s, const Limits& lim, SaturationBridgeResult& out) {
+bool rigid_body_cluster(const ImuRecording& rec, const std::vector<SaturationMask>& saturated, std::size_t a,
+                        std::size_t b, const std::vector<BridgedValue>& gyro_values,
+                        const std::vector<SaturationMask>& gyro_bridged, const Vec3& full_scale,
+                        const SaturationBridgeSettings& s, const Limits& lim, SaturationBridgeResult& out) {
   const std::size_t n = rec.size();
   const std::size_t C = lim.rigid_context;
   if (b - a + 1 > lim.max_run || a < C + 1 || b + C + 2 > n) return false;
   const std::size_t w0 = a - C, w1 = b + C;
   for (std::size_t k = w0 - 1; k <= w1 + 1; ++k) {
     const auto gyro_clipped = static_cast<SaturationMask>(saturated[k] & kGyroSaturationBits);
-    const auto gyro_fixed = static_cast<SaturationMask>(gyro_bridged.empty() ? 0 : gyro_bridged[k] & kGyroSaturationBits);
+    const auto gyro_fixed =
+        static_cast<SaturationMask>(gyro_bridged.empty() ? 0 : gyro_bridged[k] & kGyroSaturationBits);
     if (gyro_clipped & ~gyro_fixed) return false;
   }
   std::vector<Vec3> w(w1 - w0 + 3);
   for (std::size_t k = w0 - 1; k <= w1 + 1; ++k) w[k - (w0 - 1)] = gyro_at(rec, k, gyro_values);
-  const LeverModel model{rec, w, w0 - 1, 0.5 * (rec.t_s[a] + rec.t_s[b]), 0.5 * (rec.t_s[w1] - rec.t_s[w0]),
-                         s.rigid_lever_degree, s.rigid_pivot_degree};
+  const LeverModel model{rec,
+                         w,
+                         w0 - 1,
+                         0.5 * (rec.t_s[a] + rec.t_s[b]),
+                         0.5 * (rec.t_s[w1] - rec.t_s[w0]),
+                         s.rigid_lever_degree,
+                         s.rigid_pivot_degree};
   if (!(model.h > 0.0)) return false;
   const int unknowns = model.unknowns();
   std::vector<std::pair<std::size_t, int>> rows, clipped;
@@ -235,7 +246,8 @@ bool rigid_body_cluster(const ImuRecording& rec, const std::vector<SaturationMas
   // Does the window determine θ? (no rotation: the polynomial takes over)
   const Eigen::MatrixXd WA = weight.asDiagonal() * A;
   const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(WA);
-  if (cod.rank() < unknowns - (s.rigid_lever_degree + 1)) return false;  // a fixed rotation axis leaves r0, r1 along it free
+  if (cod.rank() < unknowns - (s.rigid_lever_degree + 1))
+    return false;  // a fixed rotation axis leaves r0, r1 along it free
   // Covariance of θ from the residual scatter, Σ = σ² (Aᵀ W A)⁺, and of each bridged value.
   const Eigen::MatrixXd cov = sigma * sigma * cod.pseudoInverse() * cod.pseudoInverse().transpose();
   for (int axis = 0; axis < 3; ++axis) {
@@ -266,8 +278,9 @@ SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vec
                                          const SaturationBridgeSettings& s) {
   s.validate();
   if (saturated.size() != rec.size())
-    throw InputError({rec.source, {}, {}}, "saturation bridge: the saturation mask has " + std::to_string(saturated.size()) +
-                                               " entries, expected one per sample (" + std::to_string(rec.size()) + ")");
+    throw InputError({rec.source, {}, {}},
+                     "saturation bridge: the saturation mask has " + std::to_string(saturated.size()) +
+                         " entries, expected one per sample (" + std::to_string(rec.size()) + ")");
   SaturationBridgeResult out;
   const std::size_t n = rec.size();
   if (std::none_of(saturated.begin(), saturated.end(), [](SaturationMask m) { return m != 0; })) return out;
@@ -301,7 +314,8 @@ SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vec
     std::size_t b = k;
     for (++k; k < n && k <= b + C; ++k)
       if (saturated[k] & kAccelSaturationBits) b = k;
-    if (!rigid_body_cluster(rec, saturated, a, b, gyro_values, gyro_bridged, accel_full_scale_mps2, s, lim, out)) polynomial_accel(a, b);
+    if (!rigid_body_cluster(rec, saturated, a, b, gyro_values, gyro_bridged, accel_full_scale_mps2, s, lim, out))
+      polynomial_accel(a, b);
   }
   return out;
 }

@@ -135,10 +135,10 @@ struct SaturationBridgeResult {
   /// Per sample, the channels that were bridged;
   /// empty when nothing was bridged.
   std::vector<SaturationMask> bridged;
-  std::size_t runs_bridged = 0;        ///< clipped runs (per axis) replaced by a fit
-  std::size_t runs_rigid_body = 0;     ///< ... of which by the rigid-body model
-  std::size_t runs_left = 0;           ///< clipped runs left as recorded (too long, or no context)
-  std::size_t samples_left = 0;        ///< axis samples in those runs
+  std::size_t runs_bridged = 0;     ///< clipped runs (per axis) replaced by a fit
+  std::size_t runs_rigid_body = 0;  ///< ... of which by the rigid-body model
+  std::size_t runs_left = 0;        ///< clipped runs left as recorded (too long, or no context)
+  std::size_t samples_left = 0;     ///< axis samples in those runs
 };
 
 /// Bridges every clipped run of `rec` marked in `saturated` (detect_saturation).

@@ -41,7 +41,7 @@ struct Analysis {
   Reconstruction reconstruction;
   std::vector<KickMetrics> kicks;
   std::vector<KickPlausibility> plausibility;  ///< one per kick (kick/plausibility.hpp)
-  std::vector<Warning> warnings;  ///< reader + method + kick detection + plausibility, in that order
+  std::vector<Warning> warnings;               ///< reader + method + kick detection + plausibility, in that order
 };
 
 /// Segments between time gaps are reconstructed and searched for kicks

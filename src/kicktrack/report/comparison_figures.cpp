@@ -1,8 +1,8 @@
 #include "kicktrack/report/comparison_figures.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 
 #include "kicktrack/report/colours.hpp"
@@ -48,10 +48,9 @@ Plot2DSettings base(const std::string& id, const std::string& title, const Repor
 
 /// Markers of one value per kick against the kick's time; flagged kicks as crosses.
 Figure against_time(const io::AnalysisDir& a, const ReportSettings& s, bool speed) {
-  Plot2DSettings ps = base(speed ? "kicks-peak-speed-time" : "kicks-backswing-time",
-                           speed ? "Peak foot speed of each kick over the session"
-                                 : "Backswing height of each kick over the session",
-                           s);
+  Plot2DSettings ps = base(
+      speed ? "kicks-peak-speed-time" : "kicks-backswing-time",
+      speed ? "Peak foot speed of each kick over the session" : "Backswing height of each kick over the session", s);
   ps.x_units = session_time_units(a);
   if (speed) ps.y_units = speed_units("peak speed");
   else ps.y_label = "backswing height (m)";
@@ -119,14 +118,16 @@ Figure histogram(const io::AnalysisDir& a, const ReportSettings& s, bool speed) 
   }
   p.add(bars);
   return {speed ? "kicks_peak_speed_hist" : "kicks_backswing_hist",
-          speed ? "How many kicks reached each peak foot speed." : "How many kicks had each backswing height.", p.svg()};
+          speed ? "How many kicks reached each peak foot speed." : "How many kicks had each backswing height.",
+          p.svg()};
 }
 
 /// Median and 10-90 % band of one curve over the kicks against time from the peak.
 Figure around_peak(const std::vector<KickCurves>& curves, const ReportSettings& s, bool speed) {
   const std::vector<double> grid = comparison_grid_s();
-  Plot2DSettings ps = base(speed ? "kicks-speed" : "kicks-height",
-                           speed ? "All kicks: foot speed around the peak" : "All kicks: foot height around the peak", s);
+  Plot2DSettings ps =
+      base(speed ? "kicks-speed" : "kicks-height",
+           speed ? "All kicks: foot speed around the peak" : "All kicks: foot height around the peak", s);
   ps.x_label = "time from peak speed (s)";
   if (speed) ps.y_units = speed_units("speed");
   else ps.y_label = "height above the rest (m)";
@@ -199,7 +200,8 @@ KickCurves kick_curves(const io::AnalysisDir& a, std::size_t k) {
   const std::size_t a0 = i0 > 0 ? i0 - 1 : 0, a1 = std::min(i1 + 1, tr.size());
   std::vector<double> t(tr.t_s.begin() + static_cast<long>(a0), tr.t_s.begin() + static_cast<long>(a1));
   std::vector<double> sp, h;
-  const auto start = static_cast<std::size_t>(std::lower_bound(tr.t_s.begin(), tr.t_s.end(), m.start_s) - tr.t_s.begin());
+  const auto start =
+      static_cast<std::size_t>(std::lower_bound(tr.t_s.begin(), tr.t_s.end(), m.start_s) - tr.t_s.begin());
   const double rest_z = tr.size() ? tr.p_world_m[std::min(start, tr.size() - 1)].z() : 0.0;
   for (std::size_t i = a0; i < a1; ++i) {
     sp.push_back(tr.v_world_mps[i].norm());

@@ -1,14 +1,14 @@
 #include "kicktrack/report/html_page.hpp"
 
+#include <fmt/format.h>
 #include <cctype>
 #include <cmath>
-#include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
 #include "kicktrack/report/assets.hpp"
 #include "kicktrack/report/colours.hpp"
 #include "kicktrack/report/session_page.hpp"
 #include "kicktrack/report/svg_document.hpp"
-#include <nlohmann/json.hpp>
 
 namespace kt::report {
 namespace {
@@ -20,8 +20,8 @@ std::string fixed(double v, int decimals) { return fmt::format("{:.{}f}", v, dec
 /// "velocity_rmse_kick_direction_mps" -> "velocity rmse kick direction (m/s)".
 std::string readable_key(const std::string& key) {
   static const std::pair<const char*, const char*> units[] = {
-      {"_mps2", " (m/s²)"}, {"_mps", " (m/s)"}, {"_radps", " (rad/s)"}, {"_pct", " (%)"}, {"_m", " (m)"},
-      {"_s", " (s)"}, {"_deg", " (°)"}, {"_hz", " (Hz)"}};
+      {"_mps2", " (m/s²)"}, {"_mps", " (m/s)"}, {"_radps", " (rad/s)"}, {"_pct", " (%)"},
+      {"_m", " (m)"},       {"_s", " (s)"},     {"_deg", " (°)"},       {"_hz", " (Hz)"}};
   std::string name = key, unit;
   for (const auto& [suffix, text] : units) {
     const std::string sfx = suffix;
@@ -36,7 +36,8 @@ std::string readable_key(const std::string& key) {
   for (const char* abbr : {"rmse", "imu"}) {
     const std::string a(abbr);
     for (auto at = name.find(a); at != std::string::npos; at = name.find(a, at + a.size())) {
-      const bool word = (at == 0 || name[at - 1] == ' ') && (at + a.size() == name.size() || name[at + a.size()] == ' ');
+      const bool word =
+          (at == 0 || name[at - 1] == ' ') && (at + a.size() == name.size() || name[at + a.size()] == ' ');
       if (word)
         for (std::size_t i = 0; i < a.size(); ++i) name[at + i] = static_cast<char>(std::toupper(name[at + i]));
     }
@@ -62,8 +63,9 @@ std::string validation_table(const ValidationMetrics& vm) {
     auto v = vm.number(key);
     return v ? fixed(*v, d) : std::string("–");
   };
-  std::string h = "<table class=\"kt-validation\"><thead><tr><th>quantity</th><th>IMU</th><th>video</th>"
-                  "<th>error (%)</th></tr></thead><tbody>\n";
+  std::string h =
+      "<table class=\"kt-validation\"><thead><tr><th>quantity</th><th>IMU</th><th>video</th>"
+      "<th>error (%)</th></tr></thead><tbody>\n";
   for (const auto& r : rows)
     h += fmt::format("<tr><td>{} ({})</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", r.name, r.unit, cell(r.imu, 3),
                      cell(r.video, 3), cell(r.error, 1));
@@ -106,8 +108,7 @@ std::string figures_html(const std::vector<Figure>& figs, bool linked) {
 }
 
 std::string viewer_html(std::size_t k, bool with_video) {
-  std::string legend = fmt::format(
-      "<span class=\"legend-key\" style=\"background:{}\"></span>IMU path", colour::imu);
+  std::string legend = fmt::format("<span class=\"legend-key\" style=\"background:{}\"></span>IMU path", colour::imu);
   if (with_video)
     legend += fmt::format("<span class=\"legend-key dashed\" style=\"color:{}\"></span>video", colour::video);
   legend += fmt::format(
@@ -153,10 +154,11 @@ std::string kick_section_html(const io::AnalysisDir& a, std::size_t k, const std
       "<section id=\"kick{0}\" class=\"kt-kick\"><h2>Kick {0}: {1} <span class=\"u-kmh\">km/h</span><span "
       "class=\"u-mps\">m/s</span> peak, {2:.2f} m backswing</h2>\n",
       k + 1, speed_html(m.peak_speed_mps), m.backswing_height_m);
-  h += fmt::format("<p class=\"note\">at {} ({:.2f} s to {:.2f} s); path length {:.2f} m; peak speed at {:.3f} s at "
-                   "({:.2f}, {:.2f}, {:.2f}) m.</p>\n",
-                   time_html(a, m.start_s), m.start_s, m.end_s, m.path_length_m, m.peak_speed_time_s,
-                   m.peak_speed_position_m.x(), m.peak_speed_position_m.y(), m.peak_speed_position_m.z());
+  h += fmt::format(
+      "<p class=\"note\">at {} ({:.2f} s to {:.2f} s); path length {:.2f} m; peak speed at {:.3f} s at "
+      "({:.2f}, {:.2f}, {:.2f}) m.</p>\n",
+      time_html(a, m.start_s), m.start_s, m.end_s, m.path_length_m, m.peak_speed_time_s, m.peak_speed_position_m.x(),
+      m.peak_speed_position_m.y(), m.peak_speed_position_m.z());
   if (k < a.plausibility.size() && !a.plausibility[k].flags.empty())
     h += "<p class=\"kt-flag-note\">This kick is flagged: see the warnings at the top of the page.</p>\n";
   h += viewer_html(k, validation && validation->samples.size() > 0);
@@ -174,8 +176,9 @@ std::string kick_detail_script(std::size_t number, const std::string& section_ht
 
 std::string report_html(const PageContent& c, const ReportSettings& s) {
   const io::AnalysisDir& a = *c.analysis;
-  std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-                  "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  std::string h =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   h += fmt::format("<title>{}</title>\n<style>\n{}</style>\n</head>\n", escape(s.title), assets::report_css());
   h += fmt::format("<body class=\"kmh{}\">\n", a.session.start_clock_s() ? " clock" : "");
   h += session_header_html(a, s, c.validation != nullptr);
@@ -196,8 +199,9 @@ std::string report_html(const PageContent& c, const ReportSettings& s) {
   h += figure_html(c.session, s.write_svg_files);
   h += "</section>\n";
   if (!around_peak.empty()) {
-    h += "<section id=\"comparison\"><h2>Comparison of the kicks</h2>\n<p class=\"note\">The curves of all kicks "
-         "on common axes, aligned at each kick's peak speed: median and 10–90 % band; the selected kick in black.</p>\n";
+    h +=
+        "<section id=\"comparison\"><h2>Comparison of the kicks</h2>\n<p class=\"note\">The curves of all kicks "
+        "on common axes, aligned at each kick's peak speed: median and 10–90 % band; the selected kick in black.</p>\n";
     h += figures_html(around_peak, s.write_svg_files) + "</section>\n";
   }
   if (c.validation) {

@@ -16,7 +16,7 @@ struct PageContent {
   const io::AnalysisDir* analysis = nullptr;
   const ValidationData* validation = nullptr;  ///< may be null
   Figure session;
-  std::vector<Figure> comparison;                 ///< comparison_figures()
+  std::vector<Figure> comparison;  ///< comparison_figures()
   /// Inline kicks: one list per kick. Empty when lazy_kicks (the details are in kicks/kick<N>.js).
   std::vector<std::vector<Figure>> kick_figures;
   std::string view_data_json;  ///< the inline kicks' 3D view data (view_data.hpp)

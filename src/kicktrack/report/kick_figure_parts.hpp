@@ -39,11 +39,11 @@ struct KickView {
   const ReportSettings& s;
   const KickMetrics& m;
   KickWindow w;
-  std::size_t i0 = 0, i1 = 0;  ///< samples of the kick's start and end
-  std::string tag{}, name{};   ///< "kick1", "Kick 1"
+  std::size_t i0 = 0, i1 = 0;                       ///< samples of the kick's start and end
+  std::string tag{}, name{};                        ///< "kick1", "Kick 1"
   Vec3 dir = Vec3::UnitX(), origin = Vec3::Zero();  ///< horizontal kick direction; sensor position at the kick's start
-  VideoKick vk{};              ///< empty without validation samples
-  bool overlay = false;        ///< the video trajectory is drawn too
+  VideoKick vk{};                                   ///< empty without validation samples
+  bool overlay = false;                             ///< the video trajectory is drawn too
   std::string imu_label{}, peak_label{}, top_label{};
   double along(const Vec3& p) const { return (p - origin).dot(dir); }
 };

@@ -135,8 +135,8 @@ std::vector<Figure> kick_figures(const io::AnalysisDir& a, std::size_t k, const 
                   "Side view: distance along the kick direction (from the sensor's position at the start of the kick) "
                   "against height, equal scales; the peak speed is where the foot is fastest.",
                   detail::trajectory_view_svg(kv, true)});
-  figs.push_back(
-      {tag + "_top_view", "Top view of the kick (world x and y, equal scales).", detail::trajectory_view_svg(kv, false)});
+  figs.push_back({tag + "_top_view", "Top view of the kick (world x and y, equal scales).",
+                  detail::trajectory_view_svg(kv, false)});
   figs.push_back(detail::speed_figure(kv));
   if (a.signals.size() == tr.size() && a.signals.size() > 0) {  // acceleration and angular rate with saturated samples
     figs.push_back({tag + "_acceleration",
@@ -147,8 +147,7 @@ std::vector<Figure> kick_figures(const io::AnalysisDir& a, std::size_t k, const 
                     detail::signal_svg(kv, false)});
   }
   if (kv.overlay) {  // Bland-Altman per axis (Fig. 6)
-    const ValidationMetrics* vm =
-        v->for_kick(k) ? v->for_kick(k) : (a.kicks.size() == 1 ? &v->overall : nullptr);
+    const ValidationMetrics* vm = v->for_kick(k) ? v->for_kick(k) : (a.kicks.size() == 1 ? &v->overall : nullptr);
     figs.push_back(overlay_time_figure(m, k, v->samples, rows, s));
     figs.push_back(bland_altman_figure(m, k, v->samples, rows, vm, s));
   }
@@ -166,8 +165,7 @@ Figure session_figure(const io::AnalysisDir& a, const ReportSettings& s) {
   ps.y_include_zero = true;
   ps.x_ticks = 12;
   Plot2D p(ps);
-  for (std::size_t k = 0; k < a.kicks.size(); ++k)
-  {
+  for (std::size_t k = 0; k < a.kicks.size(); ++k) {
     Span sp{a.kicks[k].start_s, a.kicks[k].end_s, colour::phase_forward, fmt::format("kick {}", k + 1), 0.35};
     sp.in_legend = false;
     p.add(sp);

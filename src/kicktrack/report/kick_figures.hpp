@@ -11,7 +11,6 @@
 
 namespace kt::report {
 
-
 /// Samples [first, last] shown for kick k: its motion widened by settings.margin_s.
 struct KickWindow {
   std::size_t first = 0, last = 0;

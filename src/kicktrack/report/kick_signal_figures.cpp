@@ -49,7 +49,8 @@ Figure speed_figure(const KickView& kv) {
     p.add(vs);
   }
   p.add(marker_series("", m.peak_speed_time_s, m.peak_speed_mps, Marker::diamond, colour::imu, true, "peak-marker"));
-  p.add(Annotation{m.peak_speed_time_s, m.peak_speed_mps, fmt::format("{:.2f} m/s at {:.2f} s", m.peak_speed_mps, m.peak_speed_time_s)});
+  p.add(Annotation{m.peak_speed_time_s, m.peak_speed_mps,
+                   fmt::format("{:.2f} m/s at {:.2f} s", m.peak_speed_mps, m.peak_speed_time_s)});
   return {tag + "_speed",
           "Foot speed |v| against time; shaded: backswing (start to backswing top), forward swing (to peak "
           "speed) and follow-through (to the end of the kick).",

@@ -44,7 +44,8 @@ Figure trajectory_3d_figure(const KickView& kv) {
   if (!tr.q_world_sensor.empty() && s.triads_per_kick > 0) {
     // evenly spaced along the path (arc length), so fast parts are not empty
     std::vector<double> arc{0.0};
-    for (std::size_t i = i0 + 1; i <= i1; ++i) arc.push_back(arc.back() + (tr.p_world_m[i] - tr.p_world_m[i - 1]).norm());
+    for (std::size_t i = i0 + 1; i <= i1; ++i)
+      arc.push_back(arc.back() + (tr.p_world_m[i] - tr.p_world_m[i - 1]).norm());
     std::vector<Triad> triads;
     for (int n = 0; n < s.triads_per_kick; ++n) {
       const double target = arc.back() * n / std::max(s.triads_per_kick - 1, 1);
@@ -57,7 +58,8 @@ Figure trajectory_3d_figure(const KickView& kv) {
   p.add(marker3(top_label, m.backswing_top_position_m, Marker::triangle, colour::imu, true, "backswing-marker"));
   if (overlay) {
     p.add(marker3("video peak speed", vk.p[vk.peak], Marker::diamond, colour::video, false, "video-peak-marker"));
-    p.add(marker3("video backswing top", vk.p[vk.top], Marker::triangle, colour::video, false, "video-backswing-marker"));
+    p.add(
+        marker3("video backswing top", vk.p[vk.top], Marker::triangle, colour::video, false, "video-backswing-marker"));
   }
   return {tag + "_trajectory_3d",
           "3D trajectory of the sensor from the start to the end of the kick (world frame, z up), with the "

@@ -1,8 +1,8 @@
 #include "kicktrack/report/overlay_frame.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <numbers>
 
 namespace kt::report {

@@ -15,10 +15,11 @@ std::string reworded(const Warning& w) {
     std::smatch m;
     const std::string factor =
         std::regex_search(w.message, m, std::regex(R"(off by ([0-9.]+)x)")) ? m[1].str() + " times" : "more than";
-    return fmt::format("the foot's speed did not come back to zero at rest as cleanly as the sensor's noise explains "
-                       "({} the expected error): the numbers are less certain than usual and their ± values were "
-                       "widened to match; strap the sensor firmly and calibrate it (kicktrack calibrate)",
-                       factor);
+    return fmt::format(
+        "the foot's speed did not come back to zero at rest as cleanly as the sensor's noise explains "
+        "({} the expected error): the numbers are less certain than usual and their ± values were "
+        "widened to match; strap the sensor firmly and calibrate it (kicktrack calibrate)",
+        factor);
   }
   if (w.code == "no_initial_still")
     return "the recording does not begin with the foot still: the sensor's offsets could not be measured and the "
@@ -33,10 +34,11 @@ std::string reworded(const Warning& w) {
     const std::string advice =
         "for full-power kicks use a sensor with a larger range or a high-g accelerometer (docs/clipping-and-timing.md)";
     if (std::regex_search(w.message, m, recording))
-      return fmt::format("{} samples reached the sensor's full scale ({}): the sensor could not measure the whole "
-                         "swing there, those values were rebuilt from their neighbours and the numbers near them are "
-                         "less certain; {}",
-                         m[1].str(), m[2].str(), advice);
+      return fmt::format(
+          "{} samples reached the sensor's full scale ({}): the sensor could not measure the whole "
+          "swing there, those values were rebuilt from their neighbours and the numbers near them are "
+          "less certain; {}",
+          m[1].str(), m[2].str(), advice);
     if (std::regex_search(w.message, m, kick))
       return fmt::format("{} samples reached the sensor's full scale: the peak speed is less certain; {}", m[1].str(),
                          advice);

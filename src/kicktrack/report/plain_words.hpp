@@ -18,7 +18,7 @@ std::optional<std::size_t> kick_at(const std::vector<KickMetrics>& kicks, double
 std::string plain_warning(const Warning& w, const std::vector<KickMetrics>& kicks = {}, double t0_s = 0.0);
 
 /// Each distinct warning once, in plain language, in order.
-std::vector<std::string> plain_warnings(const std::vector<Warning>& warnings, const std::vector<KickMetrics>& kicks = {},
-                                        double t0_s = 0.0);
+std::vector<std::string> plain_warnings(const std::vector<Warning>& warnings,
+                                        const std::vector<KickMetrics>& kicks = {}, double t0_s = 0.0);
 
 }  // namespace kt::report

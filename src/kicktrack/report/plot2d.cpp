@@ -1,10 +1,10 @@
 #include "kicktrack/report/plot2d.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 
 #include "kicktrack/report/colours.hpp"
@@ -77,18 +77,17 @@ std::string marker_element(Marker m, double x, double y, double r, const std::st
     case Marker::circle:
       return fmt::format(R"(<circle cx="{}" cy="{}" r="{}" {}/>)", num(x), num(y), num(r), st);
     case Marker::square:
-      return fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" {}/>)", num(x - r), num(y - r),
-                         num(2 * r), num(2 * r), st);
+      return fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" {}/>)", num(x - r), num(y - r), num(2 * r),
+                         num(2 * r), st);
     case Marker::triangle:
-      return fmt::format(R"(<polygon points="{},{} {},{} {},{}" {}/>)", num(x), num(y - 1.2 * r),
-                         num(x - 1.1 * r), num(y + 0.8 * r), num(x + 1.1 * r), num(y + 0.8 * r), st);
+      return fmt::format(R"(<polygon points="{},{} {},{} {},{}" {}/>)", num(x), num(y - 1.2 * r), num(x - 1.1 * r),
+                         num(y + 0.8 * r), num(x + 1.1 * r), num(y + 0.8 * r), st);
     case Marker::diamond:
-      return fmt::format(R"(<polygon points="{},{} {},{} {},{} {},{}" {}/>)", num(x), num(y - 1.3 * r),
-                         num(x + r), num(y), num(x), num(y + 1.3 * r), num(x - r), num(y), st);
+      return fmt::format(R"(<polygon points="{},{} {},{} {},{} {},{}" {}/>)", num(x), num(y - 1.3 * r), num(x + r),
+                         num(y), num(x), num(y + 1.3 * r), num(x - r), num(y), st);
     case Marker::cross:
-      return fmt::format(R"(<path d="M{} {}L{} {}M{} {}L{} {}" stroke="{}" stroke-width="2" fill="none"/>)",
-                         num(x - r), num(y - r), num(x + r), num(y + r), num(x - r), num(y + r), num(x + r),
-                         num(y - r), colour);
+      return fmt::format(R"(<path d="M{} {}L{} {}M{} {}L{} {}" stroke="{}" stroke-width="2" fill="none"/>)", num(x - r),
+                         num(y - r), num(x + r), num(y + r), num(x - r), num(y + r), num(x + r), num(y - r), colour);
   }
   return {};
 }
@@ -174,8 +173,7 @@ std::string Plot2D::svg() const {
   for (const auto& b : bands_)
     if (!b.label.empty()) items.push_back({LegendItem::band, nullptr, nullptr, b.label, &b});
   for (const auto& s : series_)
-    if (!s.label.empty())
-      items.push_back({s.draw_line ? LegendItem::line : LegendItem::marker, &s, nullptr, s.label});
+    if (!s.label.empty()) items.push_back({s.draw_line ? LegendItem::line : LegendItem::marker, &s, nullptr, s.label});
 
   // --- data extents
   Extent ex, ey;
@@ -400,8 +398,8 @@ std::string Plot2D::svg() const {
             doc.raw(marker_element(it.series->marker, x + 11, y, it.series->marker_px, it.series->colour,
                                    it.series->marker_filled));
         } else {
-          doc.raw(marker_element(it.series->marker, x + 11, y, std::max(it.series->marker_px, 3.0),
-                                 it.series->colour, it.series->marker_filled));
+          doc.raw(marker_element(it.series->marker, x + 11, y, std::max(it.series->marker_px, 3.0), it.series->colour,
+                                 it.series->marker_filled));
         }
         doc.text({x + 28, y + 0.35 * (f - 1)}, it.label, {f - 1});
         x += 30.0 + text_width_px(it.label, f - 1) + 16.0;

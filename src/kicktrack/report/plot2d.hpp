@@ -18,13 +18,13 @@ struct Series {
   std::vector<double> x, y;
   std::string colour = "#000000";
   double width_px = 1.8;
-  std::string dash;          ///< SVG dasharray; empty = solid
+  std::string dash;  ///< SVG dasharray; empty = solid
   double opacity = 1.0;
   bool draw_line = true;
-  double marker_px = 0.0;    ///< > 0 draws markers of this radius at every point
+  double marker_px = 0.0;  ///< > 0 draws markers of this radius at every point
   Marker marker = Marker::circle;
   bool marker_filled = true;
-  std::string css_class;     ///< class of the series' <g> (tests and styling find it)
+  std::string css_class;  ///< class of the series' <g> (tests and styling find it)
 };
 
 struct Span {
@@ -99,8 +99,14 @@ class Plot2D {
   void add(Annotation a) { annotations_.push_back(std::move(a)); }
   void add(Band b) { bands_.push_back(std::move(b)); }
   /// Forces an axis range (otherwise from the data, padded).
-  void set_x_range(Range r) { x_range_ = r; x_fixed_ = true; }
-  void set_y_range(Range r) { y_range_ = r; y_fixed_ = true; }
+  void set_x_range(Range r) {
+    x_range_ = r;
+    x_fixed_ = true;
+  }
+  void set_y_range(Range r) {
+    y_range_ = r;
+    y_fixed_ = true;
+  }
 
   std::string svg() const;
 
@@ -123,8 +129,7 @@ std::string elapsed_label(double t_s);
 std::string clock_label(double clock_s, bool seconds);
 
 /// Draws one marker shape centred at (x, y) px as an SVG element string.
-std::string marker_element(Marker m, double x_px, double y_px, double r_px, const std::string& colour,
-                           bool filled);
+std::string marker_element(Marker m, double x_px, double y_px, double r_px, const std::string& colour, bool filled);
 
 /// Indices of the points to keep so that a time series of n points drawn over
 /// `columns` pixel columns keeps each column's min and max (in time order) and the

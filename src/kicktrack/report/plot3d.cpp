@@ -3,9 +3,9 @@
 #include <array>
 #include <tuple>
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <numbers>
 
 #include "kicktrack/report/colours.hpp"
@@ -115,7 +115,9 @@ std::string Plot3D::svg() const {
   std::vector<std::array<double, 4>> placed;
   auto box_of = [&](Point at, const std::string& t, const svg::Font& font) {
     const double w = text_w(t, font.size_px) * 1.05;
-    const double x0 = font.anchor == svg::Anchor::middle ? at.x - 0.5 * w : font.anchor == svg::Anchor::end ? at.x - w : at.x;
+    const double x0 = font.anchor == svg::Anchor::middle ? at.x - 0.5 * w
+                      : font.anchor == svg::Anchor::end  ? at.x - w
+                                                         : at.x;
     return std::array<double, 4>{x0 - 1, at.y - 0.8 * font.size_px - 1, x0 + w + 1, at.y + 0.25 * font.size_px + 1};
   };
   auto is_free = [&](const std::array<double, 4>& b) {
@@ -142,9 +144,9 @@ std::string Plot3D::svg() const {
     doc.line(cam({x_far, ry.min, z}), cam({x_far, ry.max, z}), {"#ececec", 1.0});
     doc.line(cam({rx.min, y_far, z}), cam({rx.max, y_far, z}), {"#ececec", 1.0});
   }
-  doc.polygon({cam({rx.min, ry.min, z0}), cam({rx.max, ry.min, z0}), cam({rx.max, ry.max, z0}),
-               cam({rx.min, ry.max, z0})},
-              {colour::frame, 1.0}, {});
+  doc.polygon(
+      {cam({rx.min, ry.min, z0}), cam({rx.max, ry.min, z0}), cam({rx.max, ry.max, z0}), cam({rx.min, ry.max, z0})},
+      {colour::frame, 1.0}, {});
   doc.line(cam({x_far, y_far, z0}), cam({x_far, y_far, rz.max}), {colour::frame, 1.0});
   doc.end_group();
 
@@ -235,8 +237,9 @@ std::string Plot3D::svg() const {
   for (const auto& a : annotations_) {
     const Point q = cam(a.p_world_m);
     bool done = false;
-    for (const auto& [dx, dy, anchor] : {std::tuple{10.0, -10.0, svg::Anchor::start}, std::tuple{10.0, 10.0 + f, svg::Anchor::start},
-                                         std::tuple{-10.0, -10.0, svg::Anchor::end}, std::tuple{-10.0, 10.0 + f, svg::Anchor::end}}) {
+    for (const auto& [dx, dy, anchor] :
+         {std::tuple{10.0, -10.0, svg::Anchor::start}, std::tuple{10.0, 10.0 + f, svg::Anchor::start},
+          std::tuple{-10.0, -10.0, svg::Anchor::end}, std::tuple{-10.0, 10.0 + f, svg::Anchor::end}}) {
       svg::Font font{f - 1, anchor, true};
       font.halo = true;
       if ((done = place({q.x + dx, q.y + dy}, a.text, font, false))) break;
@@ -245,7 +248,8 @@ std::string Plot3D::svg() const {
       svg::Font font{f - 1, svg::Anchor::start, true};
       font.halo = true;
       const double w = text_w(a.text, f - 1);
-      place({std::clamp(q.x + 10, 2.0, S.width_px - w - 2), std::clamp(q.y - 10, top + f, S.height_px - 4)}, a.text, font, true);
+      place({std::clamp(q.x + 10, 2.0, S.width_px - w - 2), std::clamp(q.y - 10, top + f, S.height_px - 4)}, a.text,
+            font, true);
     }
   }
 

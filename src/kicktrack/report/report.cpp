@@ -1,8 +1,8 @@
 #include "kicktrack/report/report.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <fstream>
-#include <fmt/format.h>
 #include <regex>
 
 #include "kicktrack/core/error.hpp"
@@ -43,7 +43,8 @@ void remove_stale_figures(const fs::path& out, const RenderedReport& r) {
     if (!current) stale.push_back(e.path());
   }
   for (const auto& p : stale) fs::remove(p, ec);
-  const bool lazy = std::any_of(r.files.begin(), r.files.end(), [](const auto& f) { return f.first.rfind("kicks/", 0) == 0; });
+  const bool lazy =
+      std::any_of(r.files.begin(), r.files.end(), [](const auto& f) { return f.first.rfind("kicks/", 0) == 0; });
   if (!lazy && fs::is_directory(out / "kicks", ec)) fs::remove_all(out / "kicks", ec);  // an earlier, larger session's
 }
 
@@ -136,7 +137,8 @@ ReportFiles write_report(const io::AnalysisDir& analysis, const ValidationData* 
 
 SessionsFiles write_sessions_report(const std::vector<io::AnalysisDir>& sessions, const fs::path& out,
                                     const ReportSettings& settings, const ProgressFn& progress) {
-  if (sessions.size() < 2) throw InputError({out.string(), {}, {}}, "comparing sessions needs two or more analysis folders");
+  if (sessions.size() < 2)
+    throw InputError({out.string(), {}, {}}, "comparing sessions needs two or more analysis folders");
   const std::vector<std::string> names = session_names(sessions);
   std::vector<std::pair<std::string, std::string>> files;
   for (std::size_t i = 0; i < sessions.size(); ++i) {

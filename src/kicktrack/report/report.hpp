@@ -27,10 +27,10 @@ struct ReportSettings {
   std::string title = "kicktrack report";
   double figure_width_px = 640.0;
   double figure_height_px = 400.0;
-  int triads_per_kick = 9;       ///< sensor axes drawn along each kick's path in the 3D figure
-  double margin_s = 0.25;        ///< shown before a kick's start and after its end in its figures
-  int view_max_points = 600;     ///< per kick in the interactive 3D view (decimated beyond)
-  bool write_svg_files = true;   ///< also write each figure as DIR/*.svg
+  int triads_per_kick = 9;      ///< sensor axes drawn along each kick's path in the 3D figure
+  double margin_s = 0.25;       ///< shown before a kick's start and after its end in its figures
+  int view_max_points = 600;    ///< per kick in the interactive 3D view (decimated beyond)
+  bool write_svg_files = true;  ///< also write each figure as DIR/*.svg
   /// Up to this many kicks, every kick's detail is in the page; beyond, each
   /// is written to DIR/kicks/kick<N>.js and loaded when the kick is chosen.
   int inline_kicks_max = 12;
@@ -43,7 +43,7 @@ struct ReportFiles {
   std::vector<std::filesystem::path> svgs;
   std::size_t kick_scripts = 0;  ///< DIR/kicks/kick<N>.js files
   std::size_t html_bytes = 0;
-  std::size_t total_bytes = 0;   ///< of every file written
+  std::size_t total_bytes = 0;     ///< of every file written
   std::vector<std::string> notes;  ///< what the page says about the validation data (missing parts, frame map)
 };
 

@@ -1,8 +1,8 @@
 #include "kicktrack/report/session_page.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <numeric>
 #include <regex>
 
@@ -37,8 +37,8 @@ const char* flag_text(const std::string& flag) {
 }  // namespace
 
 std::string speed_html(double mps, int decimals_mps) {
-  return fmt::format(R"(<span class="u-kmh">{}</span><span class="u-mps">{}</span>)", fixed(mps * 3.6, decimals_mps - 1 > 0 ? decimals_mps - 1 : 0),
-                     fixed(mps, decimals_mps));
+  return fmt::format(R"(<span class="u-kmh">{}</span><span class="u-mps">{}</span>)",
+                     fixed(mps * 3.6, decimals_mps - 1 > 0 ? decimals_mps - 1 : 0), fixed(mps, decimals_mps));
 }
 
 std::string time_html(const io::AnalysisDir& a, double t_s) {
@@ -108,11 +108,12 @@ std::string kick_table_html(const io::AnalysisDir& a) {
       const double sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
       return speed ? speed_html(mean) + " ± " + speed_html(sd) : fixed(mean, d) + " ± " + fixed(sd, d);
     };
-    h += fmt::format("<tfoot><tr class=\"kt-mean\"><th>mean ± SD</th><th></th><th>{}</th><th></th><th>{}</th><th>{}</th>"
-                     "<th></th><th></th></tr></tfoot>",
-                     mean_sd([](const KickMetrics& m) { return m.peak_speed_mps; }, 2, true),
-                     mean_sd([](const KickMetrics& m) { return m.backswing_height_m; }, 3, false),
-                     mean_sd([](const KickMetrics& m) { return m.path_length_m; }, 2, false));
+    h += fmt::format(
+        "<tfoot><tr class=\"kt-mean\"><th>mean ± SD</th><th></th><th>{}</th><th></th><th>{}</th><th>{}</th>"
+        "<th></th><th></th></tr></tfoot>",
+        mean_sd([](const KickMetrics& m) { return m.peak_speed_mps; }, 2, true),
+        mean_sd([](const KickMetrics& m) { return m.backswing_height_m; }, 3, false),
+        mean_sd([](const KickMetrics& m) { return m.path_length_m; }, 2, false));
   }
   h += "</table></div>\n";
   return h;
@@ -136,10 +137,11 @@ std::string top_kicks_html(const io::AnalysisDir& a, std::size_t count) {
       if (shown == count) break;
       if (!plausible(k)) continue;  // a flagged kick is no record
       ++shown;
-      h += fmt::format("<li><a href=\"#kick{0}\" class=\"kt-open\" data-kick=\"{0}\">kick {0}</a> at {1}: {2}</li>", k + 1,
-                       time_html(a, a.kicks[k].start_s),
-                       speed ? speed_html(a.kicks[k].peak_speed_mps) + " <span class=\"u-kmh\">km/h</span><span "
-                                                                       "class=\"u-mps\">m/s</span>"
+      h += fmt::format("<li><a href=\"#kick{0}\" class=\"kt-open\" data-kick=\"{0}\">kick {0}</a> at {1}: {2}</li>",
+                       k + 1, time_html(a, a.kicks[k].start_s),
+                       speed ? speed_html(a.kicks[k].peak_speed_mps) +
+                                   " <span class=\"u-kmh\">km/h</span><span "
+                                   "class=\"u-mps\">m/s</span>"
                              : fixed(a.kicks[k].backswing_height_m, 3) + " m");
     }
     return h + "</ol>";
@@ -151,8 +153,9 @@ std::string top_kicks_html(const io::AnalysisDir& a, std::size_t count) {
 std::string warnings_html(const io::AnalysisDir& a) {
   const std::vector<std::string> words = plain_warnings(a.warnings, a.kicks, first_time(a));
   if (words.empty()) return {};
-  std::string h = fmt::format("<details class=\"kt-warnings\"{}><summary>{} warning{}</summary><ul class=\"warnings\">\n",
-                              words.size() <= 8 ? " open" : "", words.size(), words.size() == 1 ? "" : "s");
+  std::string h =
+      fmt::format("<details class=\"kt-warnings\"{}><summary>{} warning{}</summary><ul class=\"warnings\">\n",
+                  words.size() <= 8 ? " open" : "", words.size(), words.size() == 1 ? "" : "s");
   for (const std::string& w : words) h += "<li>" + link_kicks(escape(w)) + "</li>\n";
   return h + "</ul></details>\n";
 }

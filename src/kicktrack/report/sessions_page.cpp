@@ -1,8 +1,8 @@
 #include "kicktrack/report/sessions_page.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <map>
 
 #include "kicktrack/report/assets.hpp"
@@ -89,7 +89,8 @@ Figure spread(const std::vector<io::AnalysisDir>& ss, const ReportSettings& s, b
   ps.id = speed ? "sessions-peak-speed-spread" : "sessions-backswing-spread";
   ps.width_px = s.figure_width_px;
   ps.height_px = s.figure_height_px;
-  ps.title = speed ? "Peak foot speed per session: median and 10–90 %" : "Backswing height per session: median and 10–90 %";
+  ps.title =
+      speed ? "Peak foot speed per session: median and 10–90 %" : "Backswing height per session: median and 10–90 %";
   ps.x_label = "session (numbered as in the table)";
   if (speed) ps.y_units = speed_units("peak speed");
   else ps.y_label = "backswing height (m)";
@@ -125,8 +126,9 @@ Figure spread(const std::vector<io::AnalysisDir>& ss, const ReportSettings& s, b
 std::string table(const std::vector<io::AnalysisDir>& ss, const std::vector<std::string>& names) {
   std::string h = "<div class=\"kt-table-wrap\"><table class=\"kt-sessions\"><thead><tr><th></th>";
   for (std::size_t i = 0; i < ss.size(); ++i)
-    h += fmt::format("<th><span class=\"legend-key\" style=\"background:{}\"></span>{}. <a href=\"{}/report.html\">{}</a></th>",
-                     session_colour(i), i + 1, escape(names[i]), escape(names[i]));
+    h += fmt::format(
+        "<th><span class=\"legend-key\" style=\"background:{}\"></span>{}. <a href=\"{}/report.html\">{}</a></th>",
+        session_colour(i), i + 1, escape(names[i]), escape(names[i]));
   h += "</tr></thead><tbody>\n";
   auto row = [&](const std::string& what, auto cell) {
     h += "<tr><td>" + what + "</td>";
@@ -170,15 +172,17 @@ std::vector<std::string> session_names(const std::vector<io::AnalysisDir>& sessi
 
 std::string sessions_html(const std::vector<io::AnalysisDir>& ss, const std::vector<std::string>& names,
                           const ReportSettings& s) {
-  std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-                  "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  std::string h =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   h += fmt::format("<title>{}</title>\n<style>\n{}</style>\n</head>\n<body class=\"kmh\">\n", escape(s.title),
                    assets::report_css());
-  h += fmt::format("<header><h1>{}</h1><p class=\"kt-meta\">{} sessions side by side</p>"
-                   "<div class=\"kt-switches\"><span>speed <button type=\"button\" data-units=\"kmh\" "
-                   "aria-pressed=\"true\">km/h</button><button type=\"button\" data-units=\"mps\" "
-                   "aria-pressed=\"false\">m/s</button></span></div></header>\n<main>\n",
-                   escape(s.title), ss.size());
+  h += fmt::format(
+      "<header><h1>{}</h1><p class=\"kt-meta\">{} sessions side by side</p>"
+      "<div class=\"kt-switches\"><span>speed <button type=\"button\" data-units=\"kmh\" "
+      "aria-pressed=\"true\">km/h</button><button type=\"button\" data-units=\"mps\" "
+      "aria-pressed=\"false\">m/s</button></span></div></header>\n<main>\n",
+      escape(s.title), ss.size());
   h += "<section id=\"sessions\"><h2>Sessions</h2>\n" + table(ss, names);
   h += "<p class=\"note\">Flagged kicks (implausible speed, sensor moved) are counted but left out of the medians "
        "and figures. Each session's name opens its own report.</p>\n<div class=\"figures\">\n";
@@ -187,12 +191,13 @@ std::string sessions_html(const std::vector<io::AnalysisDir>& ss, const std::vec
       h += fmt::format("<figure data-file=\"{}.svg\">\n{}<figcaption>{}</figcaption>\n</figure>\n", escape(f.file_stem),
                        f.svg, escape(f.caption));
   h += "</div>\n</section>\n</main>\n";
-  h += "<script>\n(function () {\n  document.querySelectorAll('[data-units]').forEach(function (b) {\n"
-       "    b.addEventListener('click', function () {\n      var v = b.getAttribute('data-units');\n"
-       "      document.body.classList.toggle('kmh', v === 'kmh');\n      document.body.classList.toggle('mps', v === 'mps');\n"
-       "      document.querySelectorAll('[data-units]').forEach(function (c) {\n"
-       "        c.setAttribute('aria-pressed', String(c.getAttribute('data-units') === v)); });\n    });\n  });\n"
-       "  window.ktReady = true;\n})();\n</script>\n</body>\n</html>\n";
+  h +=
+      "<script>\n(function () {\n  document.querySelectorAll('[data-units]').forEach(function (b) {\n"
+      "    b.addEventListener('click', function () {\n      var v = b.getAttribute('data-units');\n"
+      "      document.body.classList.toggle('kmh', v === 'kmh');\n      document.body.classList.toggle('mps', v === 'mps');\n"
+      "      document.querySelectorAll('[data-units]').forEach(function (c) {\n"
+      "        c.setAttribute('aria-pressed', String(c.getAttribute('data-units') === v)); });\n    });\n  });\n"
+      "  window.ktReady = true;\n})();\n</script>\n</body>\n</html>\n";
   return h;
 }
 

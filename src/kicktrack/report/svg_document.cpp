@@ -1,8 +1,8 @@
 #include "kicktrack/report/svg_document.hpp"
 
+#include <fmt/format.h>
 #include <cassert>
 #include <cmath>
-#include <fmt/format.h>
 
 namespace kt::report::svg {
 namespace {
@@ -39,12 +39,23 @@ std::string escape(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -63,8 +74,8 @@ Document::Document(double width_px, double height_px, std::string id)
     : width_px_(width_px), height_px_(height_px), id_(std::move(id)) {}
 
 void Document::line(Point a, Point b, const Stroke& stroke) {
-  body_ += fmt::format(R"(<line x1="{}" y1="{}" x2="{}" y2="{}"{}/>)", num(a.x), num(a.y), num(b.x),
-                       num(b.y), stroke_attrs(stroke));
+  body_ += fmt::format(R"(<line x1="{}" y1="{}" x2="{}" y2="{}"{}/>)", num(a.x), num(a.y), num(b.x), num(b.y),
+                       stroke_attrs(stroke));
   body_ += '\n';
 }
 
@@ -81,36 +92,32 @@ void Document::polyline(const std::vector<Point>& points, const Stroke& stroke) 
     if (!kept.empty() && !last && dx * dx + dy * dy < 1.0) continue;
     kept.push_back(points[i]);
   }
-  body_ += fmt::format(R"(<polyline fill="none" stroke-linejoin="round" points="{}"{}/>)",
-                       points_attr(kept), stroke_attrs(stroke));
+  body_ += fmt::format(R"(<polyline fill="none" stroke-linejoin="round" points="{}"{}/>)", points_attr(kept),
+                       stroke_attrs(stroke));
   body_ += '\n';
 }
 
 void Document::polygon(const std::vector<Point>& points, const Stroke& stroke, const Fill& fill) {
-  body_ += fmt::format(R"(<polygon points="{}"{}{}/>)", points_attr(points), stroke_attrs(stroke),
-                       fill_attrs(fill));
+  body_ += fmt::format(R"(<polygon points="{}"{}{}/>)", points_attr(points), stroke_attrs(stroke), fill_attrs(fill));
   body_ += '\n';
 }
 
 void Document::rect(double x, double y, double w, double h, const Stroke& stroke, const Fill& fill) {
-  body_ += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}"{}{}/>)", num(x), num(y),
-                       num(std::max(w, 0.0)), num(std::max(h, 0.0)), stroke_attrs(stroke),
-                       fill_attrs(fill));
+  body_ += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}"{}{}/>)", num(x), num(y), num(std::max(w, 0.0)),
+                       num(std::max(h, 0.0)), stroke_attrs(stroke), fill_attrs(fill));
   body_ += '\n';
 }
 
 void Document::circle(Point c, double r, const Stroke& stroke, const Fill& fill) {
-  body_ += fmt::format(R"(<circle cx="{}" cy="{}" r="{}"{}{}/>)", num(c.x), num(c.y), num(r),
-                       stroke_attrs(stroke), fill_attrs(fill));
+  body_ += fmt::format(R"(<circle cx="{}" cy="{}" r="{}"{}{}/>)", num(c.x), num(c.y), num(r), stroke_attrs(stroke),
+                       fill_attrs(fill));
   body_ += '\n';
 }
 
 void Document::text(Point at, const std::string& content, const Font& font) {
-  const char* anchor = font.anchor == Anchor::start ? "start"
-                       : font.anchor == Anchor::middle ? "middle"
-                                                       : "end";
-  std::string attrs = fmt::format(R"( x="{}" y="{}" font-size="{}" text-anchor="{}" fill="{}")",
-                                  num(at.x), num(at.y), num(font.size_px), anchor, font.colour);
+  const char* anchor = font.anchor == Anchor::start ? "start" : font.anchor == Anchor::middle ? "middle" : "end";
+  std::string attrs = fmt::format(R"( x="{}" y="{}" font-size="{}" text-anchor="{}" fill="{}")", num(at.x), num(at.y),
+                                  num(font.size_px), anchor, font.colour);
   if (font.bold) attrs += R"( font-weight="bold")";
   if (!font.baseline.empty()) attrs += fmt::format(R"( dominant-baseline="{}")", font.baseline);
   if (font.halo) attrs += R"( stroke="#ffffff" stroke-width="3" stroke-linejoin="round" paint-order="stroke")";
@@ -137,8 +144,8 @@ std::string Document::clip_rect(double x, double y, double w, double h) {
   // Ids must be unique across all figures inlined into one HTML page: they
   // derive from the document's own id.
   const std::string id = fmt::format("{}-clip{}", id_, next_id_++);
-  defs_ += fmt::format(R"(<clipPath id="{}"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath>)", id,
-                       num(x), num(y), num(w), num(h));
+  defs_ += fmt::format(R"(<clipPath id="{}"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath>)", id, num(x),
+                       num(y), num(w), num(h));
   defs_ += '\n';
   return id;
 }
@@ -157,8 +164,7 @@ std::string Document::str() const {
       R"(font-family="DejaVu Sans, Helvetica, Arial, sans-serif">)",
       escape(id_), num(width_px_), num(height_px_), num(width_px_), num(height_px_));
   out += '\n';
-  out += fmt::format(R"(<rect x="0" y="0" width="{}" height="{}" fill="#ffffff"/>)", num(width_px_),
-                     num(height_px_));
+  out += fmt::format(R"(<rect x="0" y="0" width="{}" height="{}" fill="#ffffff"/>)", num(width_px_), num(height_px_));
   out += '\n';
   if (!defs_.empty()) out += "<defs>\n" + defs_ + "</defs>\n";
   out += body_;

@@ -17,7 +17,7 @@ struct Point {
 struct Stroke {
   std::string colour = "#000000";
   double width_px = 1.0;
-  std::string dash;      ///< SVG stroke-dasharray, e.g. "4 3"; empty = solid
+  std::string dash;  ///< SVG stroke-dasharray, e.g. "4 3"; empty = solid
   double opacity = 1.0;
   Stroke(std::string c = "#000000", double w = 1.0, std::string d = {}, double o = 1.0)
       : colour(std::move(c)), width_px(w), dash(std::move(d)), opacity(o) {}

@@ -1,8 +1,8 @@
 #include "kicktrack/report/ticks.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 namespace kt::report {
 namespace {

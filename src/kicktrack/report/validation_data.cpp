@@ -75,9 +75,7 @@ ColumnRole role_of(const std::string& name) {
   return r;
 }
 
-std::string read_text(const fs::path& file) {
-  return io::read_input_file(file.string());
-}
+std::string read_text(const fs::path& file) { return io::read_input_file(file.string()); }
 
 bool looks_aligned(const fs::path& file) {
   std::ifstream in(file);
@@ -169,7 +167,8 @@ AlignedSamples read_aligned_samples_csv(const fs::path& file) {
         if (used != s.size()) throw std::invalid_argument(s);
         return v;
       } catch (const std::exception&) {
-        throw InputError({file.string(), line_no, {}}, "expected a number in column " + names[static_cast<std::size_t>(c)] + ", got '" + s + "'");
+        throw InputError({file.string(), line_no, {}},
+                         "expected a number in column " + names[static_cast<std::size_t>(c)] + ", got '" + s + "'");
       }
     };
     out.t_s.push_back(value(t_col));
@@ -234,7 +233,8 @@ bool read_batch_samples(const fs::path& dir, ValidationData& v) {
 
 ValidationData read_validation_dir(const fs::path& dir) {
   const fs::path json = dir / "validation.json";
-  if (!fs::exists(json)) throw InputError({json.string(), {}, {}}, "expected validation.json (written by kicktrack validate)");
+  if (!fs::exists(json))
+    throw InputError({json.string(), {}, {}}, "expected validation.json (written by kicktrack validate)");
   ValidationData v = parse_validation_json(read_text(json), json.string());
   v.dir = dir;
   if (read_batch_samples(dir, v)) return v;
@@ -247,14 +247,14 @@ ValidationData read_validation_dir(const fs::path& dir) {
   if (csv.empty()) {
     std::vector<fs::path> candidates;
     for (const auto& e : fs::directory_iterator(dir))
-      if (e.is_regular_file() && e.path().extension() == ".csv" && looks_aligned(e.path())) candidates.push_back(e.path());
+      if (e.is_regular_file() && e.path().extension() == ".csv" && looks_aligned(e.path()))
+        candidates.push_back(e.path());
     std::sort(candidates.begin(), candidates.end());
     if (!candidates.empty()) csv = candidates.front();
   }
   if (csv.empty())
     v.notes.push_back("no aligned-samples CSV in " + dir.string() + ": overlays and Bland-Altman points not drawn");
-  else
-    v.samples = read_aligned_samples_csv(csv);
+  else v.samples = read_aligned_samples_csv(csv);
   return v;
 }
 

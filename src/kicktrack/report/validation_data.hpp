@@ -36,16 +36,16 @@ struct ValidationMetrics {
   /// Every numeric field at this level (e.g. "position_rmse_m" -> 0.07).
   std::map<std::string, double> numbers;
   std::array<std::optional<BlandAltmanAxis>, 3> bland_altman;  ///< x, y, z
-  std::vector<std::string> warnings;  ///< the "warnings" messages at this level
+  std::vector<std::string> warnings;                           ///< the "warnings" messages at this level
   std::optional<double> number(const std::string& key) const;
 };
 
 struct AlignedSamples {
-  std::string source;  ///< the CSV file
+  std::string source;       ///< the CSV file
   std::vector<double> t_s;  ///< IMU clock
   std::vector<Vec3> p_imu_m, p_video_m;
   std::vector<Vec3> v_imu_mps, v_video_mps;  ///< empty when the CSV has no velocity columns
-  std::vector<int> kick;  ///< kick index per row when the CSV has a "kick" column, else empty
+  std::vector<int> kick;                     ///< kick index per row when the CSV has a "kick" column, else empty
   /// The video positions in the analysis frame, for the trajectory overlays
   /// (overlay_frame.hpp: prepare_overlay); empty = use p_video_m as it is.
   std::vector<Vec3> p_video_overlay_m;
@@ -62,8 +62,8 @@ struct ValidationData {
   std::vector<std::size_t> per_kick_index;
   /// The entry of per_kick about analysis kick k (0-based), or null.
   const ValidationMetrics* for_kick(std::size_t k) const;
-  AlignedSamples samples;                   ///< empty when no CSV was found
-  std::vector<std::string> notes;           ///< what was missing (shown in the report)
+  AlignedSamples samples;          ///< empty when no CSV was found
+  std::vector<std::string> notes;  ///< what was missing (shown in the report)
 };
 
 /// Reads a validate output folder; throws kt::InputError when validation.json

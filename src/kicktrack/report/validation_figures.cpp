@@ -1,7 +1,7 @@
 #include "kicktrack/report/validation_figures.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "kicktrack/report/colours.hpp"
 #include "kicktrack/report/plot2d.hpp"
@@ -23,10 +23,10 @@ std::string signed_m(double v) {
 std::string panels_svg(const std::string& id, const std::string& title, const std::string& panels, double w_px,
                        double h_px) {
   const int w = static_cast<int>(w_px), h = static_cast<int>(h_px);
-  std::string svg = fmt::format(
-      R"(<svg xmlns="http://www.w3.org/2000/svg" id="{}" class="kt-figure" width="{}" height="{}" )"
-      R"(viewBox="0 0 {} {}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">)",
-      id, w, h, w, h);
+  std::string svg =
+      fmt::format(R"(<svg xmlns="http://www.w3.org/2000/svg" id="{}" class="kt-figure" width="{}" height="{}" )"
+                  R"(viewBox="0 0 {} {}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">)",
+                  id, w, h, w, h);
   svg += "\n<title>" + title + "</title>\n";
   return svg + panels + "</svg>\n";
 }
@@ -120,9 +120,9 @@ Figure bland_altman_figure(const KickMetrics& m, std::size_t kick_index, const A
     p.add(RefLine{ba.loa_lower_m, "#666666", "\u22121.96 SD " + signed_m(ba.loa_lower_m) + " m"});
     panels += nest(p.svg(), pw * ax);
   }
-  const std::string svg = panels_svg(tag + "-bland-altman",
-                                     fmt::format("Kick {}: Bland–Altman plots of position, IMU vs video", kick_index + 1),
-                                     panels, 3 * pw, ph);
+  const std::string svg = panels_svg(
+      tag + "-bland-altman", fmt::format("Kick {}: Bland–Altman plots of position, IMU vs video", kick_index + 1),
+      panels, 3 * pw, ph);
   return {tag + "_bland_altman",
           "Bland–Altman plots of position per axis during the kick: difference (IMU − video) against the mean of "
           "both, with the bias and the 95% limits of agreement (bias ± 1.96 SD).",

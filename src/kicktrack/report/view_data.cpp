@@ -1,8 +1,8 @@
 #include "kicktrack/report/view_data.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "kicktrack/report/kick_figures.hpp"
 
@@ -38,11 +38,14 @@ std::string kick_view_json(const io::AnalysisDir& a, const ValidationData* v, co
     const std::size_t ip = std::clamp(index_at(tr.t_s, m.peak_speed_time_s), i0, i1);
     const std::size_t ib = std::clamp(index_at(tr.t_s, m.backswing_top_time_s), i0, i1);
     const std::size_t n = i1 - i0 + 1;
-    const std::size_t stride = (n + static_cast<std::size_t>(s.view_max_points) - 1) / static_cast<std::size_t>(s.view_max_points);
+    const std::size_t stride =
+        (n + static_cast<std::size_t>(s.view_max_points) - 1) / static_cast<std::size_t>(s.view_max_points);
     std::vector<std::size_t> idx;
     for (std::size_t i = i0; i <= i1; ++i)
       if ((i - i0) % stride == 0 || i == i1 || i == ip || i == ib) idx.push_back(i);
-    const auto pos = [&](std::size_t i) { return static_cast<std::size_t>(std::find(idx.begin(), idx.end(), i) - idx.begin()); };
+    const auto pos = [&](std::size_t i) {
+      return static_cast<std::size_t>(std::find(idx.begin(), idx.end(), i) - idx.begin());
+    };
     out += fmt::format("{{\"id\":\"kick{}\",\"peak\":{},\"top\":{},\"dir\":[", k + 1, pos(ip), pos(ib));
     put(out, m.kick_direction_world.x());
     out += ',';
@@ -84,7 +87,8 @@ std::string kick_view_json(const io::AnalysisDir& a, const ValidationData* v, co
       out += "null,\"vt\":null";
     } else {
       out += '[';
-      const std::size_t vs = (rows.size() + static_cast<std::size_t>(s.view_max_points) - 1) / static_cast<std::size_t>(s.view_max_points);
+      const std::size_t vs =
+          (rows.size() + static_cast<std::size_t>(s.view_max_points) - 1) / static_cast<std::size_t>(s.view_max_points);
       bool first = true;
       for (std::size_t j = 0; j < rows.size(); j += vs)
         for (int c = 0; c < 3; ++c) {

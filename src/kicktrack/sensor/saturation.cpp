@@ -29,7 +29,8 @@ PlateauLevels plateau_levels(const Vec3& hi, const Vec3& lo, const SaturationSet
   PlateauLevels l;
   for (int c = 0; c < 6; ++c) {
     l.extreme[c] = c % 2 == 0 ? hi[c / 2] : lo[c / 2];
-    l.tol[c] = l.extreme[c] != 0.0 && std::abs(l.extreme[c]) >= min_level ? std::abs(l.extreme[c]) * s.plateau_rel_tol : -1.0;
+    l.tol[c] =
+        l.extreme[c] != 0.0 && std::abs(l.extreme[c]) >= min_level ? std::abs(l.extreme[c]) * s.plateau_rel_tol : -1.0;
   }
   return l;
 }
@@ -67,8 +68,7 @@ void mark_runs(const std::vector<Vec3>& x, std::size_t count, Index index, const
       const auto bit = static_cast<std::uint8_t>(first_bit << (c / 2));
       if (++run[c] == min_run)
         for (std::size_t j = k + 1 - min_run; j <= k; ++j) mask[j] |= bit;
-      else if (run[c] > min_run)
-        mask[k] |= bit;
+      else if (run[c] > min_run) mask[k] |= bit;
     }
     in_run = at;
   }
@@ -111,8 +111,7 @@ void mark_plateaus(const std::vector<Vec3>& x, const SaturationSettings& s, doub
     lo = lo.cwiseMin(v);
     if (!use_candidates) continue;
     bool near = false;
-    for (int a = 0; a < 3; ++a)
-      near |= (hi[a] - v[a] <= std::abs(hi[a]) * c2) | (v[a] - lo[a] <= std::abs(lo[a]) * c2);
+    for (int a = 0; a < 3; ++a) near |= (hi[a] - v[a] <= std::abs(hi[a]) * c2) | (v[a] - lo[a] <= std::abs(lo[a]) * c2);
     if (near) [[unlikely]] {
       candidates.push_back(static_cast<std::uint32_t>(k));
       if (candidates.size() > max_candidates) {
@@ -128,10 +127,12 @@ void mark_plateaus(const std::vector<Vec3>& x, const SaturationSettings& s, doub
     if (levels.tol[c] >= 0.0 && std::abs(levels.extreme[c]) < 1e-250) use_candidates = false;
   const std::size_t min_run = static_cast<std::size_t>(std::max(1, s.min_run));
   if (use_candidates)
-    mark_runs(x, candidates.size(), [&](std::size_t i) { return std::size_t{candidates[i]}; }, levels, min_run,
-              first_bit, mask);
+    mark_runs(
+        x, candidates.size(), [&](std::size_t i) { return std::size_t{candidates[i]}; }, levels, min_run, first_bit,
+        mask);
   else
-    mark_runs(x, x.size(), [](std::size_t i) { return i; }, levels, min_run, first_bit, mask);
+    mark_runs(
+        x, x.size(), [](std::size_t i) { return i; }, levels, min_run, first_bit, mask);
 }
 
 /// The per-axis maximum and minimum of x (x not empty).
@@ -145,8 +146,9 @@ void extremes(const std::vector<Vec3>& x, Vec3& hi, Vec3& lo) {
 
 /// Rule 2 of the header: rail touches. `candidates`: the plausible full scales (SI);
 /// `digital_limit`: fraction * the known full scale (channels that reach it are left to rule 1), or +inf.
-void mark_rail_touches(const std::vector<Vec3>& x, const Vec3& hi, const Vec3& lo, const std::vector<double>& candidates,
-                       double digital_limit, const SaturationSettings& s, int first_channel, std::vector<SaturationMask>& mask) {
+void mark_rail_touches(const std::vector<Vec3>& x, const Vec3& hi, const Vec3& lo,
+                       const std::vector<double>& candidates, double digital_limit, const SaturationSettings& s,
+                       int first_channel, std::vector<SaturationMask>& mask) {
   // One range for all axes: a rail is never below what another axis (or sign) reached.
   const double sensor_max = std::max(hi.cwiseAbs().maxCoeff(), lo.cwiseAbs().maxCoeff());
   for (int axis = 0; axis < 3; ++axis) {
@@ -167,7 +169,8 @@ void mark_rail_touches(const std::vector<Vec3>& x, const Vec3& hi, const Vec3& l
 
 /// The plausible full scales of rule 2 (SI): with a known full scale F, F and the
 /// standard ranges in [0.9 F, F]; else every standard range.
-std::vector<double> rail_candidates(const std::optional<double>& full_scale, const std::vector<double>& standard, double si_per_unit) {
+std::vector<double> rail_candidates(const std::optional<double>& full_scale, const std::vector<double>& standard,
+                                    double si_per_unit) {
   std::vector<double> out;
   if (full_scale) out.push_back(*full_scale);
   for (const double r : standard) {
@@ -178,25 +181,28 @@ std::vector<double> rail_candidates(const std::optional<double>& full_scale, con
 }
 
 /// All three rules for one sensor (accelerometer: first_channel 0, gyroscope: 3).
-void detect_sensor(const std::vector<Vec3>& x, const std::optional<double>& full_scale, const std::vector<double>& standard,
-                   double si_per_unit, double min_plateau, int first_channel, const SaturationSettings& s,
-                   std::vector<SaturationMask>& mask) {
+void detect_sensor(const std::vector<Vec3>& x, const std::optional<double>& full_scale,
+                   const std::vector<double>& standard, double si_per_unit, double min_plateau, int first_channel,
+                   const SaturationSettings& s, std::vector<SaturationMask>& mask) {
   if (x.empty()) return;
   Vec3 hi, lo;
   double digital_limit = HUGE_VAL;
   if (full_scale) {
     digital_limit = s.full_scale_fraction * *full_scale;
-    for (int axis = 0; axis < 3; ++axis) mark_full_scale(x, axis, digital_limit, saturation_bit(first_channel + axis), mask);
+    for (int axis = 0; axis < 3; ++axis)
+      mark_full_scale(x, axis, digital_limit, saturation_bit(first_channel + axis), mask);
     extremes(x, hi, lo);
   } else {
     mark_plateaus(x, s, min_plateau, saturation_bit(first_channel), mask, hi, lo);
   }
-  mark_rail_touches(x, hi, lo, rail_candidates(full_scale, standard, si_per_unit), digital_limit, s, first_channel, mask);
+  mark_rail_touches(x, hi, lo, rail_candidates(full_scale, standard, si_per_unit), digital_limit, s, first_channel,
+                    mask);
 }
 
 }  // namespace
 
-std::vector<SaturationMask> partly_clipped(const ImuRecording& rec, const std::vector<SaturationMask>& clipped, const SaturationSettings& s) {
+std::vector<SaturationMask> partly_clipped(const ImuRecording& rec, const std::vector<SaturationMask>& clipped,
+                                           const SaturationSettings& s) {
   const std::vector<Vec3>& x = rec.accel_mps2;
   std::vector<SaturationMask> add(x.size(), 0);
   if (!(s.partial_interval_fraction > 0.0) || clipped.size() != x.size()) return add;
@@ -236,8 +242,10 @@ std::vector<SaturationMask> detect_saturation(const ImuRecording& rec, const Sat
   // cross-axis correction a clipped axis no longer sits at one level.
   if (!rec.saturated_mask.empty() && rec.saturated_mask.size() == rec.size()) return rec.saturated_mask;
   std::vector<SaturationMask> mask(rec.size(), 0);
-  detect_sensor(rec.accel_mps2, rec.accel_full_scale_mps2, s.standard_accel_ranges_g, kStandardGravity_mps2, s.min_plateau_accel_mps2, 0, s, mask);
-  detect_sensor(rec.gyro_radps, rec.gyro_full_scale_radps, s.standard_gyro_ranges_dps, kDegToRad, s.min_plateau_gyro_radps, 3, s, mask);
+  detect_sensor(rec.accel_mps2, rec.accel_full_scale_mps2, s.standard_accel_ranges_g, kStandardGravity_mps2,
+                s.min_plateau_accel_mps2, 0, s, mask);
+  detect_sensor(rec.gyro_radps, rec.gyro_full_scale_radps, s.standard_gyro_ranges_dps, kDegToRad,
+                s.min_plateau_gyro_radps, 3, s, mask);
   return mask;
 }
 

@@ -25,9 +25,9 @@
 namespace kt::sim {
 
 struct CausalSampling {
-  double interval_s = 0.01;             ///< Δt, the output sample period
-  double lowpass_group_delay_s = 0.0;   ///< τ, 0: no low-pass
-  double substep_s = 2.5e-4;            ///< largest quadrature sub-step
+  double interval_s = 0.01;            ///< Δt, the output sample period
+  double lowpass_group_delay_s = 0.0;  ///< τ, 0: no low-pass
+  double substep_s = 2.5e-4;           ///< largest quadrature sub-step
 
   static constexpr double kTailTimeConstants = 15.0;
   /// Length of the past that the sample depends on: [t_k - support, t_k].

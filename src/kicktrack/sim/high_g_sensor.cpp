@@ -9,7 +9,8 @@ namespace kt::sim {
 
 void HighGSettings::validate() const {
   if (!(range_g >= 16.0 && range_g <= 2000.0)) throw InputError({}, "high-g range must be within 16..2000 g");
-  if (!(lsb_g > 0.0 && lsb_g < 0.05 * range_g)) throw InputError({}, "high-g LSB must be > 0 and below 5 % of the range");
+  if (!(lsb_g > 0.0 && lsb_g < 0.05 * range_g))
+    throw InputError({}, "high-g LSB must be > 0 and below 5 % of the range");
   if (!(noise_density_g_per_rthz >= 0.0 && bias_bound_g >= 0.0 && scale_bound >= 0.0 && scale_bound < 0.5 &&
         cross_axis_bound >= 0.0 && cross_axis_bound < 0.2))
     throw InputError({}, "high-g noise and error bounds must be >= 0 (scale < 0.5, cross-axis < 0.2)");

@@ -92,8 +92,8 @@ LimbMotion build_kick(const KickShape& k, double scale) {
   m.abduction_rad = catmull_rom({{T0, 0.0}, {T1, k.abd[0]}, {T2, k.abd[1]}, {T3, k.abd[2]}, {T4, 0.0}});
   m.hip_yaw_rad = catmull_rom({{T0, 0.0}, {T1, k.yaw[0]}, {T2, k.yaw[1]}, {T3, k.yaw[2]}, {T4, 0.0}});
   m.foot_roll_rad = catmull_rom({{T0, 0.0}, {T1, k.roll[0]}, {T2, k.roll[1]}, {T3, k.roll[2]}, {T4, 0.0}});
-  m.hip_x_m = catmull_rom(
-      {{T0, 0.0}, {T1, 0.25 * k.advance}, {T2, 0.55 * k.advance}, {T3, 0.85 * k.advance}, {T4, k.advance}});
+  m.hip_x_m =
+      catmull_rom({{T0, 0.0}, {T1, 0.25 * k.advance}, {T2, 0.55 * k.advance}, {T3, 0.85 * k.advance}, {T4, k.advance}});
   m.hip_y_m = QuinticSpline({{T0, 0.0, 0.0, 0.0}, {T4, 0.0, 0.0, 0.0}});
   m.hip_z_m = catmull_rom({{T0, 0.0}, {T1, 0.3 * k.rise}, {T2, k.rise}, {T3, 0.5 * k.rise}, {T4, 0.0}});
   if (k.impact) {
@@ -144,8 +144,7 @@ void StepRanges::validate() const {
   check_range(thigh_flexion_deg, "step thigh_flexion_deg", 0.0, 60.0);
 }
 
-double peak_sensor_speed(const LegGeometry& leg, const LimbMotion& motion, double dt_s, double from_s,
-                         double to_s) {
+double peak_sensor_speed(const LegGeometry& leg, const LimbMotion& motion, double dt_s, double from_s, double to_s) {
   double peak = 0.0;
   for (double t = 0.0; t <= motion.duration_s && t <= to_s; t += dt_s)
     if (t >= from_s) peak = std::max(peak, sensor_pose(leg, motion, 0.0, Vec3::Zero(), t).p_world_m.d.norm());
@@ -241,7 +240,8 @@ StepDraw draw_step(const StepRanges& r, const LegGeometry& leg, Rng& rng) {
     const double reach = leg.thigh_m * std::sin(th_knot[i]) + leg.shank_m * std::sin(th_knot[i] - kn_knot[i]);
     hip_knot[i] = std::clamp(foot_share[i - 1] * D - reach, hip_knot[i - 1], D);
   }
-  m.hip_x_m = catmull_rom({{0.0, hip_knot[0]}, {T1, hip_knot[1]}, {T2, hip_knot[2]}, {T3, hip_knot[3]}, {T, hip_knot[4]}});
+  m.hip_x_m =
+      catmull_rom({{0.0, hip_knot[0]}, {T1, hip_knot[1]}, {T2, hip_knot[2]}, {T3, hip_knot[3]}, {T, hip_knot[4]}});
   m.hip_y_m = m.abduction_rad;
   m.hip_z_m = m.abduction_rad;
   m.duration_s = T;

@@ -28,27 +28,27 @@ struct Range {
 };
 
 struct KickRanges {
-  Range peak_speed_mps{5.0, 9.0};          ///< sensor's peak speed (target of the time scaling)
-  Range backswing_s{0.35, 0.60};           ///< T1 - T0
-  Range follow_through_s{0.15, 0.25};      ///< T3 - T2 before the speed scaling
-  Range return_s{0.40, 0.70};              ///< T4 - T3
-  Range thigh_extension_deg{15.0, 35.0};   ///< hip extension at the top of the backswing
-  Range knee_flexion_deg{80.0, 130.0};     ///< knee flexion at the top of the backswing
-  Range thigh_contact_deg{15.0, 30.0};     ///< hip flexion at contact
-  Range knee_contact_deg{20.0, 40.0};      ///< knee flexion at contact
-  Range knee_lock_deg{3.0, 10.0};          ///< knee flexion when its extension has stopped
-  Range thigh_follow_deg{45.0, 75.0};      ///< hip flexion at the top of the follow-through
+  Range peak_speed_mps{5.0, 9.0};         ///< sensor's peak speed (target of the time scaling)
+  Range backswing_s{0.35, 0.60};          ///< T1 - T0
+  Range follow_through_s{0.15, 0.25};     ///< T3 - T2 before the speed scaling
+  Range return_s{0.40, 0.70};             ///< T4 - T3
+  Range thigh_extension_deg{15.0, 35.0};  ///< hip extension at the top of the backswing
+  Range knee_flexion_deg{80.0, 130.0};    ///< knee flexion at the top of the backswing
+  Range thigh_contact_deg{15.0, 30.0};    ///< hip flexion at contact
+  Range knee_contact_deg{20.0, 40.0};     ///< knee flexion at contact
+  Range knee_lock_deg{3.0, 10.0};         ///< knee flexion when its extension has stopped
+  Range thigh_follow_deg{45.0, 75.0};     ///< hip flexion at the top of the follow-through
   Range knee_follow_deg{8.0, 25.0};
-  Range ankle_backswing_deg{15.0, 35.0};   ///< plantar flexion
+  Range ankle_backswing_deg{15.0, 35.0};  ///< plantar flexion
   Range ankle_contact_deg{35.0, 55.0};
   Range ankle_follow_deg{15.0, 35.0};
-  double abduction_max_deg = 8.0;          ///< swing-plane tilt (lateral deviation), ±
-  double hip_yaw_max_deg = 10.0;           ///< ±
-  double foot_roll_max_deg = 15.0;         ///< ±
-  Range hip_advance_m{0.3, 0.9};           ///< forward travel of the hip over the kick
-  Range hip_rise_m{0.0, 0.05};             ///< hip raised at contact
-  double impact_probability = 0.0;         ///< share of kicks that hit a ball
-  Range impact_speed_loss{0.15, 0.30};     ///< fraction of foot speed lost at contact
+  double abduction_max_deg = 8.0;       ///< swing-plane tilt (lateral deviation), ±
+  double hip_yaw_max_deg = 10.0;        ///< ±
+  double foot_roll_max_deg = 15.0;      ///< ±
+  Range hip_advance_m{0.3, 0.9};        ///< forward travel of the hip over the kick
+  Range hip_rise_m{0.0, 0.05};          ///< hip raised at contact
+  double impact_probability = 0.0;      ///< share of kicks that hit a ball
+  Range impact_speed_loss{0.15, 0.30};  ///< fraction of foot speed lost at contact
   Range impact_contact_s{0.008, 0.012};
   // The whip through contact (maximal kicks, docs/simulator.md "Whip"): the
   // knee's extension rate peaks `knee_peak_lead_s` before contact, is down to
@@ -65,8 +65,8 @@ struct KickRanges {
 };
 
 struct StepRanges {
-  Range duration_s{0.45, 0.65};   ///< swing of the foot, rest to rest
-  Range advance_m{0.5, 0.8};      ///< forward travel (hip and foot)
+  Range duration_s{0.45, 0.65};  ///< swing of the foot, rest to rest
+  Range advance_m{0.5, 0.8};     ///< forward travel (hip and foot)
   Range knee_flexion_deg{45.0, 65.0};
   Range thigh_flexion_deg{20.0, 30.0};
   void validate() const;

@@ -23,11 +23,11 @@
 namespace kt::sim {
 
 struct LegGeometry {
-  double thigh_m = 0.44;          ///< hip to knee
-  double shank_m = 0.43;          ///< knee to ankle
-  double ankle_height_m = 0.08;   ///< ankle joint above the ground when standing
+  double thigh_m = 0.44;                          ///< hip to knee
+  double shank_m = 0.43;                          ///< knee to ankle
+  double ankle_height_m = 0.08;                   ///< ankle joint above the ground when standing
   Vec3 sensor_in_foot_m = Vec3(0.07, 0.0, 0.05);  ///< instep point, from the ankle, foot frame
-  Mat3 R_foot_sensor = Mat3::Identity();           ///< the mount
+  Mat3 R_foot_sensor = Mat3::Identity();          ///< the mount
   double hip_height_m() const { return thigh_m + shank_m + ankle_height_m; }
 };
 
@@ -48,8 +48,8 @@ struct SensorJet {
 };
 
 /// The sensor pose at local time t of `motion`, the hip at `hip_start_K` (frame K) when it starts.
-SensorJet sensor_pose(const LegGeometry& leg, const LimbMotion& motion, double heading_rad,
-                      const Vec3& hip_start_K_m, double t_local_s);
+SensorJet sensor_pose(const LegGeometry& leg, const LimbMotion& motion, double heading_rad, const Vec3& hip_start_K_m,
+                      double t_local_s);
 
 /// The rest pose (leg upright, foot flat) with the hip at `hip_K_m`.
 SensorJet rest_pose(const LegGeometry& leg, double heading_rad, const Vec3& hip_K_m);

@@ -37,8 +37,8 @@ void MotionSettings::validate() const {
 }
 
 const Segment* MotionPlan::moving_segment(double t_s) const {
-  auto it = std::upper_bound(segments.begin(), segments.end(), t_s,
-                             [](double t, const Segment& s) { return t < s.t0_s; });
+  auto it =
+      std::upper_bound(segments.begin(), segments.end(), t_s, [](double t, const Segment& s) { return t < s.t0_s; });
   if (it == segments.begin()) return nullptr;
   const Segment& s = *(it - 1);
   return t_s < s.end_s() ? &s : nullptr;
@@ -60,19 +60,16 @@ bool MotionPlan::still_over(double a_s, double b_s) const {
 }
 
 SensorJet MotionPlan::at(double t_s) const {
-  auto it = std::upper_bound(segments.begin(), segments.end(), t_s,
-                             [](double t, const Segment& s) { return t < s.t0_s; });
+  auto it =
+      std::upper_bound(segments.begin(), segments.end(), t_s, [](double t, const Segment& s) { return t < s.t0_s; });
   SensorJet pose;
   if (it == segments.begin()) {
     pose = rest_pose(leg, heading_rad, Vec3(0.0, 0.0, leg.hip_height_m()));
   } else {
     const Segment& s = *(it - 1);
-    if (t_s >= s.end_s())
-      pose = rest_pose(leg, heading_rad, s.hip_end_K_m);
-    else if (s.kind == SegmentKind::Run)
-      pose = run_pose(leg, *s.run, heading_rad, s.hip_start_K_m, t_s - s.t0_s);
-    else
-      pose = sensor_pose(leg, s.motion, heading_rad, s.hip_start_K_m, t_s - s.t0_s);
+    if (t_s >= s.end_s()) pose = rest_pose(leg, heading_rad, s.hip_end_K_m);
+    else if (s.kind == SegmentKind::Run) pose = run_pose(leg, *s.run, heading_rad, s.hip_start_K_m, t_s - s.t0_s);
+    else pose = sensor_pose(leg, s.motion, heading_rad, s.hip_start_K_m, t_s - s.t0_s);
   }
   for (const FootRoll& r : rolls)
     if (t_s >= r.start_s && t_s < r.end_s) pose = roll_foot(leg, r.run->rocker, pose, r.theta(t_s));

@@ -38,21 +38,21 @@ struct MotionSettings {
   /// Session: this many kicks (1 = a single kick), with walking steps between them.
   int kicks_min = 1, kicks_max = 1;
   int steps_between_min = 1, steps_between_max = 3;
-  Range plant_s{0.2, 0.6};              ///< still stance between steps
-  Range pause_after_kick_s{0.4, 1.2};   ///< still between a kick and the next step
+  Range plant_s{0.2, 0.6};             ///< still stance between steps
+  Range pause_after_kick_s{0.4, 1.2};  ///< still between a kick and the next step
   Range thigh_m{0.40, 0.48};
   Range shank_m{0.40, 0.46};
-  Range instep_slope_deg{15.0, 30.0};   ///< typical mount: sensor tilted forward-down by this
-  double mount_tilt_max_deg = 10.0;     ///< typical mount: extra random roll/yaw, ±
+  Range instep_slope_deg{15.0, 30.0};  ///< typical mount: sensor tilted forward-down by this
+  double mount_tilt_max_deg = 10.0;    ///< typical mount: extra random roll/yaw, ±
   // Run-up and training plans (run_plan.cpp).
-  RunRanges run;                        ///< the running foot of run-ups
-  KickRanges runup_kick;                ///< kicks out of a run-up
+  RunRanges run;          ///< the running foot of run-ups
+  KickRanges runup_kick;  ///< kicks out of a run-up
   int runup_strides_min = 2, runup_strides_max = 8;
-  Range training_s{120.0, 180.0};       ///< training: length of the activity (the last block may end later)
-  Range rest_s{2.0, 8.0};               ///< training: a rest block
+  Range training_s{120.0, 180.0};  ///< training: length of the activity (the last block may end later)
+  Range rest_s{2.0, 8.0};          ///< training: a rest block
   int walk_steps_min = 4, walk_steps_max = 10;
-  Range jog_speed_mps{3.0, 4.0};        ///< training: jogging bouts
-  Range sprint_speed_mps{5.5, 7.0};     ///< training: sprints
+  Range jog_speed_mps{3.0, 4.0};                    ///< training: jogging bouts
+  Range sprint_speed_mps{5.5, 7.0};                 ///< training: sprints
   int bout_strides_min = 6, bout_strides_max = 14;  ///< training: strides of a jog or sprint
 
   void validate() const;
@@ -65,7 +65,7 @@ enum class Approach { Rest, Walk, Run };
 
 struct Segment {
   SegmentKind kind = SegmentKind::Kick;
-  double t0_s = 0.0;       ///< start on the recording's timeline
+  double t0_s = 0.0;  ///< start on the recording's timeline
   LimbMotion motion;
   Vec3 hip_start_K_m = Vec3::Zero();
   Vec3 hip_end_K_m = Vec3::Zero();

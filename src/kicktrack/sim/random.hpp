@@ -24,9 +24,7 @@ class Rng {
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
   /// Uniform integer in [lo, hi] (inclusive).
-  int uniform_int(int lo, int hi) {
-    return lo + static_cast<int>(uniform01() * static_cast<double>(hi - lo + 1));
-  }
+  int uniform_int(int lo, int hi) { return lo + static_cast<int>(uniform01() * static_cast<double>(hi - lo + 1)); }
   /// Standard normal deviate.
   double normal() {
     const double u1 = 1.0 - uniform01();  // (0, 1]

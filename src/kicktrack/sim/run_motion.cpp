@@ -13,8 +13,8 @@ namespace {
 
 void check(const Range& r, const char* name, double min_allowed, double max_allowed) {
   if (!(r.lo <= r.hi) || r.lo < min_allowed || r.hi > max_allowed)
-    throw InputError({}, std::string("simulator setting run ") + name + " must satisfy " +
-                             std::to_string(min_allowed) + " <= lo <= hi <= " + std::to_string(max_allowed));
+    throw InputError({}, std::string("simulator setting run ") + name + " must satisfy " + std::to_string(min_allowed) +
+                             " <= lo <= hi <= " + std::to_string(max_allowed));
 }
 
 /// Shares of a stance (heel strike to toe off): foot slap, then foot flat; the push off is the rest.
@@ -30,7 +30,9 @@ constexpr double kSwingPitchShare = 0.45;
 /// The swing's highest point comes within this share of the swing after toe off.
 constexpr Range kTopShare{0.35, 0.50};
 
-Vec3 rocker_centre(const Rocker& r, double ankle_height_m) { return Vec3(r.contact_m, 0.0, r.radius_m - ankle_height_m); }
+Vec3 rocker_centre(const Rocker& r, double ankle_height_m) {
+  return Vec3(r.contact_m, 0.0, r.radius_m - ankle_height_m);
+}
 
 /// C + ρθ x̂ - Ry(θ) C: the ankle's offset from its flat-foot place when the sole has rolled by θ.
 VecJet rolled_ankle_offset(const Rocker& r, double ankle_height_m, const ScalarJet& theta) {
@@ -70,7 +72,8 @@ struct StanceDraw {
 
 void RunRanges::validate() const {
   check(speed_mps, "speed_mps", 1.0, 12.0);
-  if (!(speed_jitter >= 0.0 && speed_jitter < 0.5)) throw InputError({}, "simulator setting run speed_jitter must be in [0, 0.5)");
+  if (!(speed_jitter >= 0.0 && speed_jitter < 0.5))
+    throw InputError({}, "simulator setting run speed_jitter must be in [0, 0.5)");
   check(contact_length_m, "contact_length_m", 0.1, 2.0);
   check(stance_s, "stance_s", 0.05, 1.0);
   check(swing_s, "swing_s", 0.1, 1.5);
@@ -94,7 +97,7 @@ namespace {
 
 /// Speeds and stance draws of a run, kept for the swings.
 struct RunDraws {
-  std::vector<double> speed;    ///< per stride
+  std::vector<double> speed;       ///< per stride
   std::vector<StanceDraw> stance;  ///< per stance, [0] the standing start
   double stride_speed(std::size_t stance_index) const {
     return speed[std::min(stance_index == 0 ? 0 : stance_index - 1, speed.size() - 1)];
@@ -108,8 +111,8 @@ RunDraws draw_time_line(const RunRanges& R, std::size_t n, RunMotion& run, Rng& 
   d.speed.resize(n);
   std::vector<double> swing(n);
   for (std::size_t i = 0; i < n; ++i) {
-    d.speed[i] = std::clamp(bout_speed * (1.0 + rng.uniform(-R.speed_jitter, R.speed_jitter)), R.speed_mps.lo,
-                            R.speed_mps.hi);
+    d.speed[i] =
+        std::clamp(bout_speed * (1.0 + rng.uniform(-R.speed_jitter, R.speed_jitter)), R.speed_mps.lo, R.speed_mps.hi);
     swing[i] = R.swing_s.draw(rng);
   }
   d.stance.resize(n + 2);
@@ -152,8 +155,8 @@ RunDraws draw_time_line(const RunRanges& R, std::size_t n, RunMotion& run, Rng& 
   for (std::size_t i = 0; i < n; ++i) {
     const Stance& a = run.stances[i + 1];
     const Stance& b = run.stances[i + 2];
-    run.strides.push_back({length[i] / (b.flat_s - a.flat_s), length[i], a.toe_off_s - a.touchdown_s,
-                           b.touchdown_s - a.toe_off_s});
+    run.strides.push_back(
+        {length[i] / (b.flat_s - a.flat_s), length[i], a.toe_off_s - a.touchdown_s, b.touchdown_s - a.toe_off_s});
   }
   return d;
 }

@@ -40,27 +40,27 @@
 namespace kt::sim {
 
 struct RunRanges {
-  Range speed_mps{3.0, 7.0};              ///< running speed of a bout (each stride within ± speed_jitter of it)
-  double speed_jitter = 0.05;             ///< relative stride-to-stride variation of the speed
-  Range contact_length_m{0.55, 0.75};     ///< distance the body travels during a stance: stance_s = it / speed
-  Range stance_s{0.10, 0.20};             ///< bounds on the stance (heel strike to toe off)
-  Range swing_s{0.30, 0.45};              ///< swing drawn here (toe off to heel strike), then kept in swing_limit_s
-  Range swing_limit_s{0.30, 0.50};        ///< bounds on the swing after fitting the stride length
-  Range stride_m{1.5, 3.5};               ///< bounds on the stride length (flat foot to flat foot)
-  Range strike_pitch_deg{3.0, 18.0};      ///< toe up at heel strike at 3 m/s (times (3 m/s / speed)^1.5 faster)
-  Range toe_off_pitch_deg{25.0, 40.0};    ///< toe down at toe off
-  Range swing_pitch_deg{65.0, 95.0};      ///< deepest toe down in the swing
-  Range flat_rate_radps{0.3, 0.8};        ///< pitch rate while the foot is flat
-  Range rocker_radius_m{0.18, 0.25};      ///< ρ
-  Range rocker_contact_m{-0.01, 0.03};    ///< x_c
-  Range rise_m{0.20, 0.30};               ///< swing's highest sensor point above standing at 3 m/s ...
-  double rise_per_mps_m = 0.05;           ///< ... plus this per m/s above 3 m/s
-  Range touchdown_down_share{0.10, 0.16}; ///< heel's downward speed at touchdown / running speed
-  Range touchdown_fwd_share{0.05, 0.12};  ///< heel's forward speed at touchdown / running speed
-  Range impact_s{0.012, 0.020};           ///< τ
-  Range push_off_s{0.15, 0.25};           ///< from standing: heel rise to toe off of the first step
-  Range kick_fade_s{0.10, 0.18};          ///< kick from the run: toe off to the end of the stance's roll
-  void validate() const;                  ///< throws kt::InputError naming the first bad field
+  Range speed_mps{3.0, 7.0};               ///< running speed of a bout (each stride within ± speed_jitter of it)
+  double speed_jitter = 0.05;              ///< relative stride-to-stride variation of the speed
+  Range contact_length_m{0.55, 0.75};      ///< distance the body travels during a stance: stance_s = it / speed
+  Range stance_s{0.10, 0.20};              ///< bounds on the stance (heel strike to toe off)
+  Range swing_s{0.30, 0.45};               ///< swing drawn here (toe off to heel strike), then kept in swing_limit_s
+  Range swing_limit_s{0.30, 0.50};         ///< bounds on the swing after fitting the stride length
+  Range stride_m{1.5, 3.5};                ///< bounds on the stride length (flat foot to flat foot)
+  Range strike_pitch_deg{3.0, 18.0};       ///< toe up at heel strike at 3 m/s (times (3 m/s / speed)^1.5 faster)
+  Range toe_off_pitch_deg{25.0, 40.0};     ///< toe down at toe off
+  Range swing_pitch_deg{65.0, 95.0};       ///< deepest toe down in the swing
+  Range flat_rate_radps{0.3, 0.8};         ///< pitch rate while the foot is flat
+  Range rocker_radius_m{0.18, 0.25};       ///< ρ
+  Range rocker_contact_m{-0.01, 0.03};     ///< x_c
+  Range rise_m{0.20, 0.30};                ///< swing's highest sensor point above standing at 3 m/s ...
+  double rise_per_mps_m = 0.05;            ///< ... plus this per m/s above 3 m/s
+  Range touchdown_down_share{0.10, 0.16};  ///< heel's downward speed at touchdown / running speed
+  Range touchdown_fwd_share{0.05, 0.12};   ///< heel's forward speed at touchdown / running speed
+  Range impact_s{0.012, 0.020};            ///< τ
+  Range push_off_s{0.15, 0.25};            ///< from standing: heel rise to toe off of the first step
+  Range kick_fade_s{0.10, 0.18};           ///< kick from the run: toe off to the end of the stance's roll
+  void validate() const;                   ///< throws kt::InputError naming the first bad field
 };
 
 /// Rolling sole: flat contact x_c ahead of the ankle (frame F), radius ρ.
@@ -86,14 +86,14 @@ enum class RunEnd {
 };
 
 struct RunMotion {
-  QuinticSpline pitch_rad;           ///< θ over the run (and, into a kick, through the last stance)
+  QuinticSpline pitch_rad;             ///< θ over the run (and, into a kick, through the last stance)
   QuinticSpline ankle_x_m, ankle_z_m;  ///< a_K in the swings (unused in the stances)
   Rocker rocker;
   std::vector<Stance> stances;  ///< [0]: the standing start; the last: the stance the run ends in
   std::vector<Stride> strides;  ///< strides[i]: stance i+1 to stance i+2 (the start step is not a stride)
   double duration_s = 0.0;      ///< local end: the last stance's foot-flat instant
   RunEnd end = RunEnd::Stop;
-  double roll_end_s = 0.0;      ///< into a kick: local end of the last stance's roll
+  double roll_end_s = 0.0;  ///< into a kick: local end of the last stance's roll
   double end_ankle_x_m() const { return stances.back().ankle_x_m; }
 };
 

@@ -14,7 +14,8 @@ namespace {
 
 class PlanBuilder {
  public:
-  PlanBuilder(MotionPlan plan, double t0_s) : plan_(std::move(plan)), t_(t0_s), hip_(0.0, 0.0, plan_.leg.hip_height_m()) {}
+  PlanBuilder(MotionPlan plan, double t0_s)
+      : plan_(std::move(plan)), t_(t0_s), hip_(0.0, 0.0, plan_.leg.hip_height_m()) {}
 
   const LegGeometry& leg() const { return plan_.leg; }
   void rest(double dt_s) { t_ += dt_s; }
@@ -94,7 +95,8 @@ void bout(PlanBuilder& b, const MotionSettings& s, const Range& speed_mps, Rng& 
 }
 
 void runup_kick(PlanBuilder& b, const MotionSettings& s, Rng& rng) {
-  RunMotion run = draw_run(s.run, b.leg(), rng.uniform_int(s.runup_strides_min, s.runup_strides_max), RunEnd::Kick, rng);
+  RunMotion run =
+      draw_run(s.run, b.leg(), rng.uniform_int(s.runup_strides_min, s.runup_strides_max), RunEnd::Kick, rng);
   b.run_into_kick(std::move(run), draw_kick(s.runup_kick, b.leg(), rng));
 }
 
@@ -102,10 +104,18 @@ enum class Block { Rest, Walk, Jog, Sprint, KickAfterRest, KickAfterWalk, KickFr
 
 void block(PlanBuilder& b, Block k, const MotionSettings& s, Rng& rng) {
   switch (k) {
-    case Block::Rest: b.rest(s.rest_s.draw(rng)); break;
-    case Block::Walk: walk(b, s, rng); break;
-    case Block::Jog: bout(b, s, s.jog_speed_mps, rng); break;
-    case Block::Sprint: bout(b, s, s.sprint_speed_mps, rng); break;
+    case Block::Rest:
+      b.rest(s.rest_s.draw(rng));
+      break;
+    case Block::Walk:
+      walk(b, s, rng);
+      break;
+    case Block::Jog:
+      bout(b, s, s.jog_speed_mps, rng);
+      break;
+    case Block::Sprint:
+      bout(b, s, s.sprint_speed_mps, rng);
+      break;
     case Block::KickAfterRest:
       b.rest(s.rest_s.draw(rng));
       b.kick(draw_kick(s.kick, b.leg(), rng), Approach::Rest);
@@ -114,8 +124,11 @@ void block(PlanBuilder& b, Block k, const MotionSettings& s, Rng& rng) {
       walk(b, s, rng);
       b.kick(draw_kick(s.kick, b.leg(), rng), Approach::Walk);
       break;
-    case Block::KickFromRun: runup_kick(b, s, rng); break;
-    case Block::Count: break;
+    case Block::KickFromRun:
+      runup_kick(b, s, rng);
+      break;
+    case Block::Count:
+      break;
   }
 }
 

@@ -94,14 +94,20 @@ SimulationSettings training() {
 const std::vector<Scenario>& scenarios() {
   static const std::vector<Scenario> table = {
       {"paper", "gentle instep kicks (5-9 m/s), ICM-20649 errors, 100 Hz, typical mount", paper()},
-      {"hard", "maximal kicks (18-30 m/s), a whip through contact, 40-190 g past the ±30 g range, half with a ball "
-               "impact", hard()},
+      {"hard",
+       "maximal kicks (18-30 m/s), a whip through contact, 40-190 g past the ±30 g range, half with a ball "
+       "impact",
+       hard()},
       {"fast-rate", "as paper at 400 Hz (other rates with --rate-hz)", fast_rate()},
       {"any-mount", "as paper with the sensor at a uniformly random orientation on the instep", any_mount()},
-      {"session", "3-5 kicks (5-14 m/s) with walking steps and still plant phases between them, "
-                  "time-stamp jitter and dropped samples", session()},
-      {"runup", "2-8 running strides at 3-7 m/s straight into a kick (10-22 m/s, half at a ball), no rest "
-                "before it", runup()},
+      {"session",
+       "3-5 kicks (5-14 m/s) with walking steps and still plant phases between them, "
+       "time-stamp jitter and dropped samples",
+       session()},
+      {"runup",
+       "2-8 running strides at 3-7 m/s straight into a kick (10-22 m/s, half at a ball), no rest "
+       "before it",
+       runup()},
       {"training", "2-3 minutes of rests, walks, jogs, sprints and kicks (after a rest, a walk or a run-up)",
        training()},
   };

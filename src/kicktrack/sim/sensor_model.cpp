@@ -89,10 +89,18 @@ double SensorSettings::accel_lsb_mps2() const {
 double SensorSettings::gyro_lsb_radps() const {
   double lsb_per_dps = 8.2;
   switch (gyro_range_dps) {
-    case 500: lsb_per_dps = 65.5; break;
-    case 1000: lsb_per_dps = 32.8; break;
-    case 2000: lsb_per_dps = 16.4; break;
-    default: lsb_per_dps = 8.2; break;
+    case 500:
+      lsb_per_dps = 65.5;
+      break;
+    case 1000:
+      lsb_per_dps = 32.8;
+      break;
+    case 2000:
+      lsb_per_dps = 16.4;
+      break;
+    default:
+      lsb_per_dps = 8.2;
+      break;
   }
   return kDegToRad / lsb_per_dps;
 }
@@ -123,8 +131,7 @@ double quantise(double value, double lsb, double max_counts) {
   return counts * lsb;
 }
 
-SensedRecording sense(const std::vector<double>& t_true_s, const TrueSignal& truth, const SensorSettings& s,
-                      Rng& rng) {
+SensedRecording sense(const std::vector<double>& t_true_s, const TrueSignal& truth, const SensorSettings& s, Rng& rng) {
   s.validate();
   SensedRecording out;
   ImuRecording& rec = out.recording;

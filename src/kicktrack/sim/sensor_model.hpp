@@ -59,36 +59,36 @@ ImuRecording remove_sensor_errors(const ImuRecording& rec, const SensorErrors& e
 /// Bounds of the deterministic errors; each axis is drawn from a normal
 /// distribution with σ = bound / 3, truncated at the bound.
 struct SensorErrorRanges {
-  double accel_bias_mps2 = 0.050 * 9.80665;  ///< ±50 mg zero-g initial tolerance (board level)
+  double accel_bias_mps2 = 0.050 * 9.80665;             ///< ±50 mg zero-g initial tolerance (board level)
   double gyro_bias_radps = 5.0 * 0.017453292519943295;  ///< ±5 deg/s ZRO initial tolerance
-  double accel_scale = 0.005;     ///< ±0.5 % sensitivity initial tolerance
-  double gyro_scale = 0.01;       ///< ±1 %
-  double cross_axis = 0.02;       ///< ±2 % cross-axis sensitivity, each off-diagonal entry
+  double accel_scale = 0.005;                           ///< ±0.5 % sensitivity initial tolerance
+  double gyro_scale = 0.01;                             ///< ±1 %
+  double cross_axis = 0.02;                             ///< ±2 % cross-axis sensitivity, each off-diagonal entry
   void validate() const;
 };
 SensorErrors draw_sensor_errors(const SensorErrorRanges& ranges, Rng& rng);
 
 struct SensorSettings {
   double rate_hz = 100.0;
-  int accel_range_g = 30;        ///< 4, 8, 16, 30 (ICM-20649)
-  int gyro_range_dps = 4000;     ///< 500, 1000, 2000, 4000
-  bool ideal = false;            ///< instantaneous exact values, nothing else
+  int accel_range_g = 30;     ///< 4, 8, 16, 30 (ICM-20649)
+  int gyro_range_dps = 4000;  ///< 500, 1000, 2000, 4000
+  bool ideal = false;         ///< instantaneous exact values, nothing else
   /// ICM-20649 datasheet noise spectral densities (docs/simulator.md).
   double accel_noise_density_mps2_per_rthz = 285e-6 * 9.80665;
   double gyro_noise_density_radps_per_rthz = 0.0175 * 0.017453292519943295;
   SensorErrorRanges errors;
-  bool with_errors = true;       ///< draw and apply SensorErrors
+  bool with_errors = true;              ///< draw and apply SensorErrors
   double antialias_substep_s = 2.5e-4;  ///< largest quadrature sub-step of stage 2 (s)
   /// τ of stage 2's first-order low-pass (s): its group delay; 0 = none.
   double lowpass_group_delay_s = 0.0;
   /// Stage 1: the accelerometer's analogue clip level, drawn per axis and recording within [min, max] (g).
   double accel_analog_clip_min_g = 30.0;
   double accel_analog_clip_max_g = 33.0;
-  double timestamp_jitter_s = 0.0;   ///< 1-sigma of the recorded time stamp
-  double drop_probability = 0.0;     ///< per sample
+  double timestamp_jitter_s = 0.0;  ///< 1-sigma of the recorded time stamp
+  double drop_probability = 0.0;    ///< per sample
 
   void validate() const;
-  double accel_lsb_mps2() const;     ///< quantisation step
+  double accel_lsb_mps2() const;  ///< quantisation step
   double gyro_lsb_radps() const;
   /// The digital full scale: the 16-bit limit ±32767 LSB (ICM-20649 at ±30 g:
   /// 32.0 g), recorded as ImuRecording::*_full_scale as the hex reader does.
@@ -100,7 +100,7 @@ struct SensorSettings {
 
 /// The true signals of a motion after stages 1-2, one entry per sample instant.
 struct TrueSignal {
-  std::vector<Vec3> accel_mps2;   ///< specific force, sensor frame
+  std::vector<Vec3> accel_mps2;  ///< specific force, sensor frame
   std::vector<Vec3> gyro_radps;
 };
 
@@ -109,9 +109,9 @@ double quantise(double value, double lsb, double max_counts = 32767.0);
 
 /// What the sensor records from the true signals sampled at `t_true_s`.
 struct SensedRecording {
-  ImuRecording recording;            ///< format "simulated", errors applied, dropped samples removed
-  std::vector<std::size_t> kept;     ///< for each recorded sample, its index in t_true_s
-  SensorErrors errors;               ///< the errors drawn (zero when ideal)
+  ImuRecording recording;         ///< format "simulated", errors applied, dropped samples removed
+  std::vector<std::size_t> kept;  ///< for each recorded sample, its index in t_true_s
+  SensorErrors errors;            ///< the errors drawn (zero when ideal)
 };
 
 /// Stages 3-6 above (stages 1-2 are done by the caller that owns the motion).

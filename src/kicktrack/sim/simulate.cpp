@@ -25,10 +25,8 @@ SampledSignals sampled_signals(const MotionPlan& plan, double t_s, const CausalS
   };
   SampledSignals out;
   Node n;
-  if (plan.still_over(t_s - sampling.support_s(), t_s))
-    n = node(t_s);  // constant over the kernel's support
-  else
-    n = causal_sample(node, t_s, sampling, Node::Zero().eval());
+  if (plan.still_over(t_s - sampling.support_s(), t_s)) n = node(t_s);  // constant over the kernel's support
+  else n = causal_sample(node, t_s, sampling, Node::Zero().eval());
   out.accel_mps2 = n.segment<3>(0);
   out.accel_unclipped_mps2 = n.segment<3>(3);
   out.gyro_radps = n.segment<3>(6);
@@ -83,7 +81,8 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
     signal.accel_mps2[k] = x.accel_mps2;
     signal.gyro_radps[k] = x.gyro_radps;
     for (int a = 0; a < 3; ++a)
-      if (std::abs(x.accel_mps2[a] - x.accel_unclipped_mps2[a]) > 0.5 * ss.accel_lsb_mps2()) analog_clipped[k] |= 1u << a;
+      if (std::abs(x.accel_mps2[a] - x.accel_unclipped_mps2[a]) > 0.5 * ss.accel_lsb_mps2())
+        analog_clipped[k] |= 1u << a;
     if (high_g) high_g_signal[k] = sampled_signals(plan, t_true[k], high_g_sampling, high_g_clip).accel_mps2;
   }
 
@@ -141,7 +140,8 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
     k.target_peak_speed_mps = s.target_peak_speed_mps;
     k.approach = s.approach;
     const auto first_after = std::upper_bound(sim.truth_t_s.begin(), sim.truth_t_s.end(), k.start_s);
-    k.start_index = first_after == sim.truth_t_s.begin() ? 0 : static_cast<std::size_t>(first_after - sim.truth_t_s.begin()) - 1;
+    k.start_index =
+        first_after == sim.truth_t_s.begin() ? 0 : static_cast<std::size_t>(first_after - sim.truth_t_s.begin()) - 1;
     const auto end_it = std::lower_bound(sim.truth_t_s.begin(), sim.truth_t_s.end(), k.end_s);
     k.end_index = std::min(static_cast<std::size_t>(end_it - sim.truth_t_s.begin()), m - 1);
     k.metrics = kick_metrics(truth, k.start_index, k.end_index);

@@ -23,8 +23,8 @@
 
 #include "kicktrack/core/types.hpp"
 #include "kicktrack/kick/metrics.hpp"
-#include "kicktrack/sim/motion_plan.hpp"
 #include "kicktrack/sim/high_g_sensor.hpp"
+#include "kicktrack/sim/motion_plan.hpp"
 #include "kicktrack/sim/sensor_model.hpp"
 
 namespace kt::sim {
@@ -46,7 +46,7 @@ struct TrueKick {
   std::size_t start_index = 0, end_index = 0;  ///< recorded samples: last still before, first still after
   double target_peak_speed_mps = 0.0;
   Approach approach = Approach::Rest;  ///< what the kick comes out of
-  KickMetrics metrics;  ///< kt::kick_metrics on the true trajectory over [start_index, end_index]
+  KickMetrics metrics;                 ///< kt::kick_metrics on the true trajectory over [start_index, end_index]
 };
 
 struct Simulation {

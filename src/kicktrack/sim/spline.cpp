@@ -14,8 +14,8 @@ ScalarJet QuinticSpline::eval(double t_s) const {
   if (knots_.empty()) return {};
   if (t_s <= knots_.front().t_s) return {knots_.front().value, 0.0, 0.0};
   if (t_s >= knots_.back().t_s) return {knots_.back().value, 0.0, 0.0};
-  const auto it = std::upper_bound(knots_.begin(), knots_.end(), t_s,
-                                   [](double t, const Knot& k) { return t < k.t_s; });
+  const auto it =
+      std::upper_bound(knots_.begin(), knots_.end(), t_s, [](double t, const Knot& k) { return t < k.t_s; });
   const Knot& k1 = *it;
   const Knot& k0 = *(it - 1);
   const double h = k1.t_s - k0.t_s;

@@ -22,8 +22,8 @@ namespace kt::sim {
 struct Knot {
   double t_s = 0.0;
   double value = 0.0;
-  double rate = 0.0;    ///< d value / dt at the knot
-  double accel = 0.0;   ///< d² value / dt² at the knot
+  double rate = 0.0;   ///< d value / dt at the knot
+  double accel = 0.0;  ///< d² value / dt² at the knot
 };
 
 class QuinticSpline {

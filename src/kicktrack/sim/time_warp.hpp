@@ -20,10 +20,10 @@ namespace kt::sim {
 
 struct ImpactWarp {
   bool enabled = false;
-  double start_s = 0.0;       ///< ti, local time of first contact
-  double speed_loss = 0.0;    ///< Δ in [0, 1): fraction of speed lost
-  double contact_s = 0.010;   ///< τc
-  double recovery_s = 0.15;   ///< τr
+  double start_s = 0.0;      ///< ti, local time of first contact
+  double speed_loss = 0.0;   ///< Δ in [0, 1): fraction of speed lost
+  double contact_s = 0.010;  ///< τc
+  double recovery_s = 0.15;  ///< τr
 
   /// (s, ds/dt, d²s/dt²) at local time t.
   ScalarJet eval(double t_s) const;

@@ -24,8 +24,9 @@ std::string truth_csv(const Simulation& sim) {
     const Vec3& p = tr.p_world_m[k];
     const Vec3& v = tr.v_world_mps[k];
     const Quat& q = tr.q_world_sensor[k];
-    fmt::format_to(std::back_inserter(out), "{:.6f},{:.7f},{:.7f},{:.7f},{:.6f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.7f}\n",
-                   tr.t_s[k], p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), q.w(), q.x(), q.y(), q.z(), sim.truth_t_s[k]);
+    fmt::format_to(std::back_inserter(out),
+                   "{:.6f},{:.7f},{:.7f},{:.7f},{:.6f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.7f}\n", tr.t_s[k],
+                   p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), q.w(), q.x(), q.y(), q.z(), sim.truth_t_s[k]);
   }
   return out;
 }
@@ -34,18 +35,24 @@ namespace {
 
 const char* approach_name(Approach a) {
   switch (a) {
-    case Approach::Rest: return "rest";
-    case Approach::Walk: return "walk";
-    case Approach::Run: return "run";
+    case Approach::Rest:
+      return "rest";
+    case Approach::Walk:
+      return "walk";
+    case Approach::Run:
+      return "run";
   }
   return "rest";
 }
 
 const char* segment_name(SegmentKind k) {
   switch (k) {
-    case SegmentKind::Kick: return "kick";
-    case SegmentKind::Step: return "walk_step";
-    case SegmentKind::Run: return "run";
+    case SegmentKind::Kick:
+      return "kick";
+    case SegmentKind::Step:
+      return "walk_step";
+    case SegmentKind::Run:
+      return "run";
   }
   return "kick";
 }
@@ -106,8 +113,9 @@ std::string high_g_csv(const Simulation& sim) {
   for (std::size_t k = 0; k < rec.size(); ++k) {
     const Vec3 a = rec.accel_mps2[k] / g, w = rec.gyro_radps[k] * kRadToDeg, h = sim.high_g_accel_mps2[k] / g;
     // 1/1024 g and 0.049 g steps are exact in 10 significant digits; 1/8.2 deg/s to 1e-9
-    fmt::format_to(std::back_inserter(out), "{:.6f},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
-                   rec.t_s[k], a.x(), a.y(), a.z(), w.x(), w.y(), w.z(), h.x(), h.y(), h.z());
+    fmt::format_to(std::back_inserter(out),
+                   "{:.6f},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", rec.t_s[k],
+                   a.x(), a.y(), a.z(), w.x(), w.y(), w.z(), h.x(), h.y(), h.z());
   }
   return out;
 }
@@ -123,17 +131,17 @@ std::string truth_json(const Simulation& sim) {
   j["seed"] = sim.seed;
   j["scenario"] = sim.settings.scenario;
   j["ideal"] = sim.settings.sensor.ideal;
-  j["sensor"] = {{"lowpass_group_delay_s", sim.settings.sensor.lowpass_group_delay_s},
-                 {"accel_analog_clip_g",
-                  {sim.accel_analog_clip_mps2.x() / kStandardGravity_mps2, sim.accel_analog_clip_mps2.y() / kStandardGravity_mps2,
-                   sim.accel_analog_clip_mps2.z() / kStandardGravity_mps2}},
-                 {"high_g_range_g", sim.high_g_accel_mps2.empty() ? 0.0 : sim.settings.high_g.range_g}};
+  j["sensor"] = {
+      {"lowpass_group_delay_s", sim.settings.sensor.lowpass_group_delay_s},
+      {"accel_analog_clip_g",
+       {sim.accel_analog_clip_mps2.x() / kStandardGravity_mps2, sim.accel_analog_clip_mps2.y() / kStandardGravity_mps2,
+        sim.accel_analog_clip_mps2.z() / kStandardGravity_mps2}},
+      {"high_g_range_g", sim.high_g_accel_mps2.empty() ? 0.0 : sim.settings.high_g.range_g}};
   nlohmann::json tk = nlohmann::json::array();
   const bool motions = sim.settings.motion.plan != PlanKind::Kicks;
   for (const TrueKick& k : sim.kicks) {
-    nlohmann::json e = {{"motion_start_s", k.start_s},
-                        {"motion_end_s", k.end_s},
-                        {"target_peak_speed_mps", k.target_peak_speed_mps}};
+    nlohmann::json e = {
+        {"motion_start_s", k.start_s}, {"motion_end_s", k.end_s}, {"target_peak_speed_mps", k.target_peak_speed_mps}};
     if (motions) e["approach"] = approach_name(k.approach);
     tk.push_back(e);
   }

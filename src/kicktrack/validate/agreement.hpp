@@ -29,7 +29,7 @@ struct BlandAltman {
   double sd = 0.0;
   double loa_lower = 0.0, loa_upper = 0.0;
   double outside_pct = 0.0;
-  double slope = 0.0;          ///< proportional bias: d = intercept + slope * mean
+  double slope = 0.0;  ///< proportional bias: d = intercept + slope * mean
   double intercept = 0.0;
   double slope_se = 0.0;
 };

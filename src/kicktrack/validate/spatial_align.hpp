@@ -27,7 +27,7 @@ enum class OriginAlignment {
 
 struct SpatialAlignment {
   OriginAlignment origin = OriginAlignment::rest_before_kick;
-  double heading_rad = 0.0;            ///< psi, IMU world -> video frame
+  double heading_rad = 0.0;  ///< psi, IMU world -> video frame
   Vec3 imu_anchor_m = Vec3::Zero();
   Vec3 video_anchor_m = Vec3::Zero();
   double horizontal_rms_residual_m = 0.0;  ///< of the horizontal fit over the kick

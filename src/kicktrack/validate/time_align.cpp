@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cassert>
-#include <utility>
 #include <cmath>
+#include <utility>
 
 #include "kicktrack/validate/signal.hpp"
 

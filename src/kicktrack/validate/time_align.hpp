@@ -29,14 +29,14 @@ namespace kt::validate {
 struct OffsetSearch {
   double tau_min_s = 0.0;
   double tau_max_s = 0.0;
-  double step_s = 0.001;           ///< coarse grid step
-  std::size_t min_overlap = 10;    ///< fewest reference samples inside b's span for a trial tau
+  double step_s = 0.001;         ///< coarse grid step
+  std::size_t min_overlap = 10;  ///< fewest reference samples inside b's span for a trial tau
 };
 
 struct OffsetEstimate {
-  double offset_s = 0.0;       ///< tau: b's clock minus a's clock
-  double correlation = 0.0;    ///< r at the offset
-  std::size_t overlap = 0;     ///< reference samples used at the offset
+  double offset_s = 0.0;     ///< tau: b's clock minus a's clock
+  double correlation = 0.0;  ///< r at the offset
+  std::size_t overlap = 0;   ///< reference samples used at the offset
 };
 
 /// Pearson correlation of a(t_i) and b(t_i + tau); nullopt when fewer than

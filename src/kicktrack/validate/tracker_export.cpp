@@ -27,10 +27,14 @@ Vec3 hermite(const Trajectory& tr, double t) {
 
 char delim_char(Delimiter d) {
   switch (d) {
-    case Delimiter::comma: return ',';
-    case Delimiter::semicolon: return ';';
-    case Delimiter::space: return ' ';
-    default: return '\t';
+    case Delimiter::comma:
+      return ',';
+    case Delimiter::semicolon:
+      return ';';
+    case Delimiter::space:
+      return ' ';
+    default:
+      return '\t';
   }
 }
 
@@ -62,15 +66,18 @@ std::string one_view(const Trajectory& truth, const Mat3& R, const ViewMapping& 
 
 void VideoExportSettings::validate() const {
   // a camera films at most a few thousand frames per second; clocks are set to within an hour
-  if (!(fps > 0.0 && fps <= kMaxVideoFps)) throw InputError({}, fmt::format("the video frame rate must be in (0, {:g}] fps", kMaxVideoFps));
+  if (!(fps > 0.0 && fps <= kMaxVideoFps))
+    throw InputError({}, fmt::format("the video frame rate must be in (0, {:g}] fps", kMaxVideoFps));
   if (!(noise_m >= 0.0 && noise_m <= 1.0)) throw InputError({}, "the tracking noise must be in [0, 1] m");
-  if (!(std::abs(clock_offset_s) <= kMaxVideoClockOffset_s) || !(std::abs(front_minus_side_s) <= kMaxVideoClockOffset_s))
-    throw InputError({}, fmt::format("the video clock offsets must be finite and within ±{:g} s", kMaxVideoClockOffset_s));
+  if (!(std::abs(clock_offset_s) <= kMaxVideoClockOffset_s) ||
+      !(std::abs(front_minus_side_s) <= kMaxVideoClockOffset_s))
+    throw InputError({},
+                     fmt::format("the video clock offsets must be finite and within ±{:g} s", kMaxVideoClockOffset_s));
   if (!std::isfinite(camera_yaw_error_rad)) throw InputError({}, "the camera yaw error must be finite");
   if (!(scale_to_m > 0.0)) throw InputError({}, "the video scale must be positive");
   if (delimiter == Delimiter::automatic) throw InputError({}, "choose a delimiter for the synthetic export");
   if (filmed_truth_s && !(filmed_truth_s->second > filmed_truth_s->first && std::isfinite(filmed_truth_s->first) &&
-                         std::isfinite(filmed_truth_s->second)))
+                          std::isfinite(filmed_truth_s->second)))
     throw InputError({}, "the filmed span must end after it starts");
   if (decimal_comma && delimiter == Delimiter::comma)
     throw InputError({}, "a decimal comma needs a delimiter other than a comma");
@@ -115,8 +122,8 @@ VideoExport export_views(const Trajectory& truth, const VideoExportSettings& s) 
   const Mat3 R = rot_z(e.heading_rad);
   std::mt19937_64 rng(s.seed);
   e.side_text = one_view(truth, R, s.side, s.side_origin_m, s.clock_offset_s, s, rng, &e.side_frames);
-  e.front_text = one_view(truth, R, s.front, s.front_origin_m, s.clock_offset_s + s.front_minus_side_s, s, rng,
-                          &e.front_frames);
+  e.front_text =
+      one_view(truth, R, s.front, s.front_origin_m, s.clock_offset_s + s.front_minus_side_s, s, rng, &e.front_frames);
   return e;
 }
 

@@ -34,16 +34,16 @@ inline constexpr double kMaxVideoClockOffset_s = 3600.0;
 
 struct VideoExportSettings {
   double fps = 240.0;
-  double noise_m = 0.003;                 ///< tracking noise, 1 sigma per image axis
-  double clock_offset_s = 0.4321;         ///< side video time minus truth (IMU) time
-  double front_minus_side_s = 0.0123;     ///< front camera clock minus side camera clock
-  double camera_yaw_error_rad = 0.0;      ///< the cameras' x axis off the kick direction
-  Vec3 side_origin_m{0.8, 0.0, -0.05};    ///< each view's origin in the video frame
+  double noise_m = 0.003;               ///< tracking noise, 1 sigma per image axis
+  double clock_offset_s = 0.4321;       ///< side video time minus truth (IMU) time
+  double front_minus_side_s = 0.0123;   ///< front camera clock minus side camera clock
+  double camera_yaw_error_rad = 0.0;    ///< the cameras' x axis off the kick direction
+  Vec3 side_origin_m{0.8, 0.0, -0.05};  ///< each view's origin in the video frame
   Vec3 front_origin_m{0.0, -0.3, 0.02};
-  double scale_to_m = 1.0;                ///< file units: metres / scale_to_m
+  double scale_to_m = 1.0;  ///< file units: metres / scale_to_m
   ViewMapping side{{0, 1.0}, {2, 1.0}};
   ViewMapping front{{1, 1.0}, {2, 1.0}};
-  Delimiter delimiter = Delimiter::tab;   ///< not automatic
+  Delimiter delimiter = Delimiter::tab;  ///< not automatic
   bool decimal_comma = false;
   std::string track_name = "mass_A";
   std::uint64_t seed = 1;
@@ -55,9 +55,9 @@ struct VideoExportSettings {
 
 struct VideoExport {
   std::string side_text, front_text;
-  double time_offset_s = 0.0;          ///< side video time minus truth time
+  double time_offset_s = 0.0;  ///< side video time minus truth time
   double front_minus_side_s = 0.0;
-  double heading_rad = 0.0;            ///< truth world -> video frame rotation about z
+  double heading_rad = 0.0;  ///< truth world -> video frame rotation about z
   std::size_t side_frames = 0, front_frames = 0;
 };
 

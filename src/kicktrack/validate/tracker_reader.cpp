@@ -45,10 +45,14 @@ std::vector<Line> split_lines(const std::string& text) {
 
 char delimiter_char(Delimiter d) {
   switch (d) {
-    case Delimiter::tab: return '\t';
-    case Delimiter::comma: return ',';
-    case Delimiter::semicolon: return ';';
-    default: return ' ';
+    case Delimiter::tab:
+      return '\t';
+    case Delimiter::comma:
+      return ',';
+    case Delimiter::semicolon:
+      return ';';
+    default:
+      return ' ';
   }
 }
 
@@ -132,8 +136,9 @@ TrackerTrack parse_tracker_export(const std::string& text, const std::string& so
 
   const bool multi = trim(lines[i].text).rfind("#multi:", 0) == 0;
   if (multi) ++i;
-  if (i + 1 >= lines.size()) throw InputError(where(lines[i < lines.size() ? i : i - 1].number),
-                                              "the file ends before the column names of the Tracker export");
+  if (i + 1 >= lines.size())
+    throw InputError(where(lines[i < lines.size() ? i : i - 1].number),
+                     "the file ends before the column names of the Tracker export");
   // The name line, unless the file starts with the column names (data copied from the table).
   const Line* names_line = &lines[i];
   const Line* columns_line = &lines[i + 1];
@@ -147,14 +152,14 @@ TrackerTrack parse_tracker_export(const std::string& text, const std::string& so
     columns_line = &lines[i];
   }
   if (delim == Delimiter::automatic) delim = detect_delimiter(columns_line->text);
-  const bool decimal_comma_allowed =
-      settings.decimal == DecimalSeparator::comma ||
-      (settings.decimal == DecimalSeparator::automatic && delim != Delimiter::comma);
+  const bool decimal_comma_allowed = settings.decimal == DecimalSeparator::comma ||
+                                     (settings.decimal == DecimalSeparator::automatic && delim != Delimiter::comma);
 
   const std::vector<std::string> columns = split_cells(columns_line->text, delim);
   if (columns.empty() || columns.front() != "t")
-    throw InputError(where(columns_line->number), "expected the column names of a Tracker export starting with 't', got '" +
-                                                      trim(columns_line->text) + "'");
+    throw InputError(
+        where(columns_line->number),
+        "expected the column names of a Tracker export starting with 't', got '" + trim(columns_line->text) + "'");
 
   TrackerTrack track;
   track.source = source;
@@ -168,12 +173,13 @@ TrackerTrack parse_tracker_export(const std::string& text, const std::string& so
         track.tracks_in_file.push_back(names[c]);
         starts.push_back(c);
       }
-    if (track.tracks_in_file.empty()) throw InputError(where(names_line->number), "expected the track names after '#multi:'");
+    if (track.tracks_in_file.empty())
+      throw InputError(where(names_line->number), "expected the track names after '#multi:'");
     std::size_t k = track.tracks_in_file.size();
     if (settings.track.empty()) {
       if (track.tracks_in_file.size() > 1)
         throw InputError({source, {}, {}}, "the export holds several tracks (" + join_names(track.tracks_in_file) +
-                                                "): choose one by name");
+                                               "): choose one by name");
       k = 0;
     } else {
       for (std::size_t n = 0; n < track.tracks_in_file.size(); ++n)
@@ -237,7 +243,8 @@ TrackerTrack parse_tracker_export(const std::string& text, const std::string& so
     track.line.push_back(ln.number);
   }
   if (track.t_s.empty())
-    throw InputError({source, {}, {}}, "no marked frames" + (track.name.empty() ? "" : " for track '" + track.name + "'"));
+    throw InputError({source, {}, {}},
+                     "no marked frames" + (track.name.empty() ? "" : " for track '" + track.name + "'"));
   return track;
 }
 

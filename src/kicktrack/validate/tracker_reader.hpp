@@ -31,7 +31,7 @@ enum class Delimiter {
   automatic,  ///< from the column-name line: tab if it has one, else semicolon, else comma, else spaces
   tab,
   comma,
-  space,      ///< one or more spaces or tabs
+  space,  ///< one or more spaces or tabs
   semicolon,
 };
 

@@ -45,14 +45,15 @@ struct ViewSampler {
 void check_view(const TrackerTrack& v, const TwoViewSettings& s, const char* role) {
   if (v.size() < s.min_frames)
     throw InputError({v.source, {}, {}}, std::string("the ") + role + " view has only " + std::to_string(v.size()) +
-                                             " marked frames; at least " + std::to_string(s.min_frames) + " are needed");
+                                             " marked frames; at least " + std::to_string(s.min_frames) +
+                                             " are needed");
   const double dt = median_step_s(v.t_s);
   for (std::size_t k = 0; k + 1 < v.size(); ++k)
     if (v.t_s[k + 1] - v.t_s[k] > s.max_gap_s + 0.5 * dt)
-      throw InputError({v.source, v.line[k + 1], {}},
-                       std::string("the ") + role + " view has a gap of " + std::to_string(v.t_s[k + 1] - v.t_s[k]) +
-                           " s without marked frames before this line (at most " + std::to_string(s.max_gap_s) +
-                           " s is bridged)");
+      throw InputError({v.source, v.line[k + 1], {}}, std::string("the ") + role + " view has a gap of " +
+                                                          std::to_string(v.t_s[k + 1] - v.t_s[k]) +
+                                                          " s without marked frames before this line (at most " +
+                                                          std::to_string(s.max_gap_s) + " s is bridged)");
 }
 
 }  // namespace
@@ -120,12 +121,13 @@ VideoTrajectory merge_views(const TrackerTrack& side, const TrackerTrack& front,
     search.step_s = 0.5 * std::min(dt_side, dt_front);
     search.min_overlap = std::max(s.min_frames, static_cast<std::size_t>(0.5 * dur / dt_side));
     const bool smooth = s.sync_cutoff_hz > 0.0 && std::min(1.0 / dt_side, 1.0 / dt_front) > 2.5 * s.sync_cutoff_hz;
-    const auto e = smooth ? estimate_offset(side.t_s, lowpass_zero_phase(zs, 1.0 / dt_side, s.sync_cutoff_hz), front.t_s,
-                                            lowpass_zero_phase(zf, 1.0 / dt_front, s.sync_cutoff_hz), search)
+    const auto e = smooth ? estimate_offset(side.t_s, lowpass_zero_phase(zs, 1.0 / dt_side, s.sync_cutoff_hz),
+                                            front.t_s, lowpass_zero_phase(zf, 1.0 / dt_front, s.sync_cutoff_hz), search)
                           : estimate_offset(side.t_s, zs, front.t_s, zf, search);
     if (!e)
-      throw InputError({front.source, {}, {}}, "cannot align the front view with the side view: they share too few "
-                                                "frames, or the common axis does not move");
+      throw InputError({front.source, {}, {}},
+                       "cannot align the front view with the side view: they share too few "
+                       "frames, or the common axis does not move");
     out.front_minus_side_s = e->offset_s;
     out.common_axis_correlation = e->correlation;
   } else {
@@ -145,8 +147,8 @@ VideoTrajectory merge_views(const TrackerTrack& side, const TrackerTrack& front,
   if (out.t_s.size() < s.min_frames)
     throw InputError({front.source, {}, {}}, "the front and side views share only " + std::to_string(out.t_s.size()) +
                                                  " frames after time alignment (front minus side " +
-                                                 std::to_string(tau) + " s); at least " +
-                                                 std::to_string(s.min_frames) + " are needed");
+                                                 std::to_string(tau) + " s); at least " + std::to_string(s.min_frames) +
+                                                 " are needed");
   const ViewSampler ss{side, s.side}, fs{front, s.front};
   std::vector<Vec3> ps(out.t_s.size()), pf(out.t_s.size());
   double mean_diff = 0.0;

@@ -55,27 +55,27 @@ struct TwoViewSettings {
   ViewMapping side{{0, 1.0}, {2, 1.0}};
   ViewMapping front{{1, 1.0}, {2, 1.0}};
   ViewSync sync = ViewSync::common_axis;
-  double front_minus_side_s = 0.0;            ///< used when sync == fixed
-  double sync_cutoff_hz = 12.0;               ///< low-pass of the common axis before correlating (0: none)
-  double max_common_axis_rms_m = 0.05;        ///< views disagreeing more than this on the common axis: error
-  double max_gap_s = 0.05;                    ///< longest run of unmarked frames bridged by interpolation
-  std::size_t min_frames = 20;                ///< fewest frames both views must share
+  double front_minus_side_s = 0.0;      ///< used when sync == fixed
+  double sync_cutoff_hz = 12.0;         ///< low-pass of the common axis before correlating (0: none)
+  double max_common_axis_rms_m = 0.05;  ///< views disagreeing more than this on the common axis: error
+  double max_gap_s = 0.05;              ///< longest run of unmarked frames bridged by interpolation
+  std::size_t min_frames = 20;          ///< fewest frames both views must share
 
   void validate() const;  ///< throws kt::InputError
 };
 
 /// The merged, unfiltered video trajectory and how the views were combined.
 struct VideoTrajectory {
-  std::vector<double> t_s;        ///< side-view clock, uniform
-  std::vector<Vec3> p_video_m;    ///< video frame (x forward, y left, z up), side view's origin on its axes
-  double rate_hz = 0.0;           ///< side view's frame rate
+  std::vector<double> t_s;      ///< side-view clock, uniform
+  std::vector<Vec3> p_video_m;  ///< video frame (x forward, y left, z up), side view's origin on its axes
+  double rate_hz = 0.0;         ///< side view's frame rate
   int common_axis = 2;
-  double front_minus_side_s = 0.0;             ///< front clock minus side clock
-  double front_minus_side_common_m = 0.0;      ///< origin offset on the common axis
-  double common_axis_rms_difference_m = 0.0;   ///< consistency of the two views after alignment
-  double common_axis_correlation = 1.0;        ///< r at the view offset (1 when fixed)
+  double front_minus_side_s = 0.0;            ///< front clock minus side clock
+  double front_minus_side_common_m = 0.0;     ///< origin offset on the common axis
+  double common_axis_rms_difference_m = 0.0;  ///< consistency of the two views after alignment
+  double common_axis_correlation = 1.0;       ///< r at the view offset (1 when fixed)
   std::size_t side_frames = 0, front_frames = 0;
-  std::string side_source, front_source;       ///< the files, for messages
+  std::string side_source, front_source;  ///< the files, for messages
 
   std::size_t size() const { return t_s.size(); }
 };

@@ -12,10 +12,8 @@ namespace {
 
 std::string num(double v, int digits = 3) {
   char buf[64];
-  if (std::abs(v) < 1e9)
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  else
-    std::snprintf(buf, sizeof buf, "%.4g", v);  // never a 300-digit number in a message
+  if (std::abs(v) < 1e9) std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  else std::snprintf(buf, sizeof buf, "%.4g", v);  // never a 300-digit number in a message
   return buf;
 }
 
@@ -68,8 +66,8 @@ void check_coverage(const VideoTrajectory& video, std::size_t k, const KickMetri
 }
 
 /// The video clock offset for one kick (video minus IMU) and the speed correlation there.
-TimeFit align_time(const io::AnalysisDir& imu, std::size_t k, const VideoTrajectory& video,
-                   const VideoKinematics& vk, const ValidationSettings& s) {
+TimeFit align_time(const io::AnalysisDir& imu, std::size_t k, const VideoTrajectory& video, const VideoKinematics& vk,
+                   const ValidationSettings& s) {
   const KickMetrics& kick = imu.kicks[k];
   const double fit_end = fit_end_s(imu.trajectory, kick, s);
   const double to_s = s.fit_window == FitWindow::whole_kick ? kick.end_s + s.correlation_pad_s : fit_end;
@@ -88,14 +86,18 @@ TimeFit align_time(const io::AnalysisDir& imu, std::size_t k, const VideoTraject
     search.step_s = 0.5 / video.rate_hz;
     search.min_overlap = in_kick;
     const auto e = estimate_offset(a.t_s, a.speed_mps, vk.t_s, vk.speed_mps, search);
-    if (!e) throw InputError({video.side_source, {}, {}}, "cannot correlate the video speed with " + kick_name(k, kick));
+    if (!e)
+      throw InputError({video.side_source, {}, {}}, "cannot correlate the video speed with " + kick_name(k, kick));
     // The best match at an end of the searched range means the true offset may lie
     // beyond it, where the video would not cover the fit window.
-    const bool at_edge = e->offset_s - search.tau_min_s < search.step_s || search.tau_max_s - e->offset_s < search.step_s;
+    const bool at_edge =
+        e->offset_s - search.tau_min_s < search.step_s || search.tau_max_s - e->offset_s < search.step_s;
     if (at_edge && search.tau_max_s - search.tau_min_s > 2.0 * search.step_s)
       throw InputError({video.side_source, {}, {}},
-                       "the video speed matches " + kick_name(k, kick) + " best at the edge of the offsets where it covers "
-                       "the kick from its start to " + num(fit_end) + " s (offset " + num(e->offset_s, 4) +
+                       "the video speed matches " + kick_name(k, kick) +
+                           " best at the edge of the offsets where it covers "
+                           "the kick from its start to " +
+                           num(fit_end) + " s (offset " + num(e->offset_s, 4) +
                            " s): the video probably starts too late or ends too early for this kick");
     fit.offset_s = e->offset_s;
     fit.correlation = e->correlation;
@@ -106,8 +108,9 @@ TimeFit align_time(const io::AnalysisDir& imu, std::size_t k, const VideoTraject
       const auto ti = first_crossing(a.t_s, a.speed_mps, s.motion_threshold_mps, a.t_s.front());
       const auto tv = first_crossing(vk.t_s, vk.speed_mps, s.motion_threshold_mps, vk.t_s.front());
       if (!ti) throw InputError({imu.dir.string(), {}, {}}, kick_name(k, kick) + " never reaches the motion threshold");
-      if (!tv) throw InputError({video.side_source, {}, {}}, "the video speed never reaches the motion threshold of " +
-                                                                 num(s.motion_threshold_mps) + " m/s");
+      if (!tv)
+        throw InputError({video.side_source, {}, {}}, "the video speed never reaches the motion threshold of " +
+                                                          num(s.motion_threshold_mps) + " m/s");
       fit.offset_s = *tv - *ti;
     }
     check_coverage(video, k, kick, fit_end, fit.offset_s);
@@ -144,7 +147,8 @@ void ValidationSettings::validate() const {
     throw InputError({}, "the pairing limits must be positive, the error limit at least the warning limit");
   if (!(motion_threshold_mps > 0.0)) throw InputError({}, "the motion threshold must be positive");
   if (!(correlation_pad_s >= 0.0)) throw InputError({}, "the correlation padding must not be negative");
-  if (!(min_correlation >= -1.0 && min_correlation <= 1.0)) throw InputError({}, "the minimum correlation must be in [-1, 1]");
+  if (!(min_correlation >= -1.0 && min_correlation <= 1.0))
+    throw InputError({}, "the minimum correlation must be in [-1, 1]");
   if (!(rest_window_s >= 0.0)) throw InputError({}, "the rest window must not be negative");
   if (!(fit_after_peak_s >= 0.0)) throw InputError({}, "the fit window after the peak speed must not be negative");
 }
@@ -152,19 +156,22 @@ void ValidationSettings::validate() const {
 namespace {
 
 /// Is the video of the IMU's kick? The clock offset and the peak speeds must agree (ValidationSettings).
-void check_pairing(KickValidation& r, const ValidationSettings& s, const std::string& video_src, const std::string& kick) {
+void check_pairing(KickValidation& r, const ValidationSettings& s, const std::string& video_src,
+                   const std::string& kick) {
   if (!(std::abs(r.time_offset_s) <= s.max_clock_offset_s))
-    throw InputError({video_src, {}, {}}, "the video clock is " + num(r.time_offset_s) + " s off the IMU's (more than " +
-                                              num(s.max_clock_offset_s) + " s): not a video of " + kick);
+    throw InputError({video_src, {}, {}}, "the video clock is " + num(r.time_offset_s) +
+                                              " s off the IMU's (more than " + num(s.max_clock_offset_s) +
+                                              " s): not a video of " + kick);
   const double err = std::abs(r.peak_speed_error_pct);
   if (!(err <= s.max_peak_speed_pct))
-    throw InputError({video_src, {}, {}}, "the video's peak speed " + num(r.video.peak_speed_mps) + " m/s and the IMU's " +
-                                              num(r.imu.peak_speed_mps) + " m/s differ by " + num(err) +
-                                              " %: the video is not of " + kick);
+    throw InputError({video_src, {}, {}}, "the video's peak speed " + num(r.video.peak_speed_mps) +
+                                              " m/s and the IMU's " + num(r.imu.peak_speed_mps) + " m/s differ by " +
+                                              num(err) + " %: the video is not of " + kick);
   if (err > s.warn_peak_speed_pct)
-    r.warnings.push_back({"pairing_peak_speed",
-                          "the IMU and video peak speeds differ by " + num(err) + " %: check that the video shows " + kick,
-                          r.kick_start_s});
+    r.warnings.push_back(
+        {"pairing_peak_speed",
+         "the IMU and video peak speeds differ by " + num(err) + " %: check that the video shows " + kick,
+         r.kick_start_s});
 }
 
 }  // namespace
@@ -175,8 +182,9 @@ KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& 
   if (imu.kicks.empty()) throw InputError({imu_src, {}, {}}, "the analysis found no kick to validate");
   if (imu.trajectory.size() < 3) throw InputError({imu_src, {}, {}}, "the analysis has no trajectory");
   if (s.kick_index && *s.kick_index >= imu.kicks.size())
-    throw InputError({imu_src, {}, {}}, "there is no kick " + std::to_string(*s.kick_index + 1) + "; the analysis has " +
-                                            std::to_string(imu.kicks.size()) + " (numbered from 1)");
+    throw InputError({imu_src, {}, {}}, "there is no kick " + std::to_string(*s.kick_index + 1) +
+                                            "; the analysis has " + std::to_string(imu.kicks.size()) +
+                                            " (numbered from 1)");
   const VideoKinematics vk = video_kinematics(video, s.video_cutoff_hz);
 
   // Which kick, and the clock offset: the requested kick, or the best-correlated one.
@@ -203,10 +211,10 @@ KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& 
                          num(best->correlation) + " (at least " + num(s.min_correlation) +
                          " expected): wrong files, wrong view mapping, or the views do not show this kick");
   if (best->correlation < s.min_correlation)
-    r.warnings.push_back({"weak_speed_correlation",
-                          "the IMU and video speed profiles correlate only with r = " + num(best->correlation) +
-                              " at the chosen offset",
-                          kick.start_s});
+    r.warnings.push_back(
+        {"weak_speed_correlation",
+         "the IMU and video speed profiles correlate only with r = " + num(best->correlation) + " at the chosen offset",
+         kick.start_s});
   const double fit_end = fit_end_s(imu.trajectory, kick, s);
   check_coverage(video, r.kick_index, kick, fit_end, best->offset_s);
   if (kick.end_s + best->offset_s > video.t_s.back() + 0.5 / video.rate_hz)
@@ -251,7 +259,8 @@ KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& 
   r.compared_until_s = r.t_s.back();
   Vec3 origin = r.space.origin == OriginAlignment::rest_before_kick ? r.space.video_anchor_m : Vec3(Vec3::Zero());
   if (r.space.origin == OriginAlignment::least_squares) {
-    const SpatialAlignment rest_anchor = align_space(r.p_imu_m, r.p_video_m, r.in_kick, fit, rest, OriginAlignment::rest_before_kick);
+    const SpatialAlignment rest_anchor =
+        align_space(r.p_imu_m, r.p_video_m, r.in_kick, fit, rest, OriginAlignment::rest_before_kick);
     origin = rest_anchor.video_anchor_m;
   }
   const Mat3 R = r.space.R_video_imu();
@@ -262,9 +271,9 @@ KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& 
   }
   if (r.space.mirrored_fits_better)
     r.warnings.push_back({"video_axes_mirrored",
-                          "a mirrored video frame fits the IMU path better (RMS " + num(r.space.mirrored_rms_residual_m) +
-                              " m against " + num(r.space.horizontal_rms_residual_m) +
-                              " m): check the sign of the view mappings",
+                          "a mirrored video frame fits the IMU path better (RMS " +
+                              num(r.space.mirrored_rms_residual_m) + " m against " +
+                              num(r.space.horizontal_rms_residual_m) + " m): check the sign of the view mappings",
                           kick.start_s});
 
   // The comparison over the kick.

@@ -58,13 +58,13 @@ struct ValidationSettings {
   double motion_threshold_mps = 0.5;  ///< start of motion, for TimeAlignment::motion_start
   double correlation_pad_s = 0.3;     ///< IMU samples this long before (and after) the fit window join the correlation
   FitWindow fit_window = FitWindow::start_to_peak;
-  double fit_after_peak_s = 0.3;      ///< end of the fit window after the IMU's peak speed (start_to_peak)
+  double fit_after_peak_s = 0.3;  ///< end of the fit window after the IMU's peak speed (start_to_peak)
   /// A weaker speed correlation is an error (wrong kick or files, or a video too
   /// short). True matches give r > 0.99 on simulated kicks (both methods); a
   /// video ending before the peak speed matched a wrong offset with r = 0.84.
   double min_correlation = 0.9;
   OriginAlignment origin = OriginAlignment::rest_before_kick;
-  double rest_window_s = 0.1;         ///< the rest before the kick (origin alignment)
+  double rest_window_s = 0.1;  ///< the rest before the kick (origin alignment)
   /// Which kick of kicks.json (0-based); unset: the one whose speed profile
   /// matches the video best.
   std::optional<std::size_t> kick_index;
@@ -83,7 +83,7 @@ struct ValidationSettings {
 /// (computed by kt::kick_metrics on the common samples of [start_s, end_s]).
 struct SystemMetrics {
   double peak_speed_mps = 0.0;
-  double peak_speed_time_s = 0.0;   ///< IMU clock
+  double peak_speed_time_s = 0.0;  ///< IMU clock
   double backswing_height_m = 0.0;
   double backswing_top_time_s = 0.0;
   double path_length_m = 0.0;
@@ -92,12 +92,12 @@ struct SystemMetrics {
 struct KickValidation {
   std::size_t kick_index = 0;
   double kick_start_s = 0.0, kick_end_s = 0.0;  ///< IMU clock
-  double fit_end_s = 0.0;         ///< end of the offset and heading fit window (IMU clock)
-  double compared_until_s = 0.0;  ///< last common instant (kick_end_s unless the video ends earlier)
+  double fit_end_s = 0.0;                       ///< end of the offset and heading fit window (IMU clock)
+  double compared_until_s = 0.0;                ///< last common instant (kick_end_s unless the video ends earlier)
   TimeAlignment time_alignment = TimeAlignment::speed_correlation;
-  double time_offset_s = 0.0;        ///< video time (side view clock) minus IMU time
-  double speed_correlation = 0.0;    ///< r of the speed profiles at that offset
-  SpatialAlignment space;            ///< heading and origin
+  double time_offset_s = 0.0;      ///< video time (side view clock) minus IMU time
+  double speed_correlation = 0.0;  ///< r of the speed profiles at that offset
+  SpatialAlignment space;          ///< heading and origin
   Vec3 kick_direction_video = Vec3::UnitX();
   // The video as merged (summary of two_views).
   double video_rate_hz = 0.0;
@@ -109,15 +109,15 @@ struct KickValidation {
   std::vector<std::uint8_t> in_kick;  ///< 1 for samples in [start_s, end_s]
   // Comparison over the kick.
   SystemMetrics imu, video;
-  double peak_speed_error_pct = 0.0;       ///< 100 (imu - video) / video
+  double peak_speed_error_pct = 0.0;  ///< 100 (imu - video) / video
   double backswing_height_error_pct = 0.0;
   double path_length_error_pct = 0.0;
-  double position_rmse_m = 0.0;            ///< sqrt(mean |p_imu - p_video|^2)
+  double position_rmse_m = 0.0;  ///< sqrt(mean |p_imu - p_video|^2)
   Vec3 position_rmse_axis_m = Vec3::Zero();
-  double velocity_rmse_mps = 0.0;          ///< sqrt(mean |v_imu - v_video|^2)
+  double velocity_rmse_mps = 0.0;                 ///< sqrt(mean |v_imu - v_video|^2)
   double velocity_rmse_kick_direction_mps = 0.0;  ///< of the velocity component along the kick direction
-  double speed_rmse_mps = 0.0;             ///< of |v|
-  std::array<BlandAltman, 3> bland_altman;  ///< position per axis, IMU minus video
+  double speed_rmse_mps = 0.0;                    ///< of |v|
+  std::array<BlandAltman, 3> bland_altman;        ///< position per axis, IMU minus video
   std::size_t samples_in_kick = 0;
   std::vector<Warning> warnings;
 };
@@ -134,9 +134,9 @@ struct SetSummary {
   double path_length_imu_m = 0.0, path_length_video_m = 0.0;  ///< means
   double position_rmse_m = 0.0, velocity_rmse_mps = 0.0, velocity_rmse_kick_direction_mps = 0.0;
   double peak_speed_imu_mps = 0.0, peak_speed_video_mps = 0.0;
-  double peak_speed_abs_error_pct = 0.0;        ///< mean of |error|
+  double peak_speed_abs_error_pct = 0.0;  ///< mean of |error|
   double backswing_height_imu_m = 0.0, backswing_height_video_m = 0.0;
-  double backswing_height_abs_error_pct = 0.0;  ///< mean of |error|
+  double backswing_height_abs_error_pct = 0.0;                     ///< mean of |error|
   std::optional<std::array<RepeatedMeasuresLoa, 3>> position_loa;  ///< >= 2 kicks
   std::optional<BlandAltman> peak_speed_ba, backswing_height_ba;   ///< >= 3 kicks
 };

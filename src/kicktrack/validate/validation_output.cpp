@@ -1,9 +1,9 @@
 #include "kicktrack/validate/validation_output.hpp"
 
-#include <cmath>
-#include <stdexcept>
 #include <fmt/format.h>
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace kt::validate {
 
@@ -16,9 +16,12 @@ json vec(const Vec3& v) { return json::array({num(v.x()), num(v.y()), num(v.z())
 
 const char* alignment_name(TimeAlignment a) {
   switch (a) {
-    case TimeAlignment::speed_correlation: return "speed_correlation";
-    case TimeAlignment::motion_start: return "motion_start";
-    default: return "fixed";
+    case TimeAlignment::speed_correlation:
+      return "speed_correlation";
+    case TimeAlignment::motion_start:
+      return "motion_start";
+    default:
+      return "fixed";
   }
 }
 
@@ -31,7 +34,8 @@ json ba_json(const BlandAltman& b, const char* unit) {
   j["outside_pct"] = num(b.outside_pct);
   j["sd_" + u] = num(b.sd);
   j["n"] = b.n;
-  j["proportional_bias"] = {{"slope", num(b.slope)}, {"intercept_" + u, num(b.intercept)}, {"slope_se", num(b.slope_se)}};
+  j["proportional_bias"] = {
+      {"slope", num(b.slope)}, {"intercept_" + u, num(b.intercept)}, {"slope_se", num(b.slope_se)}};
   return j;
 }
 
@@ -123,10 +127,14 @@ std::string set_json(const std::vector<KickValidation>& kicks, const std::vector
     const char* names[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
       const RepeatedMeasuresLoa& r = (*s.position_loa)[a];
-      loa[names[a]] = {{"bias_m", num(r.bias)},           {"loa_lower_m", num(r.loa_lower)},
-                       {"loa_upper_m", num(r.loa_upper)}, {"sd_within_m", num(r.sd_within)},
-                       {"sd_between_m", num(r.sd_between)}, {"sd_total_m", num(r.sd_total)},
-                       {"kicks", r.subjects},             {"samples", r.observations}};
+      loa[names[a]] = {{"bias_m", num(r.bias)},
+                       {"loa_lower_m", num(r.loa_lower)},
+                       {"loa_upper_m", num(r.loa_upper)},
+                       {"sd_within_m", num(r.sd_within)},
+                       {"sd_between_m", num(r.sd_between)},
+                       {"sd_total_m", num(r.sd_total)},
+                       {"kicks", r.subjects},
+                       {"samples", r.observations}};
     }
     m["repeated_measures_loa"] = loa;
   }
@@ -135,8 +143,11 @@ std::string set_json(const std::vector<KickValidation>& kicks, const std::vector
   j["summary"] = m;
   j["failed"] = json::array();
   for (const FailedKick& f : failed)
-    j["failed"].push_back({{"imu_dir", f.inputs.imu_dir}, {"side", f.inputs.side_file}, {"front", f.inputs.front_file},
-                           {"label", f.inputs.label}, {"error", f.error}});
+    j["failed"].push_back({{"imu_dir", f.inputs.imu_dir},
+                           {"side", f.inputs.side_file},
+                           {"front", f.inputs.front_file},
+                           {"label", f.inputs.label},
+                           {"error", f.error}});
   return j.dump(2) + "\n";
 }
 
@@ -149,9 +160,10 @@ std::string aligned_csv(const KickValidation& k) {
     if (!(std::isfinite(k.t_s[i]) && std::isfinite(k.time_offset_s) && pi.allFinite() && pv.allFinite() &&
           vi.allFinite() && vv.allFinite()))  // no output holds NaN or inf
       throw std::logic_error(fmt::format("aligned.csv: row {} is not finite", i + 1));
-    out += fmt::format("{:.6f},{:.6f},{:d},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f}\n",
-                       k.t_s[i], k.t_s[i] + k.time_offset_s, k.in_kick[i], pi.x(), pi.y(), pi.z(), pv.x(), pv.y(),
-                       pv.z(), vi.x(), vi.y(), vi.z(), vv.x(), vv.y(), vv.z());
+    out += fmt::format(
+        "{:.6f},{:.6f},{:d},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f}\n",
+        k.t_s[i], k.t_s[i] + k.time_offset_s, k.in_kick[i], pi.x(), pi.y(), pi.z(), pv.x(), pv.y(), pv.z(), vi.x(),
+        vi.y(), vi.z(), vv.x(), vv.y(), vv.z());
   }
   return out;
 }
@@ -167,20 +179,21 @@ std::string table1_text(const std::vector<KickValidation>& kicks, const std::vec
   for (std::size_t i = 0; i < kicks.size(); ++i) {
     const KickValidation& k = kicks[i];
     const std::string name = inputs[i].label.empty() ? std::to_string(i + 1) : inputs[i].label;
-    out += fmt::format("{:<16} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>7.1f} {:>7.3f} {:>7.3f} {:>7.1f}\n",
-                       name.substr(0, 16), k.imu.path_length_m, k.video.path_length_m, k.position_rmse_m,
-                       k.velocity_rmse_mps, k.velocity_rmse_kick_direction_mps, k.imu.peak_speed_mps,
-                       k.video.peak_speed_mps, k.peak_speed_error_pct, k.imu.backswing_height_m,
-                       k.video.backswing_height_m, k.backswing_height_error_pct);
+    out += fmt::format(
+        "{:<16} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>7.1f} {:>7.3f} {:>7.3f} {:>7.1f}\n",
+        name.substr(0, 16), k.imu.path_length_m, k.video.path_length_m, k.position_rmse_m, k.velocity_rmse_mps,
+        k.velocity_rmse_kick_direction_mps, k.imu.peak_speed_mps, k.video.peak_speed_mps, k.peak_speed_error_pct,
+        k.imu.backswing_height_m, k.video.backswing_height_m, k.backswing_height_error_pct);
   }
-  out += fmt::format("{:<16} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>7.1f} {:>7.3f} {:>7.3f} {:>7.1f}\n",
-                     "mean (|err|)", s.path_length_imu_m, s.path_length_video_m, s.position_rmse_m, s.velocity_rmse_mps,
-                     s.velocity_rmse_kick_direction_mps, s.peak_speed_imu_mps, s.peak_speed_video_mps,
-                     s.peak_speed_abs_error_pct, s.backswing_height_imu_m, s.backswing_height_video_m,
-                     s.backswing_height_abs_error_pct);
+  out += fmt::format(
+      "{:<16} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>7.1f} {:>7.3f} {:>7.3f} {:>7.1f}\n",
+      "mean (|err|)", s.path_length_imu_m, s.path_length_video_m, s.position_rmse_m, s.velocity_rmse_mps,
+      s.velocity_rmse_kick_direction_mps, s.peak_speed_imu_mps, s.peak_speed_video_mps, s.peak_speed_abs_error_pct,
+      s.backswing_height_imu_m, s.backswing_height_video_m, s.backswing_height_abs_error_pct);
   // Yu et al. 2022, Table 1 (10 instep kicks); its velocity RMSE is "in the direction of the kick" (sec. 3.2).
-  out += fmt::format("{:<16} {:>8.3f} {:>8} {:>8.3f} {:>8} {:>8.3f} {:>8.3f} {:>8.3f} {:>7.1f} {:>7.3f} {:>7.3f} {:>7.1f}\n",
-                     "paper (n = 10)", 3.63, "-", 0.07, "-", 0.034, 7.468, 7.409, 4.0, 0.741, 0.756, 2.8);
+  out += fmt::format(
+      "{:<16} {:>8.3f} {:>8} {:>8.3f} {:>8} {:>8.3f} {:>8.3f} {:>8.3f} {:>7.1f} {:>7.3f} {:>7.3f} {:>7.1f}\n",
+      "paper (n = 10)", 3.63, "-", 0.07, "-", 0.034, 7.468, 7.409, 4.0, 0.741, 0.756, 2.8);
   if (s.position_loa) {
     out += "Repeated-measures 95% limits of agreement of position (Bland & Altman 2007), IMU minus video:\n";
     const char* names[3] = {"x", "y", "z"};

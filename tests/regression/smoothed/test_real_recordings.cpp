@@ -15,7 +15,9 @@ namespace {
 
 const std::string kRoot = KICKTRACK_SHARED_DATA;
 
-double closure(const ImuRecording& rec) { return real::closure_error_m(reconstruct_smoothed(rec, SmoothedSettings{}).trajectory); }
+double closure(const ImuRecording& rec) {
+  return real::closure_error_m(reconstruct_smoothed(rec, SmoothedSettings{}).trajectory);
+}
 
 // Regression bounds at the measured closure plus ~20-40 % (docs/method-smoothed.md
 // section 8: short_walk 0.082 m, long_walk 0.237 m, openshoe 0.419 m; x-io's own
@@ -49,7 +51,8 @@ TEST(SmoothedReal, GaitmapHeadingFollowsMocap) {
 TEST(SmoothedReal, NoiseModelWarningOnlyWhereTheModelIsWrong) {
   auto warned = [](const ImuRecording& rec) {
     const Reconstruction r = reconstruct_smoothed(rec, SmoothedSettings{});
-    return std::any_of(r.warnings.begin(), r.warnings.end(), [](const Warning& w) { return w.code == "noise_model_inflated"; });
+    return std::any_of(r.warnings.begin(), r.warnings.end(),
+                       [](const Warning& w) { return w.code == "noise_model_inflated"; });
   };
   EXPECT_TRUE(warned(real::read_gaitmap(kRoot, true)));
   EXPECT_FALSE(warned(real::read_xio(kRoot, "short_walk")));
@@ -81,14 +84,16 @@ namespace {
 // Bounds at the measured error plus ~40 % (bench_real prints the table); the
 // runs need the running-stance detection (without it 2.0-9.1 m).
 TEST(SmoothedReal, PyshoeViconWalksAndRunsFollowVicon) {
-  const std::map<std::string, double> bound_m = {
-      {"2017-12-15-17-59-19", 0.08}, {"2017-12-15-17-59-50", 0.19}, {"2017-12-15-18-00-13", 0.07}, {"2017-12-15-18-00-40", 0.18},
-      {"2017-12-15-18-01-18", 0.15}, {"2017-12-15-18-01-51", 0.18}, {"2017-12-15-18-02-28", 0.17}, {"2017-12-15-18-03-05", 0.2},
-      {"2018-02-09-11-29-43", 0.11}, {"2018-02-09-11-32-01", 0.1}};
+  const std::map<std::string, double> bound_m = {{"2017-12-15-17-59-19", 0.08}, {"2017-12-15-17-59-50", 0.19},
+                                                 {"2017-12-15-18-00-13", 0.07}, {"2017-12-15-18-00-40", 0.18},
+                                                 {"2017-12-15-18-01-18", 0.15}, {"2017-12-15-18-01-51", 0.18},
+                                                 {"2017-12-15-18-02-28", 0.17}, {"2017-12-15-18-03-05", 0.2},
+                                                 {"2018-02-09-11-29-43", 0.11}, {"2018-02-09-11-32-01", 0.1}};
   double sum = 0.0;
   for (const real::PyshoeTrial& t : real::pyshoe_trials()) {
     const Reconstruction r = reconstruct_smoothed(real::read_pyshoe(kRoot, t.name), SmoothedSettings{});
-    const double err = real::aligned_mean_horizontal_error_m(r.trajectory.p_world_m, real::read_pyshoe_truth(kRoot, t.name).vicon_m);
+    const double err =
+        real::aligned_mean_horizontal_error_m(r.trajectory.p_world_m, real::read_pyshoe_truth(kRoot, t.name).vicon_m);
     EXPECT_LT(err, bound_m.at(t.name)) << t.name << " (" << t.motion << ")";
     sum += err;
   }

@@ -113,7 +113,8 @@ TEST(RunupScenario, StanceFootRollsButHardlyMoves) {
       EXPECT_LT(still, 1.0) << "seed " << seed << " stance " << i;
       // A sharp heel strike: several g within 25 ms of touchdown, and the pitch rate of the push off.
       double f_peak = 0.0, w_peak = 0.0;
-      for (double t = td - 0.025; t <= td + 0.025; t += 0.0005) f_peak = std::max(f_peak, specific_force_g(sim.plan, t));
+      for (double t = td - 0.025; t <= td + 0.025; t += 0.0005)
+        f_peak = std::max(f_peak, specific_force_g(sim.plan, t));
       for (double t = ho; t <= to; t += 0.001) w_peak = std::max(w_peak, gyro(sim.plan, t).norm());
       EXPECT_GT(f_peak, 4.0) << "seed " << seed << " stance " << i;
       EXPECT_LT(f_peak, 30.0) << "seed " << seed << " stance " << i;

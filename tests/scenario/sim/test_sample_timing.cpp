@@ -38,7 +38,7 @@ void mean_over(const MotionPlan& plan, double a, double b, const Vec3& clip, Vec
 }
 
 TEST(SampleTiming, SamplesAreMeansOverTheIntervalEndingAtTheStamp) {
-  SimulationSettings s = noiseless("hard");  // fast swing: the window matters
+  SimulationSettings s = noiseless("hard");                                     // fast swing: the window matters
   s.sensor.accel_analog_clip_min_g = s.sensor.accel_analog_clip_max_g = 500.0;  // only the 16-bit limit
   const Simulation sim = simulate(31, s);
   const double dt = 1.0 / s.sensor.rate_hz;
@@ -89,8 +89,10 @@ TEST(SampleTiming, TheLowPassDelaysTheSamplesByItsGroupDelay) {
       if (u >= t - dt - 0.5 * h) mean += 0.5 * (y + y1) * h / dt;
       y = y1;
     }
-    for (int a = 0; a < 3; ++a) EXPECT_NEAR(sim.recording.accel_mps2[k][a], mean[a], 0.5 * lsb_a + 0.02) << "sample " << k;
-    max_gap_lsb = std::max(max_gap_lsb, (sim.recording.accel_mps2[k] - plain.recording.accel_mps2[k]).cwiseAbs().maxCoeff() / lsb_a);
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(sim.recording.accel_mps2[k][a], mean[a], 0.5 * lsb_a + 0.02) << "sample " << k;
+    max_gap_lsb = std::max(max_gap_lsb,
+                           (sim.recording.accel_mps2[k] - plain.recording.accel_mps2[k]).cwiseAbs().maxCoeff() / lsb_a);
     ++checked;
   }
   EXPECT_GT(checked, 20u);
@@ -115,7 +117,8 @@ TEST(SampleTiming, TheAnalogueClipActsBeforeTheAverage) {
       mean_over(sim.plan, sim.truth_t_s[k] - dt, sim.truth_t_s[k], clip, f, w);
       for (int a = 0; a < 3; ++a) {
         const double fs = std::min(clip[a], s.sensor.accel_full_scale_mps2());
-        EXPECT_LE(std::abs(sim.recording.accel_mps2[k][a]), fs + 0.5 * lsb_a + 1e-9) << "seed " << seed << " sample " << k;
+        EXPECT_LE(std::abs(sim.recording.accel_mps2[k][a]), fs + 0.5 * lsb_a + 1e-9)
+            << "seed " << seed << " sample " << k;
         // (the clip's kink costs the quadratures ~0.01 m/s², a tenth of the noise σ)
         if (std::abs(f[a]) < s.sensor.accel_full_scale_mps2()) {
           EXPECT_NEAR(sim.recording.accel_mps2[k][a], f[a], 0.5 * lsb_a + 0.03) << "seed " << seed << " sample " << k;

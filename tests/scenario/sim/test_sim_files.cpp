@@ -2,6 +2,7 @@
 // reproducibility, read-back through the readers, truth.json vs truth.csv.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -11,7 +12,6 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "kicktrack/io/read.hpp"
 #include "kicktrack/io/read_results.hpp"
@@ -130,7 +130,6 @@ TEST(SimulateFiles, TruthCsvUsesTheRecordedTimeStampsUnderJitter) {
   }
   fs::remove_all(dir);
 }
-
 
 // The runup and training files read back through the readers, and truth.json
 // lists every kick (with what it comes out of), every stance and every stride.

@@ -82,7 +82,8 @@ TEST(WhipKicks, RangesOverManySeeds) {
       EXPECT_LT(s.max_jump_g, 0.2) << "seed " << seed;
       // the knee extends fully but never past straight
       double knee_min = 1.0;
-      for (double t = 0.0; t < kick.motion.duration_s; t += 1e-4) knee_min = std::min(knee_min, kick.motion.knee_rad.eval(t).v);
+      for (double t = 0.0; t < kick.motion.duration_s; t += 1e-4)
+        knee_min = std::min(knee_min, kick.motion.knee_rad.eval(t).v);
       EXPECT_GT(knee_min * kRadToDeg, -0.5) << "seed " << seed;
       EXPECT_LT(knee_min * kRadToDeg, 4.5) << "seed " << seed;
     }

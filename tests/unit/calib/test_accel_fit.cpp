@@ -101,8 +101,7 @@ TEST(FullModel, CovarianceMatchesNumericalJacobian) {
   }
   const Eigen::MatrixXd JtJ = J.transpose() * J;
   const Eigen::MatrixXd expected = JtJ.inverse() * s2;
-  for (int r = 0; r < 9; ++r)
-    EXPECT_NEAR(fit.covariance(r, r), expected(r, r), 1e-4 * expected(r, r));
+  for (int r = 0; r < 9; ++r) EXPECT_NEAR(fit.covariance(r, r), expected(r, r), 1e-4 * expected(r, r));
 }
 
 TEST(FullModel, TooFewPosesIsInputError) {
@@ -111,11 +110,11 @@ TEST(FullModel, TooFewPosesIsInputError) {
 }
 
 TEST(Coverage, SixAxisPosesAndOnePlane) {
-  const std::vector<Vec3> six = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(),
-                                 -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
+  const std::vector<Vec3> six = {Vec3::UnitX(),  -Vec3::UnitX(), Vec3::UnitY(),
+                                 -Vec3::UnitY(), Vec3::UnitZ(),  -Vec3::UnitZ()};
   const SphereCoverage c = sphere_coverage(six);
   EXPECT_NEAR(c.min_eigenvalue, 1.0 / 3.0, 1e-12);
-  EXPECT_EQ(c.octants_covered, 4);  // a 0 component counts as positive: +x,+y,+z share one octant
+  EXPECT_EQ(c.octants_covered, 4);                     // a 0 component counts as positive: +x,+y,+z share one octant
   EXPECT_NEAR(c.largest_empty_cap_deg, 54.7356, 1.0);  // acos(1/sqrt(3))
   std::vector<Vec3> ring;
   for (int i = 0; i < 12; ++i) ring.emplace_back(std::cos(i * 0.5236), std::sin(i * 0.5236), 0.0);

@@ -71,7 +71,7 @@ TEST_F(AnalyzeCalibrationCli, AppliesTheCalibrationAndRejectsBadOnes) {
   const CliRun plain = cli("analyze " + kick + " --out " + (dir_ / "plain").string());
   ASSERT_EQ(plain.rc, 0) << plain.err;
   const CliRun cal = cli("analyze " + kick + " --calibration " + (dir_ / "cal30.json").string() + " --out " +
-                      (dir_ / "calibrated").string());
+                         (dir_ / "calibrated").string());
   ASSERT_EQ(cal.rc, 0) << cal.err;
   const nlohmann::json ktruth = read_json(dir_ / "kick-43" / "truth.json");
   const nlohmann::json kp = read_json(dir_ / "plain" / "kicks.json");
@@ -88,24 +88,23 @@ TEST_F(AnalyzeCalibrationCli, AppliesTheCalibrationAndRejectsBadOnes) {
 
   // A calibration made at another range: a clear error, nothing written.
   const fs::path out16 = dir_ / "wrong-range";
-  const CliRun wrong = cli("analyze " + kick + " --calibration " + (dir_ / "cal16.json").string() + " --out " +
-                        out16.string());
+  const CliRun wrong =
+      cli("analyze " + kick + " --calibration " + (dir_ / "cal16.json").string() + " --out " + out16.string());
   EXPECT_EQ(wrong.rc, 1);
   EXPECT_NE(wrong.err.find("cal16.json"), std::string::npos) << wrong.err;
   EXPECT_NE(wrong.err.find("±16 g"), std::string::npos) << wrong.err;
   EXPECT_FALSE(fs::exists(out16));
 
   // A broken calibration file: an error naming it, nothing written.
-  {
-    std::ofstream(dir_ / "broken.json") << R"({"kicktrack_calibration": 1, "accel": {"scale": [1, 1]}})";
-  }
+  { std::ofstream(dir_ / "broken.json") << R"({"kicktrack_calibration": 1, "accel": {"scale": [1, 1]}})"; }
   const fs::path outb = dir_ / "broken";
-  const CliRun broken = cli("analyze " + kick + " --calibration " + (dir_ / "broken.json").string() + " --out " +
-                         outb.string());
+  const CliRun broken =
+      cli("analyze " + kick + " --calibration " + (dir_ / "broken.json").string() + " --out " + outb.string());
   EXPECT_EQ(broken.rc, 1);
   EXPECT_NE(broken.err.find("broken.json"), std::string::npos) << broken.err;
   EXPECT_FALSE(fs::exists(outb));
-  for (const auto& e : fs::directory_iterator(dir_)) EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos);
 }
 
 TEST_F(AnalyzeCalibrationCli, SimulateCalibrationScenario) {

@@ -94,8 +94,8 @@ TEST_P(GyroRoundTrip, TurnsBetweenPosesGiveTheGyroMatrix) {
   EXPECT_LT(c.gyro_residual_rms_after_rad, 0.1 * c.gyro_residual_rms_before_rad);
   // Applied, a turn integrates to the rotation between the poses' gravity directions.
   const ImuRecording fixed = apply_calibration(s.recording, c);
-  EXPECT_LT((fixed.gyro_radps[s.recording.size() / 2] - c.gyro_matrix * (s.recording.gyro_radps[s.recording.size() / 2] -
-                                                                          c.gyro_bias_radps))
+  EXPECT_LT((fixed.gyro_radps[s.recording.size() / 2] -
+             c.gyro_matrix * (s.recording.gyro_radps[s.recording.size() / 2] - c.gyro_bias_radps))
                 .norm(),
             1e-12);
 }
@@ -223,13 +223,9 @@ TEST(Json, BadFilesAreInputErrors) {
   const std::string dir = ::testing::TempDir();
   EXPECT_THROW(load_calibration(dir + "/does-not-exist.json"), InputError);
   const std::string bad = dir + "/kt_calib_bad.json";
-  {
-    std::ofstream(bad) << "{ not json";
-  }
+  { std::ofstream(bad) << "{ not json"; }
   EXPECT_THROW(load_calibration(bad), InputError);
-  {
-    std::ofstream(bad) << R"({"kicktrack_calibration": 1, "accel": {"bias_mps2": [0, 0]}})";
-  }
+  { std::ofstream(bad) << R"({"kicktrack_calibration": 1, "accel": {"bias_mps2": [0, 0]}})"; }
   try {
     load_calibration(bad);
     FAIL() << "expected InputError";

@@ -47,7 +47,7 @@ TEST(KickSensor, CalibrationOfTheKickSensorRecoversTheSpecificForce) {
     peak = std::max(peak, f_c.norm());
   }
   EXPECT_LT(worst_fixed, 1.0);
-  EXPECT_GT(worst_raw, 3.0);  // without calibration the errors are far larger
+  EXPECT_GT(worst_raw, 3.0);        // without calibration the errors are far larger
   EXPECT_GT(peak, 5.0 * test::kG);  // a real kick, not only still samples
   // Gyro: the bias is removed (scale and misalignment are not estimated).
   EXPECT_LT((c.gyro_bias_radps - kick.errors.gyro_bias_radps).cwiseAbs().maxCoeff(), 0.02 * kDegToRad);

@@ -2,11 +2,11 @@
 // Helpers for the io tests: temporary files and checks of InputError locations.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
-#include <unistd.h>
 
 #include "kicktrack/core/error.hpp"
 
@@ -59,7 +59,8 @@ inline void expect_input_error(const std::function<void()>& f, const std::string
       EXPECT_EQ(*e.where().line, line) << msg;
       EXPECT_NE(msg.find(file + ":" + std::to_string(line) + ":"), std::string::npos) << msg;
     }
-    EXPECT_NE(msg.find(expect_text), std::string::npos) << "message: " << msg << "\nexpected to contain: " << expect_text;
+    EXPECT_NE(msg.find(expect_text), std::string::npos)
+        << "message: " << msg << "\nexpected to contain: " << expect_text;
   }
 }
 

@@ -4,11 +4,11 @@
 // signal-handler cleanup removes the staging folder.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/io/atomic_dir.hpp"

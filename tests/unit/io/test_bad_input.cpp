@@ -34,14 +34,15 @@ TEST(BadInput, NonNumericField) {
   expect_file_error("bad.csv", xio_rows(2) + "0.03,0.5,abc,0.1,0.01,-0.02,0.99\n", 4, "field 3 'abc' is not a number");
   ReadSettings s;
   s.rate_hz = 100.0;
-  expect_file_error("bad.txt", "0.1 0.2 9.8 0.01 0.02 0.03\n0.1 0.2 9.8 0.01 x0.02 0.03\n", 2, "'x0.02' is not a number",
-                    s);
+  expect_file_error("bad.txt", "0.1 0.2 9.8 0.01 0.02 0.03\n0.1 0.2 9.8 0.01 x0.02 0.03\n", 2,
+                    "'x0.02' is not a number", s);
   expect_file_error("bad2.csv", xio_rows(1) + "0.02,0.5,1.5e,0.1,0.01,-0.02,0.99\n", 3, "not a number");
 }
 
 TEST(BadInput, WrongNumberOfColumns) {
-  expect_file_error("cols.csv", xio_rows(3) + "0.04,0.5,-0.2,0.1,0.01,-0.02,0.99,7\n" + xio_rows(1).substr(kXioHeader.size()),
-                    5, "8 fields but 7 expected");
+  expect_file_error("cols.csv",
+                    xio_rows(3) + "0.04,0.5,-0.2,0.1,0.01,-0.02,0.99,7\n" + xio_rows(1).substr(kXioHeader.size()), 5,
+                    "8 fields but 7 expected");
   ReadSettings s;
   s.rate_hz = 100.0;
   expect_file_error("cols.txt", "1,2,9.8,0,0,0\n1,2,9.8,0,0\n1,2,9.8,0,0,0\n", 2, "5 fields but 6 expected", s);
@@ -107,11 +108,13 @@ TEST(BadInput, ValuesThatCannotBeInTheStatedUnit) {
   expect_file_error("g.csv", "0.1,0.2,0.98,0.01,0.02,0.03\n0.1,0.2,1.0,0.01,0.02,0.03\n", 0,
                     "declared in m/s^2 (--accel-unit mps2) but the median |a| is 1", s);
   // an x-io file states g in its header; 9.8 there is m/s^2 in disguise
-  expect_file_error("xio-si.csv", kXioHeader + "0,0,0,0,0,0,9.8\n0.01,0,0,0,0,0,9.81\n", 0, "declared in g (x-io header");
+  expect_file_error("xio-si.csv", kXioHeader + "0,0,0,0,0,0,9.8\n0.01,0,0,0,0,0,9.81\n", 0,
+                    "declared in g (x-io header");
   // beyond any MEMS sensor: > 1000 g, > 50 000 deg/s
   s.accel_unit = AccelUnit::Mps2;
   s.gyro_unit = GyroUnit::Dps;
-  expect_file_error("huge-a.csv", si + si + "0.1,0.2,20000,0.01,0.02,0.03\n" + si, 7, "beyond any MEMS accelerometer", s);
+  expect_file_error("huge-a.csv", si + si + "0.1,0.2,20000,0.01,0.02,0.03\n" + si, 7, "beyond any MEMS accelerometer",
+                    s);
   expect_file_error("huge-w.csv", si + "0.1,0.2,9.8,60000,0.02,0.03\n", 4, "beyond any MEMS gyroscope", s);
   s.gyro_unit = GyroUnit::Radps;
   expect_file_error("huge-r.csv", si + "0.1,0.2,9.8,1000,0.02,0.03\n", 4, "beyond any MEMS gyroscope", s);
@@ -126,7 +129,8 @@ TEST(BadInput, GenericCsvWithoutTimeNeedsARate) {
   ReadSettings s;
   s.columns = "ax,ay,az,gx,gy,gz";
   s.rate_hz = 100.0;
-  expect_file_error("spec.csv", "0,0.1,0.2,9.8,0.01,0.02,0.03\n", 1, "--columns 'ax,ay,az,gx,gy,gz' names 6 columns but", s);
+  expect_file_error("spec.csv", "0,0.1,0.2,9.8,0.01,0.02,0.03\n", 1,
+                    "--columns 'ax,ay,az,gx,gy,gz' names 6 columns but", s);
 }
 
 TEST(BadInput, XioHeaderWithoutAColumn) {

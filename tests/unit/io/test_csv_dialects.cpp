@@ -36,14 +36,14 @@ void expect_sample(const ImuRecording& rec, std::size_t i, double az, double gz)
 TEST(CsvDialects, SeparatorsAndDecimalComma) {
   const ReadSettings s = si_at(100.0);
   const char* texts[] = {
-      "0.25,-0.5,9.75,0.01,0.02,-0.03\n0.25,-0.5,9.8,0.01,0.02,0.03\n",            // comma
+      "0.25,-0.5,9.75,0.01,0.02,-0.03\n0.25,-0.5,9.8,0.01,0.02,0.03\n",                // comma
       "0.25, -0.5, 9.75, 0.01, 0.02, -0.03\r\n0.25, -0.5, 9.8, 0.01, 0.02, 0.03\r\n",  // comma + blank, CRLF
-      "0,25;-0,5;9,75;0,01;0,02;-0,03\n0,25;-0,5;9,8;0,01;0,02;0,03\n",            // semicolon, decimal comma
-      "0.25\t-0.5\t9.75\t0.01\t0.02\t-0.03\n0.25\t-0.5\t9.8\t0.01\t0.02\t0.03\n",  // tab
-      "0,25\t-0,5\t9,75\t0,01\t0,02\t-0,03\n0,25\t-0,5\t9,8\t0,01\t0,02\t0,03\n",  // tab, decimal comma
-      "  0.25   -0.5 9.75 0.01 0.02 -0.03\n0.25 -0.5 9.8   0.01 0.02 0.03  \n",     // blanks
-      "0,25 -0,5 9,75 0,01 0,02 -0,03\n0,25 -0,5 9,8 0,01 0,02 0,03\n",            // blanks, decimal comma
-      "+0.25,-0.5,+9.75,1e-2,0.02,-3E-2\n0.25,-0.5,9.8,0.01,0.02,0.03\n",          // signs and exponents
+      "0,25;-0,5;9,75;0,01;0,02;-0,03\n0,25;-0,5;9,8;0,01;0,02;0,03\n",                // semicolon, decimal comma
+      "0.25\t-0.5\t9.75\t0.01\t0.02\t-0.03\n0.25\t-0.5\t9.8\t0.01\t0.02\t0.03\n",      // tab
+      "0,25\t-0,5\t9,75\t0,01\t0,02\t-0,03\n0,25\t-0,5\t9,8\t0,01\t0,02\t0,03\n",      // tab, decimal comma
+      "  0.25   -0.5 9.75 0.01 0.02 -0.03\n0.25 -0.5 9.8   0.01 0.02 0.03  \n",        // blanks
+      "0,25 -0,5 9,75 0,01 0,02 -0,03\n0,25 -0,5 9,8 0,01 0,02 0,03\n",                // blanks, decimal comma
+      "+0.25,-0.5,+9.75,1e-2,0.02,-3E-2\n0.25,-0.5,9.8,0.01,0.02,0.03\n",              // signs and exponents
   };
   for (const char* text : texts) {
     SCOPED_TRACE(text);
@@ -87,7 +87,8 @@ TEST(CsvDialects, TimeUnitsAndColumnOrder) {
   // 7+ columns without --columns: t,ax,ay,az,gx,gy,gz and the rest ignored
   ReadSettings d = si_at(100.0);
   d.rate_hz.reset();
-  const ImuRecording extra = parse_recording("0,0.25,-0.5,9.75,0.01,0.02,-0.03,5,6\n0.01,0.25,-0.5,9.8,0.01,0.02,0.03,5,6\n", "x", d);
+  const ImuRecording extra =
+      parse_recording("0,0.25,-0.5,9.75,0.01,0.02,-0.03,5,6\n0.01,0.25,-0.5,9.8,0.01,0.02,0.03,5,6\n", "x", d);
   expect_sample(extra, 1, 9.8, 0.03);
   EXPECT_NEAR(extra.nominal_rate_hz, 100.0, 1e-9);
 }

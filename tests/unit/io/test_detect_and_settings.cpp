@@ -53,14 +53,17 @@ TEST(DetectFormat, ForcedFormatOverridesDetection) {
 TEST(OptionNames, ParseAndPrintEveryValue) {
   for (const Format f : {Format::Auto, Format::Icm20649Hex, Format::XioCsv, Format::Csv})
     EXPECT_EQ(parse_format(to_string(f)), f);
-  for (const AccelUnit u : {AccelUnit::Auto, AccelUnit::G, AccelUnit::Mps2}) EXPECT_EQ(parse_accel_unit(to_string(u)), u);
+  for (const AccelUnit u : {AccelUnit::Auto, AccelUnit::G, AccelUnit::Mps2})
+    EXPECT_EQ(parse_accel_unit(to_string(u)), u);
   for (const GyroUnit u : {GyroUnit::Auto, GyroUnit::Dps, GyroUnit::Radps}) EXPECT_EQ(parse_gyro_unit(to_string(u)), u);
-  for (const TimeUnit u : {TimeUnit::S, TimeUnit::Ms, TimeUnit::Us, TimeUnit::Ns}) EXPECT_EQ(parse_time_unit(to_string(u)), u);
+  for (const TimeUnit u : {TimeUnit::S, TimeUnit::Ms, TimeUnit::Us, TimeUnit::Ns})
+    EXPECT_EQ(parse_time_unit(to_string(u)), u);
   EXPECT_EQ(to_string(Format::Icm20649Hex), "icm20649-hex");
   EXPECT_EQ(to_string(AccelUnit::Mps2), "mps2");
   EXPECT_DOUBLE_EQ(seconds_per(TimeUnit::Us), 1e-6);
   EXPECT_DOUBLE_EQ(seconds_per(TimeUnit::Ns), 1e-9);
-  test::expect_input_error([] { (void)parse_format("hex"); }, "", 0, "unknown --format 'hex'; expected one of auto, icm20649-hex");
+  test::expect_input_error([] { (void)parse_format("hex"); }, "", 0,
+                           "unknown --format 'hex'; expected one of auto, icm20649-hex");
   test::expect_input_error([] { (void)parse_accel_unit("m/s2"); }, "", 0, "expected one of auto, g, mps2");
   test::expect_input_error([] { (void)parse_gyro_unit("deg"); }, "", 0, "expected one of auto, dps, radps");
   test::expect_input_error([] { (void)parse_time_unit("sec"); }, "", 0, "expected one of s, ms, us, ns");
@@ -77,7 +80,8 @@ TEST(ReadSettingsValidate, RejectsEachBadField) {
     test::expect_input_error([&] { s.validate(); }, "", 0, text);
   };
   for (const int g : {4, 8, 16, 30}) EXPECT_NO_THROW(with([&](ReadSettings& r) { r.accel_range_g = g; }).validate());
-  for (const int d : {500, 1000, 2000, 4000}) EXPECT_NO_THROW(with([&](ReadSettings& r) { r.gyro_range_dps = d; }).validate());
+  for (const int d : {500, 1000, 2000, 4000})
+    EXPECT_NO_THROW(with([&](ReadSettings& r) { r.gyro_range_dps = d; }).validate());
   // Hex input knows only the ICM-20649's ranges; CSV input takes any positive range.
   auto hex = [](ReadSettings r) {
     r.format = kt::io::Format::Icm20649Hex;
@@ -123,7 +127,8 @@ namespace {
 
 // The high-g columns, their unit and range, the CSV ranges and the sample timing per format.
 TEST(ReadSettings, HighGColumnsRangesAndTiming) {
-  const std::string csv = "t,ax,ay,az,gx,gy,gz,hax,hay,haz\n0,0,0,1,0,0,0,0.1,0,1.1\n0.01,0,0,1,0,0,0,45,-3,1\n0.02,0,0,1,0,0,0,0,0,1\n";
+  const std::string csv =
+      "t,ax,ay,az,gx,gy,gz,hax,hay,haz\n0,0,0,1,0,0,0,0.1,0,1.1\n0.01,0,0,1,0,0,0,45,-3,1\n0.02,0,0,1,0,0,0,0,0,1\n";
   ReadSettings s;
   s.format = Format::Csv;
   s.columns = "t,ax,ay,az,gx,gy,gz,hax,hay,haz";

@@ -2,8 +2,8 @@
 // writers of trajectory.csv, attitude.csv and signals.csv use it for speed.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <limits>
 #include <random>
 #include <string>
@@ -30,9 +30,32 @@ TEST(FormatFixed, EqualsFmtOnRandomValuesOfEveryMagnitude) {
 
 TEST(FormatFixed, EqualsFmtOnTiesGridValuesAndSpecials) {
   const double inf = std::numeric_limits<double>::infinity();
-  const double specials[] = {0.0, -0.0, 1.0, -1.0, 0.5, 1.5, 2.5, -2.5, 0.0078125, -0.0078125, 1.0 / 1024, 0.125,
-                             -1e-9, 1e-9, 0.0000005, 0.0000015, 9.80665, 123456.789, 8.9e15, 9e15, 1e20, -1e20,
-                             std::nan(""), inf, -inf, std::numeric_limits<double>::denorm_min(),
+  const double specials[] = {0.0,
+                             -0.0,
+                             1.0,
+                             -1.0,
+                             0.5,
+                             1.5,
+                             2.5,
+                             -2.5,
+                             0.0078125,
+                             -0.0078125,
+                             1.0 / 1024,
+                             0.125,
+                             -1e-9,
+                             1e-9,
+                             0.0000005,
+                             0.0000015,
+                             9.80665,
+                             123456.789,
+                             8.9e15,
+                             9e15,
+                             1e20,
+                             -1e20,
+                             std::nan(""),
+                             inf,
+                             -inf,
+                             std::numeric_limits<double>::denorm_min(),
                              std::numeric_limits<double>::max()};
   for (const double v : specials)
     for (int d = 0; d <= 9; ++d)

@@ -49,10 +49,10 @@ struct GyroCase {
 };
 
 constexpr AccelCase kAccelCases[] = {
-    {30, 31.9990234375, -32.0, -0.0009765625, -0.05859375},       // 1024 LSB/g
-    {16, 15.99951171875, -16.0, -0.00048828125, -0.029296875},    // 2048 LSB/g
-    {8, 7.999755859375, -8.0, -0.000244140625, -0.0146484375},    // 4096 LSB/g
-    {4, 3.9998779296875, -4.0, -0.0001220703125, -0.00732421875}, // 8192 LSB/g
+    {30, 31.9990234375, -32.0, -0.0009765625, -0.05859375},        // 1024 LSB/g
+    {16, 15.99951171875, -16.0, -0.00048828125, -0.029296875},     // 2048 LSB/g
+    {8, 7.999755859375, -8.0, -0.000244140625, -0.0146484375},     // 4096 LSB/g
+    {4, 3.9998779296875, -4.0, -0.0001220703125, -0.00732421875},  // 8192 LSB/g
 };
 constexpr GyroCase kGyroCases[] = {
     {4000, 3995.975609756098, -3996.097560975610, -0.121951219512195, -7.317073170731707},  // 8.2 LSB/dps
@@ -83,8 +83,7 @@ TEST(HexCodec, ReaderConvertsEdgeWordsForEveryRange) {
         for (int k = 0; k < 3; ++k) {
           EXPECT_NEAR(rec.accel_mps2[i][k] / kStandardGravity_mps2, expected_g[i], 1e-12)
               << a.range_g << " g, line " << i + 1;
-          EXPECT_NEAR(rec.gyro_radps[i][k] * kRadToDeg, expected_dps[i], 1e-9)
-              << g.range_dps << " dps, line " << i + 1;
+          EXPECT_NEAR(rec.gyro_radps[i][k] * kRadToDeg, expected_dps[i], 1e-9) << g.range_dps << " dps, line " << i + 1;
         }
       }
       EXPECT_NEAR(*rec.accel_full_scale_mps2 / kStandardGravity_mps2, a.max_g, 1e-12);

@@ -30,9 +30,9 @@ TEST(MedianStep, EqualsNthElementOnJitteredClocksWithRepeatsAndGaps) {
     std::size_t positive = 0;
     for (int i = 1; i < 30000; ++i) {
       double dt = 1.0 / rate_hz + jitter(rng) / 10.0;
-      if (u(rng) < 0.01) dt = 0.0;                   // repeated time stamp
-      if (u(rng) < 0.002) dt *= 2.0;                 // dropped sample
-      if (i == 5000) dt = 3.0;                       // a long gap
+      if (u(rng) < 0.01) dt = 0.0;    // repeated time stamp
+      if (u(rng) < 0.002) dt *= 2.0;  // dropped sample
+      if (i == 5000) dt = 3.0;        // a long gap
       t.push_back(t.back() + std::max(0.0, dt));
       positive += t[i] - t[i - 1] > 0.0;
     }

@@ -2,10 +2,10 @@
 // must give exactly std::from_chars' value and end, or decline.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fmt/format.h>
 #include <random>
 #include <string>
 #include <vector>
@@ -35,9 +35,9 @@ TEST(ParseNumber, FastPathEqualsFromCharsOnWrittenNumbers) {
   std::uniform_int_distribution<int> exponent(-10, 12);
   for (int i = 0; i < 200000; ++i) {
     const double v = mantissa(rng) * std::pow(10.0, exponent(rng));
-    expect_same_as_from_chars(fmt::format("{:.9g}", v));   // as the x-io writer and most loggers
+    expect_same_as_from_chars(fmt::format("{:.9g}", v));  // as the x-io writer and most loggers
     expect_same_as_from_chars(fmt::format("{:.{}f}", v, i % 12));
-    expect_same_as_from_chars(fmt::format("{}", v));        // shortest round trip (17 digits)
+    expect_same_as_from_chars(fmt::format("{}", v));  // shortest round trip (17 digits)
   }
 }
 
@@ -53,11 +53,21 @@ TEST(ParseNumber, FastPathEqualsFromCharsInsideALongText) {
     const double v = mantissa(rng) * std::pow(10.0, exponent(rng));
     starts.push_back(text.size());
     switch (i % 5) {
-      case 0: text += fmt::format("{:.7g}", v); break;
-      case 1: text += fmt::format("{:.{}f}", v, i % 10); break;
-      case 2: text += fmt::format("{}", v); break;
-      case 3: text += fmt::format("{:.0f}", v); break;
-      default: text += fmt::format("{:.6f}", std::abs(v)); break;
+      case 0:
+        text += fmt::format("{:.7g}", v);
+        break;
+      case 1:
+        text += fmt::format("{:.{}f}", v, i % 10);
+        break;
+      case 2:
+        text += fmt::format("{}", v);
+        break;
+      case 3:
+        text += fmt::format("{:.0f}", v);
+        break;
+      default:
+        text += fmt::format("{:.6f}", std::abs(v));
+        break;
     }
     text += (i % 7 == 0) ? "\n" : ",";
   }
@@ -79,10 +89,37 @@ TEST(ParseNumber, FastPathEqualsFromCharsInsideALongText) {
 
 TEST(ParseNumber, FastPathEdgeCases) {
   // each also followed by enough text for the short-decimal path (>= 17 readable bytes)
-  for (const char* s : {"0", "-0", "-0.0", "1.", ".5", "-.5", ".", "-.", "-", "--5", "1234567.1234567", "12345678.5",
-                        "1.12345678", "0.1e5", "3.25E2", "7.5.5", "-0.0000001", "1234567.", "9007199254740992",
-                        "9007199254740993", "0.1", "123.456,7", "12 ", "1e5", "1.5e-3", "00012.50", "1.5.3", "0x1A",
-                        "1234567890123456789", "0.0000000000000000000001", "99999999999999999999"}) {
+  for (const char* s : {"0",
+                        "-0",
+                        "-0.0",
+                        "1.",
+                        ".5",
+                        "-.5",
+                        ".",
+                        "-.",
+                        "-",
+                        "--5",
+                        "1234567.1234567",
+                        "12345678.5",
+                        "1.12345678",
+                        "0.1e5",
+                        "3.25E2",
+                        "7.5.5",
+                        "-0.0000001",
+                        "1234567.",
+                        "9007199254740992",
+                        "9007199254740993",
+                        "0.1",
+                        "123.456,7",
+                        "12 ",
+                        "1e5",
+                        "1.5e-3",
+                        "00012.50",
+                        "1.5.3",
+                        "0x1A",
+                        "1234567890123456789",
+                        "0.0000000000000000000001",
+                        "99999999999999999999"}) {
     expect_same_as_from_chars(s);
     expect_same_as_from_chars(std::string(s) + ",0.25,1.5,2.75,9\n");
   }

@@ -22,7 +22,8 @@ bool has_warning(const ImuRecording& rec, const std::string& code) {
 double still_gravity_mps2(const ImuRecording& rec, double seconds) {
   double sum = 0.0;
   std::size_t n = 0;
-  for (std::size_t i = 0; i < rec.size() && rec.t_s[i] - rec.t_s[0] < seconds; ++i, ++n) sum += rec.accel_mps2[i].norm();
+  for (std::size_t i = 0; i < rec.size() && rec.t_s[i] - rec.t_s[0] < seconds; ++i, ++n)
+    sum += rec.accel_mps2[i].norm();
   return sum / static_cast<double>(n);
 }
 
@@ -38,8 +39,8 @@ TEST(RealFiles, XioGaitTrackingShortWalk) {
   EXPECT_EQ(rec.size(), 16539u);
   EXPECT_NEAR(rec.t_s.back(), 41.6, 0.05);
   EXPECT_NEAR(rec.nominal_rate_hz, 1.0 / 0.00251, 2.0);  // SOURCE.md: median dt 2.51 ms
-  EXPECT_TRUE(has_warning(rec, "repeated_timestamps"));   // ~1.2 % of rows
-  EXPECT_TRUE(has_warning(rec, "time_gap"));              // gaps of 2-3 samples
+  EXPECT_TRUE(has_warning(rec, "repeated_timestamps"));  // ~1.2 % of rows
+  EXPECT_TRUE(has_warning(rec, "time_gap"));             // gaps of 2-3 samples
   EXPECT_NEAR(still_gravity_mps2(rec, 0.5), kStandardGravity_mps2, 0.2);
   EXPECT_FALSE(rec.accel_full_scale_mps2.has_value());
 }
@@ -78,9 +79,9 @@ TEST(RealFiles, OpenShoeHeaderlessSi) {
   EXPECT_EQ(rec.size(), 51055u);
   EXPECT_DOUBLE_EQ(rec.nominal_rate_hz, 820.0);
   EXPECT_NEAR(rec.t_s.back(), 51054.0 / 820.0, 1e-9);
-  EXPECT_NEAR(still_gravity_mps2(rec, 0.5), 9.8, 0.2);   // "+9.77 m/s^2 at rest"
-  EXPECT_NEAR(rec.accel_mps2[0].z(), 9.86250782, 1e-12);  // m/s^2 inferred, not scaled
-  EXPECT_NEAR(rec.gyro_radps[0].z(), -0.02443448, 1e-12); // rad/s inferred
+  EXPECT_NEAR(still_gravity_mps2(rec, 0.5), 9.8, 0.2);     // "+9.77 m/s^2 at rest"
+  EXPECT_NEAR(rec.accel_mps2[0].z(), 9.86250782, 1e-12);   // m/s^2 inferred, not scaled
+  EXPECT_NEAR(rec.gyro_radps[0].z(), -0.02443448, 1e-12);  // rad/s inferred
   EXPECT_TRUE(has_warning(rec, "inferred_unit"));
   // the same with the units given: no inference warning
   s.accel_unit = AccelUnit::Mps2;
@@ -99,8 +100,8 @@ TEST(RealFiles, GaitmapLeftFootWithTwoHeaderRows) {
   const ImuRecording rec = read_recording(path, s);
   EXPECT_EQ(rec.size(), 7928u);
   EXPECT_NEAR(rec.t_s.back(), 38.7, 0.01);
-  EXPECT_NEAR(rec.accel_mps2[0].x(), 0.8808107066241624, 1e-12);   // left acc_x
-  EXPECT_NEAR(rec.accel_mps2[0].z(), 9.408650477990726, 1e-12);    // left acc_z
+  EXPECT_NEAR(rec.accel_mps2[0].x(), 0.8808107066241624, 1e-12);  // left acc_x
+  EXPECT_NEAR(rec.accel_mps2[0].z(), 9.408650477990726, 1e-12);   // left acc_z
   EXPECT_NEAR(rec.gyro_radps[0].x(), -0.11240170597252427 * kDegToRad, 1e-15);
   EXPECT_NEAR(still_gravity_mps2(rec, 0.3), 9.8, 0.3);
   // the units inferred agree with SOURCE.md (m/s^2, deg/s)

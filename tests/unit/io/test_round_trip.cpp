@@ -109,7 +109,8 @@ TEST(RoundTrip, WriterErrors) {
     write_xio_csv(rec, "/nonexistent-kicktrack/x.csv");
     ADD_FAILURE() << "no error";
   } catch (const OutputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent-kicktrack/x.csv: cannot open the file for writing"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-kicktrack/x.csv: cannot open the file for writing"),
+              std::string::npos)
         << e.what();
   }
   rec.gyro_radps.pop_back();

@@ -68,9 +68,8 @@ TEST(KickDetection, FindsOneKickWithItsBackswingAndPeak) {
 
 TEST(KickDetection, AStepForwardIsNotAKick) {
   // The foot rises and moves forward only (a walking stride), fast enough.
-  const Reconstruction r = from_path(200.0, 3.0, [](double t) {
-    return Vec3(1.4 * ramp(t, 1.0, 1.4), 0.0, 0.15 * bump(t, 1.0, 1.4));
-  });
+  const Reconstruction r =
+      from_path(200.0, 3.0, [](double t) { return Vec3(1.4 * ramp(t, 1.0, 1.4), 0.0, 0.15 * bump(t, 1.0, 1.4)); });
   const KickDetection d = detect_kicks(r, KickSettings{});
   EXPECT_TRUE(d.kicks.empty());
   ASSERT_EQ(d.warnings.size(), 1u);
@@ -113,9 +112,7 @@ TEST(KickDetection, AStepThatSweepsBackAsItLandsIsNotAKick) {
 // A kick stepped into: the hip's advance cancels the foot's retreat behind the
 // body, so in the world the foot only rises (0.5 m) before the forward swing
 // (1.2 m ahead). It has a backswing (the lift) but no retreat.
-Vec3 kick_without_retreat(double t) {
-  return {0.0, 1.2 * ramp(t, 1.5, 1.8), 0.5 * bump(t, 1.0, 2.0)};
-}
+Vec3 kick_without_retreat(double t) { return {0.0, 1.2 * ramp(t, 1.5, 1.8), 0.5 * bump(t, 1.0, 2.0)}; }
 
 TEST(KickDetection, AKickWithLiftButNoRetreatIsAKick) {
   const Reconstruction r = from_path(1000.0, 3.0, kick_without_retreat);
@@ -224,7 +221,7 @@ TEST(KickDetection, ARunUpKickIsFoundOnceFromItsLastStanceAndNoStrideIsAKick) {
   ASSERT_EQ(d.kicks.size(), 1u);
   const KickMetrics& k = d.kicks[0];
   EXPECT_NEAR(k.start_s, 0.5 + 4 * kStrideS + kStanceS, 2e-3);  // the last stance's end
-  EXPECT_NEAR(k.backswing_height_m, 0.5, 1e-3);                  // above that stance
+  EXPECT_NEAR(k.backswing_height_m, 0.5, 1e-3);                 // above that stance
   // Without the rule every stride is a "kick" too.
   s.min_peak_to_mean_speed = 0.0;
   EXPECT_EQ(detect_kicks(r, s).kicks.size(), 5u);

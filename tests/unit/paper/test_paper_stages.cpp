@@ -142,7 +142,8 @@ TEST(PaperStages, OnePassAttitudeAndRotationEqualsTheTwoStages) {
   for (std::size_t k = 0; k < n; ++k) {
     const double x = static_cast<double>(k);
     t[k] = 0.001 * x + 0.0002 * std::sin(0.37 * x);  // jittered 1 kHz
-    gyro[k] = Vec3(8.0 * std::sin(0.011 * x), -5.0 * std::cos(0.007 * x + 1.0), 10.0 * std::sin(0.003 * x) * std::cos(0.02 * x));
+    gyro[k] = Vec3(8.0 * std::sin(0.011 * x), -5.0 * std::cos(0.007 * x + 1.0),
+                   10.0 * std::sin(0.003 * x) * std::cos(0.02 * x));
     accel[k] = Vec3(3.0 * std::cos(0.013 * x), 9.8 + std::sin(0.05 * x), -20.0 * std::sin(0.002 * x));
   }
   const std::vector<Quat> q = paper::integrate_attitude(t, gyro);
@@ -164,7 +165,8 @@ TEST(PaperStages, OnePassAttitudeAndRotationEqualsTheTwoStages) {
 // attitude_per_sample = false leaves q_world_sensor empty and changes nothing else.
 TEST(PaperPipeline, WithoutTheAttitudePerSampleTheRestIsUnchanged) {
   const ImuRecording rec = test::ideal_recording(
-      100.0, 8.0, [](double t) { return Quat(Eigen::AngleAxisd(t > 5.0 ? 2.0 * (t - 5.0) : 0.0, Vec3(0.2, 1, 0.1).normalized())); },
+      100.0, 8.0,
+      [](double t) { return Quat(Eigen::AngleAxisd(t > 5.0 ? 2.0 * (t - 5.0) : 0.0, Vec3(0.2, 1, 0.1).normalized())); },
       [](double t) { return t > 5.0 ? Vec3(0.4, 2.0, 0.2) : Vec3::Zero(); },
       [](double t) { return t > 5.0 && t < 6.0 ? Vec3(2.0, -1.0, 0.5) : Vec3::Zero(); });
   PaperSettings with, without;

@@ -1,10 +1,10 @@
 #include "unit/report/analytic_kick.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <fstream>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 namespace kt::test {
 namespace {
@@ -12,10 +12,10 @@ namespace {
 constexpr double kG = 9.80665;
 
 struct KickShape {
-  double t0 = 0.0;        ///< start time (s)
-  Vec3 p0 = Vec3::Zero();  ///< rest position before the kick
-  double psi = 0.0;       ///< kick direction (rad about z)
-  double psi_before = 0.0;  ///< heading of the sensor before the kick (turns to psi during it)
+  double t0 = 0.0;                  ///< start time (s)
+  Vec3 p0 = Vec3::Zero();           ///< rest position before the kick
+  double psi = 0.0;                 ///< kick direction (rad about z)
+  double psi_before = 0.0;          ///< heading of the sensor before the kick (turns to psi during it)
   double th_b = 1.403, th_f = 1.0;  ///< backswing and forward-swing angles (rad)
   double L = 0.9, D = 0.6;          ///< leg length, forward step (m)
   double Tb = 0.5, Tf = 0.3, Tt = 0.5;
@@ -70,9 +70,9 @@ io::AnalysisDir analytic_kick_session(const AnalyticKickSettings& s) {
     KickShape k;
     k.t0 = t;
     k.p0 = p0;
-    k.psi = 0.35 * i;          // later kicks turn left
+    k.psi = 0.35 * i;  // later kicks turn left
     k.psi_before = shapes.empty() ? 0.0 : shapes.back().psi;
-    k.th_b = 1.403 - 0.25 * i; // and have a lower backswing
+    k.th_b = 1.403 - 0.25 * i;  // and have a lower backswing
     k.Tf = 0.3 + 0.05 * i;
     shapes.push_back(k);
     t += k.duration() + s.rest_s;
@@ -176,7 +176,8 @@ void write_analysis_files(const io::AnalysisDir& a, const std::filesystem::path&
     const Vec3& p = T.p_world_m[i];
     const Vec3& v = T.v_world_mps[i];
     const Quat& q = T.q_world_sensor[i];
-    tr << fmt::format("{:.6f},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g}\n", T.t_s[i], p.x(), p.y(), p.z(), v.x(), v.y(), v.z());
+    tr << fmt::format("{:.6f},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g},{:.7g}\n", T.t_s[i], p.x(), p.y(), p.z(), v.x(), v.y(),
+                      v.z());
     at << fmt::format("{:.6f},{:.9g},{:.9g},{:.9g},{:.9g}\n", T.t_s[i], q.w(), q.x(), q.y(), q.z());
     const Vec3& f = a.signals.accel_mps2[i];
     const Vec3& w = a.signals.gyro_radps[i];

@@ -17,7 +17,7 @@ namespace kt::test {
 
 struct AnalyticKickSettings {
   double rate_hz = 200.0;
-  double rest_s = 1.0;           ///< still before, between and after the kicks
+  double rest_s = 1.0;  ///< still before, between and after the kicks
   int kicks = 2;
   double accel_full_scale_mps2 = 16.0 * 9.80665;  ///< specific force is clipped here (saturation)
 };

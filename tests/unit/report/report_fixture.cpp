@@ -27,9 +27,9 @@ int main(int argc, char** argv) {
       const auto& vel = a.trajectory.v_world_mps[i];
       const double t = a.trajectory.t_s[i];
       const double e = 0.004 * std::sin(37.0 * t), f = 0.006 * std::cos(23.0 * t);
-      csv << t << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << p.x() - 0.01 * p.z() + e << ','
-          << p.y() + f << ',' << p.z() + 0.5 * e << ',' << vel.x() << ',' << vel.y() << ',' << vel.z() << ','
-          << vel.x() * 0.97 << ',' << vel.y() << ',' << vel.z() * 0.97 << '\n';
+      csv << t << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << p.x() - 0.01 * p.z() + e << ',' << p.y() + f
+          << ',' << p.z() + 0.5 * e << ',' << vel.x() << ',' << vel.y() << ',' << vel.z() << ',' << vel.x() * 0.97
+          << ',' << vel.y() << ',' << vel.z() * 0.97 << '\n';
     }
     nlohmann::json j;
     j["time_offset_s"] = 0.1234;

@@ -1,15 +1,15 @@
 // `kicktrack report` end to end on a hand-built analysis folder.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 #include <vector>
 
+#include "temp_dir.hpp"
 #include "unit/report/analytic_kick.hpp"
 #include "unit/report/xml_check.hpp"
-#include "temp_dir.hpp"
 
 namespace {
 
@@ -22,9 +22,9 @@ struct CliRun {
 
 CliRun run(const std::string& args) {
   // one log per test: ctest runs the tests of this file in parallel processes
-  const fs::path log = fs::temp_directory_path() /
-                       (std::string("kicktrack-report-cli-") +
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" + std::to_string(::getpid()) + ".log");
+  const fs::path log = fs::temp_directory_path() / (std::string("kicktrack-report-cli-") +
+                                                    ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                                                    "-" + std::to_string(::getpid()) + ".log");
   const std::string cmd = std::string(KICKTRACK_CLI) + " " + args + " > " + log.string() + " 2>&1";
   CliRun r;
   const int raw = std::system(cmd.c_str());
@@ -68,8 +68,8 @@ TEST(ReportCli, WithValidationFolder) {
   csv << "t_s,imu_x_m,imu_y_m,imu_z_m,video_x_m,video_y_m,video_z_m\n";
   for (std::size_t i = 0; i < a.trajectory.size(); i += 4) {
     const auto& p = a.trajectory.p_world_m[i];
-    csv << a.trajectory.t_s[i] << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << p.x() + 0.01 << ','
-        << p.y() << ',' << p.z() - 0.01 << '\n';
+    csv << a.trajectory.t_s[i] << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << p.x() + 0.01 << ',' << p.y()
+        << ',' << p.z() - 0.01 << '\n';
   }
   csv.close();
   const CliRun r = run("report --in " + in.string() + " --validation " + val.string() + " --out " + out.string());
@@ -145,8 +145,7 @@ TEST(ReportCli, ReportIntoAFileFailsAndWritesNothing) {
   EXPECT_EQ(r.status, 4) << r.output;  // the output cannot be written
   EXPECT_TRUE(fs::is_regular_file(out));
   for (const auto& e : fs::directory_iterator(out.parent_path()))
-    EXPECT_EQ(e.path().filename().string().find(out.filename().string() + ".partial"), std::string::npos)
-        << e.path();
+    EXPECT_EQ(e.path().filename().string().find(out.filename().string() + ".partial"), std::string::npos) << e.path();
   fs::remove(out);
 }
 

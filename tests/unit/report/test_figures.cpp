@@ -11,9 +11,9 @@
 #include "kicktrack/report/kick_figures.hpp"
 #include "kicktrack/report/overlay_frame.hpp"
 #include "kicktrack/report/report.hpp"
+#include "temp_dir.hpp"
 #include "unit/report/analytic_kick.hpp"
 #include "unit/report/xml_check.hpp"
-#include "temp_dir.hpp"
 
 namespace kt::report {
 namespace {
@@ -286,7 +286,7 @@ TEST(Report, ALongSessionLoadsEachKickDetailOnDemand) {
   EXPECT_NE(html.find("data-kick=\"2\""), std::string::npos);  // the table's row
   const std::string js = slurp(out / "kicks" / "kick2.js");
   ASSERT_EQ(js.rfind("window.ktKickDetail(2, \"", 0), 0u) << js.substr(0, 80);
-  EXPECT_NE(js.find("id=\\\"kick2\\\""), std::string::npos);  // the section, as a JSON string
+  EXPECT_NE(js.find("id=\\\"kick2\\\""), std::string::npos);   // the section, as a JSON string
   EXPECT_NE(js.find("{\"id\":\"kick2\""), std::string::npos);  // its 3D view data
   EXPECT_EQ(js.find("</script"), std::string::npos);
   // the same folder with every kick inline: the scripts are gone
@@ -310,7 +310,8 @@ TEST(Report, ARewriteLeavesNoFigureOfTheEarlierReport) {
 
   ReportSettings page_only;
   page_only.write_svg_files = false;  // no SVG files: the page must not link to any
-  const auto page = write_report(test::analytic_kick_session(test::one_kick()), nullptr, fresh_dir("page-only"), page_only);
+  const auto page =
+      write_report(test::analytic_kick_session(test::one_kick()), nullptr, fresh_dir("page-only"), page_only);
   EXPECT_TRUE(page.svgs.empty());
   EXPECT_EQ(slurp(page.html).find(".svg</a>"), std::string::npos);
 }
@@ -366,7 +367,8 @@ TEST(ValidationData, ReadsJsonAndAlignedCsv) {
   EXPECT_TRUE(std::isnan(v.samples.p_video_m[1].x()));
   EXPECT_TRUE(v.samples.v_imu_mps.empty());
 
-  std::ofstream(d / "aligned_samples.csv") << "t_s,imu_x_m,imu_y_m,imu_z_m,video_x_m,video_y_m,video_z_m\n0,1,2,3,4,five,6\n";
+  std::ofstream(d / "aligned_samples.csv")
+      << "t_s,imu_x_m,imu_y_m,imu_z_m,video_x_m,video_y_m,video_z_m\n0,1,2,3,4,five,6\n";
   try {
     read_validation_dir(d);
     FAIL() << "expected InputError";

@@ -7,9 +7,9 @@
 // labels' characters), its anchor and its rotation.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <cmath>
 #include <filesystem>
-#include <fmt/format.h>
 #include <set>
 
 #include "kicktrack/io/read_results.hpp"
@@ -91,7 +91,8 @@ std::vector<std::string> layout_problems(const std::string& name, const std::str
 std::vector<std::pair<std::string, std::string>> svgs_of(const RenderedReport& r) {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& [name, text] : r.files)
-    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".svg") == 0) out.push_back({name, text.substr(text.find("<svg"))});
+    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".svg") == 0)
+      out.push_back({name, text.substr(text.find("<svg"))});
   return out;
 }
 

@@ -15,7 +15,10 @@ std::vector<KickMetrics> two_kicks() {
 }
 
 TEST(PlainWords, NamesTheKickItsTimeFallsIn) {
-  const Warning sat{"saturation", "kick at 75.000000 s: 3 samples are saturated (at the sensor's full scale); the peak speed is less certain", 75.4};
+  const Warning sat{
+      "saturation",
+      "kick at 75.000000 s: 3 samples are saturated (at the sensor's full scale); the peak speed is less certain",
+      75.4};
   const std::string t = plain_warning(sat, two_kicks(), 0.0);
   EXPECT_EQ(t.rfind("kick 2 (at 1:15): 3 samples reached the sensor's full scale", 0), 0u) << t;
   EXPECT_NE(t.find("larger range"), std::string::npos) << t;  // what to do
@@ -24,10 +27,11 @@ TEST(PlainWords, NamesTheKickItsTimeFallsIn) {
 }
 
 TEST(PlainWords, NoFilterJargonAndEachOnce) {
-  const Warning w{"noise_model_inflated",
-                  "the velocity at the start of the still phases was off by 6.8x (in sigma) what the sensor noise model "
-                  "predicts; the velocity process noise was raised to match",
-                  std::nullopt};
+  const Warning w{
+      "noise_model_inflated",
+      "the velocity at the start of the still phases was off by 6.8x (in sigma) what the sensor noise model "
+      "predicts; the velocity process noise was raised to match",
+      std::nullopt};
   const std::string t = plain_warning(w);
   EXPECT_EQ(t.find("process noise"), std::string::npos) << t;
   EXPECT_NE(t.find("6.8 times"), std::string::npos) << t;

@@ -22,8 +22,8 @@ struct Parser {
   }
   std::string name() {
     const std::size_t b = i;
-    while (i < s.size() && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '-' || s[i] == '_' ||
-                            s[i] == ':' || s[i] == '.'))
+    while (i < s.size() &&
+           (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '-' || s[i] == '_' || s[i] == ':' || s[i] == '.'))
       ++i;
     if (i == b) fail("expected a name");
     return s.substr(b, i - b);

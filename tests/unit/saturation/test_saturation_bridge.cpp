@@ -21,14 +21,14 @@ constexpr double kRateHz = 100.0;
 constexpr double kDt = 1.0 / kRateHz;
 
 struct Clipped {
-  ImuRecording rec;                  ///< clipped at the levels
-  ImuRecording truth;                ///< unclipped
-  std::vector<std::uint8_t> mask;    ///< detect_saturation's layout
+  ImuRecording rec;                ///< clipped at the levels
+  ImuRecording truth;              ///< unclipped
+  std::vector<std::uint8_t> mask;  ///< detect_saturation's layout
 };
 
 /// n samples at 100 Hz of accel(t), gyro(t), each axis clipped at +-level (accel, gyro).
-Clipped make(std::size_t n, const std::function<Vec3(double)>& accel, const std::function<Vec3(double)>& gyro, double accel_level,
-             double gyro_level) {
+Clipped make(std::size_t n, const std::function<Vec3(double)>& accel, const std::function<Vec3(double)>& gyro,
+             double accel_level, double gyro_level) {
   Clipped c;
   c.mask.assign(n, 0);
   for (std::size_t k = 0; k < n; ++k) {
@@ -79,8 +79,16 @@ TEST(SaturationBridge, PolynomialIsExactForAQuadraticOnEveryAxisAndSign) {
   for (int axis = 0; axis < 6; ++axis)
     for (double sign : {1.0, -1.0}) {
       auto q = [sign](double t) { return sign * parabola(t, 0.2); };
-      auto accel = [&](double t) { Vec3 v(1.0, 2.0, 3.0); if (axis < 3) v[axis] = q(t); return v; };
-      auto gyro = [&](double t) { Vec3 v(0.1, 0.2, 0.3); if (axis >= 3) v[axis - 3] = q(t); return v; };
+      auto accel = [&](double t) {
+        Vec3 v(1.0, 2.0, 3.0);
+        if (axis < 3) v[axis] = q(t);
+        return v;
+      };
+      auto gyro = [&](double t) {
+        Vec3 v(0.1, 0.2, 0.3);
+        if (axis >= 3) v[axis - 3] = q(t);
+        return v;
+      };
       const Clipped c = make(41, accel, gyro, 100.0, 100.0);
       ASSERT_GE(clipped_samples(c, axis), 5u);
       const SaturationBridgeResult r = bridge_saturation(c.rec, c.mask, kBigScale, kBigScale, polynomial_settings());
@@ -104,8 +112,14 @@ TEST(SaturationBridge, PolynomialIsExactForAQuadraticOnEveryAxisAndSign) {
 TEST(SaturationBridge, RigidBodyIsExactForAQuadraticRateAboutAFixedPivot) {
   const Vec3 r(0.35, 0.1, -0.3);
   const Vec3 c0(1.0, -2.0, 9.8), c1(8.0, 3.0, -5.0);
-  auto w = [](double t) { const double u = (t - 0.25) / 0.25; return Vec3(1.0 + 2.0 * u, 35.0 * (1.0 - u * u), -3.0 * u); };
-  auto wdot = [](double t) { const double u = (t - 0.25) / 0.25; return Vec3(2.0 / 0.25, -70.0 * u / 0.25, -3.0 / 0.25); };
+  auto w = [](double t) {
+    const double u = (t - 0.25) / 0.25;
+    return Vec3(1.0 + 2.0 * u, 35.0 * (1.0 - u * u), -3.0 * u);
+  };
+  auto wdot = [](double t) {
+    const double u = (t - 0.25) / 0.25;
+    return Vec3(2.0 / 0.25, -70.0 * u / 0.25, -3.0 / 0.25);
+  };
   auto f = [&](double t) { return Vec3(c0 + c1 * t + wdot(t).cross(r) + w(t).cross(w(t).cross(r))); };
   const Clipped c = make(51, f, w, 330.0, 1e9);
   ASSERT_GE(clipped_samples(c, 0), 3u);
@@ -125,8 +139,14 @@ TEST(SaturationBridge, RigidBodyIsExactForAQuadraticRateAboutAFixedPivot) {
 TEST(SaturationBridge, LeverArmModelIsExactForAnExtendingLeg) {
   const Vec3 r0(0.35, 0.1, -0.3), r1(0.4, 0.05, -0.2);
   const Vec3 c0(1.0, -2.0, 9.8), c1(8.0, 3.0, -5.0);
-  auto w = [](double t) { const double u = (t - 0.25) / 0.25; return Vec3(1.0 + 2.0 * u, 35.0 * (1.0 - u * u), -3.0 * u); };
-  auto wdot = [](double t) { const double u = (t - 0.25) / 0.25; return Vec3(2.0 / 0.25, -70.0 * u / 0.25, -3.0 / 0.25); };
+  auto w = [](double t) {
+    const double u = (t - 0.25) / 0.25;
+    return Vec3(1.0 + 2.0 * u, 35.0 * (1.0 - u * u), -3.0 * u);
+  };
+  auto wdot = [](double t) {
+    const double u = (t - 0.25) / 0.25;
+    return Vec3(2.0 / 0.25, -70.0 * u / 0.25, -3.0 / 0.25);
+  };
   auto f = [&](double t) {
     const Vec3 r = r0 + r1 * t;
     return Vec3(c0 + c1 * t + wdot(t).cross(r) + w(t).cross(w(t).cross(r)) + 2.0 * w(t).cross(r1));
@@ -148,7 +168,8 @@ TEST(SaturationBridge, LeverArmModelIsExactForAnExtendingLeg) {
   s.rigid_lever_degree = 0;
   const ImuRecording rigid = apply_bridge(c.rec, bridge_saturation(c.rec, c.mask, kBigScale, kBigScale, s));
   double worst_rigid = 0.0;
-  for (std::size_t k = 0; k < b.size(); ++k) worst_rigid = std::max(worst_rigid, (rigid.accel_mps2[k] - c.truth.accel_mps2[k]).norm());
+  for (std::size_t k = 0; k < b.size(); ++k)
+    worst_rigid = std::max(worst_rigid, (rigid.accel_mps2[k] - c.truth.accel_mps2[k]).norm());
   EXPECT_GT(worst_rigid, 0.05 * missing) << "the constant lever cannot follow the extension";
 }
 
@@ -158,13 +179,15 @@ TEST(ConstrainedLsq, MeetsTheKktConditions) {
   Eigen::VectorXd b(4), d(4);
   b << 1.0, -2.0, 3.0, 0.5;
   d << 0.0, 0.0, 4.0, -1.0;
-  const ConstrainedLsq box = solve_constrained_lsq(Eigen::MatrixXd::Identity(4, 4), b, Eigen::MatrixXd::Identity(4, 4), d);
+  const ConstrainedLsq box =
+      solve_constrained_lsq(Eigen::MatrixXd::Identity(4, 4), b, Eigen::MatrixXd::Identity(4, 4), d);
   ASSERT_TRUE(box.converged);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(box.x(i), std::max(b(i), d(i)), 1e-12);
   EXPECT_TRUE(box.active[1] && box.active[2] && !box.active[0] && !box.active[3]);
   std::srand(3);
   const Eigen::MatrixXd A = Eigen::MatrixXd::Random(30, 6), C = Eigen::MatrixXd::Random(8, 6);
-  const Eigen::VectorXd y = Eigen::VectorXd::Random(30) * 3.0, lim = Eigen::VectorXd::Random(8) + Eigen::VectorXd::Constant(8, 1.0);
+  const Eigen::VectorXd y = Eigen::VectorXd::Random(30) * 3.0,
+                        lim = Eigen::VectorXd::Random(8) + Eigen::VectorXd::Constant(8, 1.0);
   const ConstrainedLsq r = solve_constrained_lsq(A, y, C, lim);
   ASSERT_TRUE(r.converged);
   const Eigen::VectorXd slack = C * r.x - lim;
@@ -268,7 +291,8 @@ TEST(SaturationBridge, RigidBodyFallsBackToThePolynomialWithoutRotation) {
 TEST(SaturationBridge, RunsAtTheEndsAreLeftAsRecorded) {
   for (bool at_start : {true, false}) {
     auto accel = [at_start](double t) { return Vec3(0.0, 200.0 - 1000.0 * (at_start ? t : 0.3 - t), 9.8); };
-    const Clipped c = make(31, accel, [](double) { return Vec3(0.0, 0.0, 1.0); }, 150.0, 1e9);
+    const Clipped c = make(
+        31, accel, [](double) { return Vec3(0.0, 0.0, 1.0); }, 150.0, 1e9);
     ASSERT_GE(clipped_samples(c, 1), 3u);
     ASSERT_TRUE(c.mask[at_start ? 0 : 30] & 2u);
     for (const SaturationBridgeSettings& s : {SaturationBridgeSettings{}, polynomial_settings()}) {
@@ -285,7 +309,8 @@ TEST(SaturationBridge, RunsAtTheEndsAreLeftAsRecorded) {
 // A run longer than max_run_s is left as recorded, a shorter one is bridged.
 TEST(SaturationBridge, ARunTooLongIsLeftAsRecorded) {
   auto q = [](double t) { return Vec3(parabola(t, 0.3), 0.0, 9.8); };
-  const Clipped c = make(61, q, [](double) { return Vec3::Zero().eval(); }, 100.0, 1e9);
+  const Clipped c = make(
+      61, q, [](double) { return Vec3::Zero().eval(); }, 100.0, 1e9);
   const std::size_t run = clipped_samples(c, 0);
   SaturationBridgeSettings s = polynomial_settings();
   s.max_run_s = (static_cast<double>(run) - 1.0) / kRateHz;
@@ -304,14 +329,16 @@ TEST(SaturationBridge, ARunTooLongIsLeftAsRecorded) {
 TEST(SaturationBridge, NeverBelowTheClipNorBeyondTheCap) {
   // a V-shaped notch up into the clip: the parabola through the flanks stays below the level
   auto v = [](double t) { return Vec3(0.0, 0.0, std::abs(t - 0.2) < 0.011 ? 110.0 : 90.0); };
-  const Clipped c = make(41, v, [](double) { return Vec3::Zero().eval(); }, 100.0, 1e9);
+  const Clipped c = make(
+      41, v, [](double) { return Vec3::Zero().eval(); }, 100.0, 1e9);
   ASSERT_EQ(clipped_samples(c, 2), 3u);
   const SaturationBridgeResult r = bridge_saturation(c.rec, c.mask, kBigScale, kBigScale, polynomial_settings());
   ASSERT_EQ(r.values.size(), 3u);
   for (const BridgedValue& b : r.values) EXPECT_DOUBLE_EQ(b.value, 100.0);
 
   auto q = [](double t) { return Vec3(-parabola(t, 0.2), 0.0, 9.8); };
-  const Clipped d = make(41, q, [](double) { return Vec3::Zero().eval(); }, 100.0, 1e9);
+  const Clipped d = make(
+      41, q, [](double) { return Vec3::Zero().eval(); }, 100.0, 1e9);
   SaturationBridgeSettings s = polynomial_settings();
   s.max_full_scales = 1.2;  // full scale 100: the bridged values (up to -160) stop at -120
   const SaturationBridgeResult rc = bridge_saturation(d.rec, d.mask, Vec3::Constant(100.0), Vec3::Constant(1e9), s);
@@ -331,8 +358,14 @@ TEST(SaturationBridge, NeverBelowTheClipNorBeyondTheCap) {
 // sigma_in lambda(0), lambda(0) = sqrt(2 / pi), with sigma_out = sigma_in sqrt(1 - 2 / pi).
 TEST(SaturationBridge, AFitBelowTheClipGivesTheTruncatedMeanAboveIt) {
   const Vec3 r(0.35, 0.1, -0.3);
-  auto w = [](double t) { const double u = (t - 0.25) / 0.25; return Vec3(1.0 + 2.0 * u, 20.0 * (1.0 - u * u), -3.0 * u); };
-  auto wdot = [](double t) { const double u = (t - 0.25) / 0.25; return Vec3(2.0 / 0.25, -40.0 * u / 0.25, -3.0 / 0.25); };
+  auto w = [](double t) {
+    const double u = (t - 0.25) / 0.25;
+    return Vec3(1.0 + 2.0 * u, 20.0 * (1.0 - u * u), -3.0 * u);
+  };
+  auto wdot = [](double t) {
+    const double u = (t - 0.25) / 0.25;
+    return Vec3(2.0 / 0.25, -40.0 * u / 0.25, -3.0 / 0.25);
+  };
   auto f = [&](double t) {
     const auto k = static_cast<int>(std::lround(t / kDt));
     const double noise = 6.0 * std::sin(1.7 * k) * std::cos(0.37 * k * k);  // deterministic, |.| <= 6 m/s^2
@@ -355,7 +388,8 @@ TEST(SaturationBridge, AFitBelowTheClipGivesTheTruncatedMeanAboveIt) {
 }
 
 TEST(SaturationBridge, NothingSaturatedNothingChanged) {
-  const Clipped c = make(20, [](double t) { return Vec3(t, 0.0, 9.8); }, [](double) { return Vec3::Zero().eval(); }, 1e9, 1e9);
+  const Clipped c = make(
+      20, [](double t) { return Vec3(t, 0.0, 9.8); }, [](double) { return Vec3::Zero().eval(); }, 1e9, 1e9);
   const SaturationBridgeResult r = bridge_saturation(c.rec, c.mask, kBigScale, kBigScale, {});
   EXPECT_TRUE(r.values.empty());
   EXPECT_TRUE(r.bridged.empty());
@@ -363,7 +397,8 @@ TEST(SaturationBridge, NothingSaturatedNothingChanged) {
 }
 
 TEST(SaturationBridge, BadInputAndSettingsThrow) {
-  const Clipped c = make(20, [](double t) { return Vec3(t, 0.0, 9.8); }, [](double) { return Vec3::Zero().eval(); }, 1e9, 1e9);
+  const Clipped c = make(
+      20, [](double t) { return Vec3(t, 0.0, 9.8); }, [](double) { return Vec3::Zero().eval(); }, 1e9, 1e9);
   std::vector<std::uint8_t> short_mask(19, 0);
   EXPECT_THROW(bridge_saturation(c.rec, short_mask, kBigScale, kBigScale, {}), InputError);
   SaturationBridgeSettings s;

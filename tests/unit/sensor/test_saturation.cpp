@@ -61,8 +61,8 @@ TEST(Saturation, PlateausAtTheExtremesOfLengthMinRunOrMoreAreMarked) {
   const auto mask = kt::detect_saturation(rec, {});
   for (std::size_t k = 0; k < rec.size(); ++k) {
     std::uint8_t expected = 0;
-    if (k >= 10 && k < 15) expected |= 1u;          // accel x
-    if (k >= 30 && k < 33) expected |= 1u << 5;     // gyro z
+    if (k >= 10 && k < 15) expected |= 1u;       // accel x
+    if (k >= 30 && k < 33) expected |= 1u << 5;  // gyro z
     // accel y, z and gyro x, y are constant (every sample sits at the extreme, a run of 40)
     // but below the smallest full scale there is (2 g, 125 deg/s): not a clip
     EXPECT_EQ(int(mask[k]), int(expected)) << "sample " << k;
@@ -119,7 +119,7 @@ TEST(Saturation, EqualsTheRunByRunDefinitionOnClippedNoise) {
     kt::SaturationSettings s;
     s.min_run = min_run;
     s.min_plateau_accel_mps2 = s.min_plateau_gyro_radps = 0.0;  // the run logic, at any level
-    s.standard_accel_ranges_g.clear();  // the plateau rule alone (no rail touches)
+    s.standard_accel_ranges_g.clear();                          // the plateau rule alone (no rail touches)
     s.standard_gyro_ranges_dps.clear();
     const auto got = kt::detect_saturation(rec, s);
     const auto want = reference(rec, s);
@@ -188,7 +188,8 @@ TEST(Saturation, EqualsTheRunByRunDefinitionOnSparseAndDensePlateaus) {
         const auto want = reference(cases[i], s);
         std::size_t marked = 0;
         for (std::size_t k = 0; k < n; ++k) {
-          ASSERT_EQ(int(got[k]), int(want[k])) << "case " << i << ", sample " << k << ", tol " << tol << ", min_run " << min_run;
+          ASSERT_EQ(int(got[k]), int(want[k]))
+              << "case " << i << ", sample " << k << ", tol " << tol << ", min_run " << min_run;
           marked += got[k] != 0;
         }
         if (tol == 1e-6 && min_run == 3) {
@@ -257,7 +258,8 @@ TEST(Saturation, ASingleSampleAtAPlausibleRailIsClippedWithoutAKnownRange) {
 
 TEST(Saturation, AGenuinePeakAwayFromEveryStandardRangeIsNotClipped) {
   // 27 g, 24 g and 20 g peaks (sampled a little lower): not within 3 % of 16 or 30 g
-  for (const double peak : {27.0, 24.0, 20.0}) EXPECT_EQ(marked_x(kt::detect_saturation(pulse(peak, 1e9, false), {})), 0u) << peak;
+  for (const double peak : {27.0, 24.0, 20.0})
+    EXPECT_EQ(marked_x(kt::detect_saturation(pulse(peak, 1e9, false), {})), 0u) << peak;
   // a peak sampled within 3 % of 16 g is taken for a rail, by design ...
   EXPECT_GE(marked_x(kt::detect_saturation(pulse(16.3, 1e9, false), {})), 1u);
   // ... unless another axis of the same sensor went beyond it (one range for all axes)

@@ -42,7 +42,8 @@ TEST(CausalSampling, SinusoidsMatchTheClosedFormOfTheIntervalEndMeanAfterTheLowP
         CausalSampling s{1.0 / rate, tau, 2.5e-4};
         for (double t : {0.1, 0.2537, 1.0}) {
           const double expected = sinusoid_response(g_omega, t, 1.0 / rate, tau);
-          EXPECT_NEAR(sample(sine, t, s), expected, 2e-6) << rate << " Hz, tau " << tau << ", " << f_hz << " Hz, t " << t;
+          EXPECT_NEAR(sample(sine, t, s), expected, 2e-6)
+              << rate << " Hz, tau " << tau << ", " << f_hz << " Hz, t " << t;
         }
       }
 }

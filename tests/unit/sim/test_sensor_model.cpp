@@ -61,8 +61,8 @@ TEST(SensorModel, QuantisesToTheLsbAndSaturatesAtThe16BitLimit) {
   EXPECT_NEAR(s.accel_lsb_mps2(), kStandardGravity_mps2 / 1024.0, 1e-15);
   EXPECT_NEAR(s.gyro_lsb_radps(), kDegToRad / 8.2, 1e-15);
   std::vector<double> t;
-  const TrueSignal sig = constant(3, Vec3(40.0 * kStandardGravity_mps2, -0.12345, 3.0),
-                                  Vec3(-5000.0 * kDegToRad, 1.0, 0.001), t, 100.0);
+  const TrueSignal sig =
+      constant(3, Vec3(40.0 * kStandardGravity_mps2, -0.12345, 3.0), Vec3(-5000.0 * kDegToRad, 1.0, 0.001), t, 100.0);
   Rng rng(1);
   const ImuRecording r = sense(t, sig, s, rng).recording;
   EXPECT_DOUBLE_EQ(r.accel_mps2[0].x(), 32767.0 * s.accel_lsb_mps2());  // 32 g: saturated

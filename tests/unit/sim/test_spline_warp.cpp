@@ -39,8 +39,8 @@ TEST(ImpactWarp, DropsSpeedAndRecovers) {
   w.speed_loss = 0.25;
   w.contact_s = 0.01;
   w.recovery_s = 0.15;
-  EXPECT_NEAR(w.eval(1.01).d, 0.75, 1e-12);       // after contact
-  EXPECT_NEAR(w.eval(2.0).d, 1.0, 1e-12);         // recovered
+  EXPECT_NEAR(w.eval(1.01).d, 0.75, 1e-12);  // after contact
+  EXPECT_NEAR(w.eval(2.0).d, 1.0, 1e-12);    // recovered
   EXPECT_NEAR(2.0 - w.eval(2.0).v, w.total_lag_s(), 1e-12);
   for (double t = 0.995; t < 1.2; t += 0.0013) {  // s' and s'' are the derivatives of s
     const double h = 1e-6;

@@ -84,7 +84,8 @@ struct AnalyticMotion {
     const auto n = static_cast<std::size_t>(std::lround(duration() * rate_hz)) + 1;
     const double dt = 1.0 / rate_hz;
     static const double gx[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
-    static const double gw[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891};
+    static const double gw[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                                 0.2369268850561891};
     for (std::size_t k = 0; k < n; ++k) {
       const double t = static_cast<double>(k) * dt;
       rec.t_s.push_back(t);

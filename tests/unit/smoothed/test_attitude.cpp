@@ -17,7 +17,8 @@ struct RandomRates {
   std::vector<double> t;
   std::vector<Vec3> g;
 };
-RandomRates random_rates(unsigned seed, std::size_t n, double dt_s, std::size_t repeat_every, double decay, double scale) {
+RandomRates random_rates(unsigned seed, std::size_t n, double dt_s, std::size_t repeat_every, double decay,
+                         double scale) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
   RandomRates r{std::vector<double>(n), std::vector<Vec3>(n)};
@@ -32,7 +33,8 @@ RandomRates random_rates(unsigned seed, std::size_t n, double dt_s, std::size_t 
 
 TEST(RotationVector, ConstantRateIsExactAboutEachAxis) {
   for (int axis = 0; axis < 4; ++axis) {
-    const Vec3 w = axis < 3 ? Vec3(Vec3::Unit(axis) * 20.0) : Vec3(Vec3(1, -2, 0.5).normalized() * 20.0);  // 20 rad/s: 11.5 deg per sample
+    const Vec3 w = axis < 3 ? Vec3(Vec3::Unit(axis) * 20.0)
+                            : Vec3(Vec3(1, -2, 0.5).normalized() * 20.0);  // 20 rad/s: 11.5 deg per sample
     const std::size_t n = 101;
     std::vector<double> t(n);
     std::vector<Vec3> g(n, w);
@@ -65,7 +67,8 @@ TEST(RotationVector, BiasIsRemovedAndRepeatedTimestampIsNoStep) {
 TEST(RotationVector, ConingCorrectionReducesErrorForATurningAxis) {
   const double W = 15.0, c = 8.0, dt = 0.01;
   auto mean_rate = [&](double a, double b) {  // exact interval mean of w(t)
-    return Vec3(W * (std::sin(c * b) - std::sin(c * a)) / (c * (b - a)), W * (std::cos(c * a) - std::cos(c * b)) / (c * (b - a)), 0.0);
+    return Vec3(W * (std::sin(c * b) - std::sin(c * a)) / (c * (b - a)),
+                W * (std::cos(c * a) - std::cos(c * b)) / (c * (b - a)), 0.0);
   };
   std::vector<double> t;
   std::vector<Vec3> g;
@@ -81,15 +84,21 @@ TEST(RotationVector, ConingCorrectionReducesErrorForATurningAxis) {
     tf.push_back(tt);
     gf.push_back(k == 0 ? Vec3::Zero() : mean_rate(tt - dt / m, tt));
   }
-  const Quat truth = integrate_attitude(tf, gf, Vec3::Zero(), Quat::Identity(), AttitudeUpdate::ConingCorrected).q_world_sensor.back();
-  const double e_rv = angle_between(integrate_attitude(t, g, Vec3::Zero(), Quat::Identity(), AttitudeUpdate::RotationVector).q_world_sensor.back(), truth);
-  const double e_cc = angle_between(integrate_attitude(t, g, Vec3::Zero(), Quat::Identity(), AttitudeUpdate::ConingCorrected).q_world_sensor.back(), truth);
-  const double e_fo = angle_between(integrate_attitude(t, g, Vec3::Zero(), Quat::Identity(), AttitudeUpdate::FirstOrder).q_world_sensor.back(), truth);
+  const Quat truth =
+      integrate_attitude(tf, gf, Vec3::Zero(), Quat::Identity(), AttitudeUpdate::ConingCorrected).q_world_sensor.back();
+  const double e_rv = angle_between(
+      integrate_attitude(t, g, Vec3::Zero(), Quat::Identity(), AttitudeUpdate::RotationVector).q_world_sensor.back(),
+      truth);
+  const double e_cc = angle_between(
+      integrate_attitude(t, g, Vec3::Zero(), Quat::Identity(), AttitudeUpdate::ConingCorrected).q_world_sensor.back(),
+      truth);
+  const double e_fo = angle_between(
+      integrate_attitude(t, g, Vec3::Zero(), Quat::Identity(), AttitudeUpdate::FirstOrder).q_world_sensor.back(),
+      truth);
   EXPECT_LT(e_cc, 0.2 * e_rv);
   EXPECT_LT(e_rv, e_fo);
   EXPECT_LT(e_cc, 2e-3);
 }
-
 
 // Exp(phi) and Exp(phi/2) by the series (<= 2 rad) and by quat_exp (above):
 // the same quaternions as quat_exp to rounding, at and around the switch.
@@ -97,8 +106,8 @@ TEST(RotationVector, ExpFullAndHalfMatchesQuatExp) {
   std::mt19937 rng(7);
   std::normal_distribution<double> n01(0.0, 1.0);
   double worst = 0.0, worst_norm = 0.0;
-  for (double a : {0.0, 1e-300, 1e-12, 1e-8, 1e-6, 1e-4, 1e-2, 0.1, 0.35, 0.7, 1.0, 1.5, 1.9, 1.999999, 2.0, 2.000001, 2.5, 3.1,
-                   3.14159}) {
+  for (double a : {0.0, 1e-300, 1e-12, 1e-8, 1e-6, 1e-4, 1e-2, 0.1, 0.35, 0.7, 1.0, 1.5, 1.9, 1.999999, 2.0, 2.000001,
+                   2.5, 3.1, 3.14159}) {
     for (int r = 0; r < 50; ++r) {
       const Vec3 phi = Vec3(n01(rng), n01(rng), n01(rng)).normalized() * a;
       const ExpFullHalf e = exp_full_and_half(phi);
@@ -137,7 +146,8 @@ TEST(RotationVector, ConstantRateIsExactAcrossTheSeriesSwitch) {
           worst = std::max(worst, angle_between(tr.q_world_sensor[k], q0 * quat_exp(w * t[k])));
           worst = std::max(worst, angle_between(tr.q_mid[k], q0 * quat_exp(w * (t[k] - 0.5 * dt))));
         }
-        EXPECT_LT(worst, 1e-14 * std::max(1.0, static_cast<double>(n) * per_sample)) << per_sample << " rad/sample, n " << n;
+        EXPECT_LT(worst, 1e-14 * std::max(1.0, static_cast<double>(n) * per_sample))
+            << per_sample << " rad/sample, n " << n;
       }
     }
   }
@@ -172,7 +182,9 @@ TEST(RotationVector, FixedAxisVaryingRateIsExact) {
 // update drifts about z (the coning error); the coning correction removes most of it.
 TEST(RotationVector, ClassicConingAgainstItsClosedForm) {
   const double b = 0.3, W = 2.0 * M_PI * 4.0, dt = 0.01;
-  auto truth = [&](double t) { return Quat(std::cos(b / 2), std::sin(b / 2) * std::cos(W * t), std::sin(b / 2) * std::sin(W * t), 0.0); };
+  auto truth = [&](double t) {
+    return Quat(std::cos(b / 2), std::sin(b / 2) * std::cos(W * t), std::sin(b / 2) * std::sin(W * t), 0.0);
+  };
   const std::size_t n = 201;  // 2 s, 8 cones
   std::vector<double> t(n);
   std::vector<Vec3> g(n, Vec3::Zero());
@@ -180,11 +192,16 @@ TEST(RotationVector, ClassicConingAgainstItsClosedForm) {
   for (std::size_t k = 1; k < n; ++k) {
     const double a = t[k - 1], c = t[k];
     g[k] = Vec3(-std::sin(b) * (std::cos(W * a) - std::cos(W * c)), std::sin(b) * (std::sin(W * c) - std::sin(W * a)),
-                -2.0 * W * std::sin(b / 2) * std::sin(b / 2) * dt) / dt;
+                -2.0 * W * std::sin(b / 2) * std::sin(b / 2) * dt) /
+           dt;
   }
   const Quat q0 = truth(0.0);
-  const double e_rv = angle_between(integrate_attitude(t, g, Vec3::Zero(), q0, AttitudeUpdate::RotationVector).q_world_sensor.back(), truth(t.back()));
-  const double e_cc = angle_between(integrate_attitude(t, g, Vec3::Zero(), q0, AttitudeUpdate::ConingCorrected).q_world_sensor.back(), truth(t.back()));
+  const double e_rv =
+      angle_between(integrate_attitude(t, g, Vec3::Zero(), q0, AttitudeUpdate::RotationVector).q_world_sensor.back(),
+                    truth(t.back()));
+  const double e_cc =
+      angle_between(integrate_attitude(t, g, Vec3::Zero(), q0, AttitudeUpdate::ConingCorrected).q_world_sensor.back(),
+                    truth(t.back()));
   EXPECT_GT(e_rv, 1e-2);
   EXPECT_LT(e_cc, 0.05 * e_rv);
   EXPECT_LT(e_cc, 1e-3);
@@ -251,7 +268,8 @@ TEST(RotationVector, ChainedStretchesEqualTheWholeBatch) {
   std::size_t start = 0;  // the sample before the stretch
   for (std::size_t i = 0; start + 1 < n; ++i) {
     const std::size_t m = std::min(lengths[i % 8], n - 1 - start);
-    const Quat last = integrate_attitude_span(&t[start], &w_unbiased[start + 1], m, q, alpha_prev, &q_end[start + 1], &q_mid[start + 1]);
+    const Quat last = integrate_attitude_span(&t[start], &w_unbiased[start + 1], m, q, alpha_prev, &q_end[start + 1],
+                                              &q_mid[start + 1]);
     EXPECT_EQ(last.coeffs(), q_end[start + m].coeffs());
     q = last;
     start += m;

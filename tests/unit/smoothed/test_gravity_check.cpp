@@ -36,14 +36,16 @@ Case make(bool consistent) {
 
 TEST(GravityCheck, KeepsStillPhasesAfterATurn) {
   const Case c = make(true);
-  const GravityCheckResult r = gravity_check(c.rec, c.candidates, Quat::Identity(), Vec3::Zero(), kG, 0.6, 0.6, 2.33, GravityCheckSettings{});
+  const GravityCheckResult r =
+      gravity_check(c.rec, c.candidates, Quat::Identity(), Vec3::Zero(), kG, 0.6, 0.6, 2.33, GravityCheckSettings{});
   EXPECT_EQ(r.rejected_runs, 0u);
   EXPECT_EQ(r.stationary, c.candidates);
 }
 
 TEST(GravityCheck, RejectsARunThatAcceleratesInTheWorldFrame) {
   const Case c = make(false);
-  const GravityCheckResult r = gravity_check(c.rec, c.candidates, Quat::Identity(), Vec3::Zero(), kG, 0.6, 0.6, 2.33, GravityCheckSettings{});
+  const GravityCheckResult r =
+      gravity_check(c.rec, c.candidates, Quat::Identity(), Vec3::Zero(), kG, 0.6, 0.6, 2.33, GravityCheckSettings{});
   EXPECT_EQ(r.rejected_runs, 1u);
   EXPECT_EQ(r.stationary[50], 1);
   EXPECT_EQ(r.stationary[250], 0);

@@ -40,14 +40,16 @@ ImuRecording make(double rate_hz, std::size_t n, const std::vector<std::pair<std
 TEST(ShoeDetector, FindsBoundariesWithinHalfAWindow) {
   for (double rate : {100.0, 400.0, 1000.0}) {
     const auto r = [&](double s) { return static_cast<std::size_t>(s * rate); };
-    const ImuRecording rec = make(rate, r(3.0), {{r(1.0), r(1.5)}, {r(1.56), r(2.0)}});  // a 60 ms plant between two motions
+    const ImuRecording rec =
+        make(rate, r(3.0), {{r(1.0), r(1.5)}, {r(1.56), r(2.0)}});  // a 60 ms plant between two motions
     const ShoeResult res = detect_stationary(rec, rate, {}, ShoeSettings{});
     EXPECT_TRUE(res.noise_from_recording);
     const std::size_t w = static_cast<std::size_t>(res.window_samples);
     for (std::size_t k = 0; k < rec.size(); ++k) {
       const bool moving = (k >= r(1.0) && k < r(1.5)) || (k >= r(1.56) && k < r(2.0));
       const auto dist = [&](std::size_t b) { return k > b ? k - b : b - k; };
-      const bool near = dist(r(1.0)) <= w / 2 + 1 || dist(r(1.5)) <= w / 2 + 1 || dist(r(1.56)) <= w / 2 + 1 || dist(r(2.0)) <= w / 2 + 1;
+      const bool near = dist(r(1.0)) <= w / 2 + 1 || dist(r(1.5)) <= w / 2 + 1 || dist(r(1.56)) <= w / 2 + 1 ||
+                        dist(r(2.0)) <= w / 2 + 1;
       if (!near) {
         EXPECT_EQ(res.stationary[k], moving ? 0 : 1) << "rate " << rate << " sample " << k;
       }
@@ -87,15 +89,16 @@ struct Gait {
   ImuRecording rec;
   std::vector<std::pair<double, double>> stances;
 };
-Gait make_gait(double rate_hz, int strides, double swing_s, double stance_s, double roll_radps, double stance_accel_noise,
-               double still_middle_s = 0.0) {
+Gait make_gait(double rate_hz, int strides, double swing_s, double stance_s, double roll_radps,
+               double stance_accel_noise, double still_middle_s = 0.0) {
   std::mt19937 rng(11);
   std::normal_distribution<double> n01(0.0, 1.0);
   Gait g;
   g.rec.nominal_rate_hz = rate_hz;
   const double cycle = swing_s + stance_s, t_end = 0.5 + strides * cycle + 0.5;
   for (double t = 0.0; t < t_end; t += 1.0 / rate_hz) {
-    Vec3 a(0.03 * n01(rng), 0.03 * n01(rng), 9.81 + 0.03 * n01(rng)), w(0.003 * n01(rng), 0.003 * n01(rng), 0.003 * n01(rng));
+    Vec3 a(0.03 * n01(rng), 0.03 * n01(rng), 9.81 + 0.03 * n01(rng)),
+        w(0.003 * n01(rng), 0.003 * n01(rng), 0.003 * n01(rng));
     const double u = t - 0.5;
     const int i = static_cast<int>(std::floor(u / cycle));
     if (u >= 0.0 && i < strides) {
@@ -105,7 +108,7 @@ Gait make_gait(double rate_hz, int strides, double swing_s, double stance_s, dou
         w += Vec3(0.5, 8.0 * std::sin(2 * ph), 0.3);
         a += Vec3(25.0 * std::sin(ph), 0.0, 15.0 * std::cos(ph));
       } else if (std::abs(s - swing_s - 0.5 * stance_s) < 0.5 * still_middle_s) {  // a still moment mid-stance
-      } else {  // stance: the foot rolls heel to toe
+      } else {                                                                     // stance: the foot rolls heel to toe
         w += Vec3(0.1 * n01(rng), roll_radps + 0.1 * n01(rng), 0.1 * n01(rng));
         a += stance_accel_noise * Vec3(n01(rng), n01(rng), n01(rng));
       }

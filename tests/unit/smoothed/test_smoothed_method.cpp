@@ -154,9 +154,11 @@ TEST(SmoothedMethod, SaturationIsReportedAndBridged) {
   SmoothedSettings off;
   off.noise.saturation_excess_fraction = 0.0;
   const Reconstruction plain = reconstruct_smoothed(rec, off);
-  const std::size_t saturated = static_cast<std::size_t>(std::count_if(bridged.saturated.begin(), bridged.saturated.end(), [](auto s) { return s != 0; }));
+  const std::size_t saturated = static_cast<std::size_t>(
+      std::count_if(bridged.saturated.begin(), bridged.saturated.end(), [](auto s) { return s != 0; }));
   EXPECT_GT(saturated, 3u);
-  EXPECT_TRUE(std::any_of(bridged.warnings.begin(), bridged.warnings.end(), [](const Warning& w) { return w.code == "saturation"; }));
+  EXPECT_TRUE(std::any_of(bridged.warnings.begin(), bridged.warnings.end(),
+                          [](const Warning& w) { return w.code == "saturation"; }));
   const Errors eb = compare(m, bridged), ep = compare(m, plain);
   EXPECT_LT(eb.p_max, 0.5 * ep.p_max);
   EXPECT_LT(eb.peak_speed_rel, 0.5 * ep.peak_speed_rel);

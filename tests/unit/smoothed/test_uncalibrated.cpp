@@ -231,7 +231,8 @@ TEST(SmoothedUncalibrated, AccelCrossAxisErrorIsLearntWithTheOptionalStates) {
   with_accel.noise.accel_cross_axis_sigma_fraction = 0.01;
   const Reconstruction r_plain = reconstruct_smoothed(rec, plain), r_accel = reconstruct_smoothed(rec, with_accel);
   const double e_plain = max_position_error(m, r_plain), e_accel = max_position_error(m, r_accel);
-  std::printf("accel cross-axis 2 %%: max position error %.4f m without the accel matrix states, %.4f m with\n", e_plain, e_accel);
+  std::printf("accel cross-axis 2 %%: max position error %.4f m without the accel matrix states, %.4f m with\n",
+              e_plain, e_accel);
   EXPECT_GT(e_plain, 0.01);
   EXPECT_LT(e_accel, 0.5 * e_plain);
   const SmoothedTrack tr = eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, with_accel);
@@ -265,12 +266,14 @@ TEST(SmoothedUncalibrated, ZaruGateKeepsATurnDuringARest) {
     const SmoothedTrack t = eskf_smooth(rec, still, {}, FullScale{}, al, m.rate_hz, s);
     std::size_t k0 = 0;
     while (rec.t_s[k0] <= pivot_start_s) ++k0;
-    const Vec3 x0 = t.trajectory.q_world_sensor[k0] * Vec3::UnitX(), x1 = t.trajectory.q_world_sensor.back() * Vec3::UnitX();
+    const Vec3 x0 = t.trajectory.q_world_sensor[k0] * Vec3::UnitX(),
+               x1 = t.trajectory.q_world_sensor.back() * Vec3::UnitX();
     return std::atan2(x0.x() * x1.y() - x0.y() * x1.x(), x0.x() * x1.x() + x0.y() * x1.y());
   };
   const double truth = pivot_radps * (rec.t_s.back() - pivot_start_s);
   const double e_plain = std::abs(heading_turned(plain) - truth), e_gated = std::abs(heading_turned(gated) - truth);
-  std::printf("pivot of %.3f rad in a rest: heading error %.4f rad without the ZARU gate, %.4f rad with it\n", truth, e_plain, e_gated);
+  std::printf("pivot of %.3f rad in a rest: heading error %.4f rad without the ZARU gate, %.4f rad with it\n", truth,
+              e_plain, e_gated);
   EXPECT_GT(e_plain, 0.02);  // the ungated ZARU takes the turn for bias
   EXPECT_LT(e_gated, 0.25 * e_plain);
 }
@@ -298,12 +301,15 @@ TEST(SmoothedUncalibrated, InitialAlignmentLeavesOutAMotionOnsetInTheRest) {
   c.block_samples = 10;  // 0.1 s at 100 Hz, the default still block
   c.block_rate_sigma_radps = s.noise.zaru_sigma_radps / std::sqrt(5.0);
   c.gate_chi2 = s.noise.zaru_gate_chi2;
-  const InitialAlignment plain = initial_alignment(rec, still, 25, 25), robust = initial_alignment(rec, still, 25, 25, c);
+  const InitialAlignment plain = initial_alignment(rec, still, 25, 25),
+                         robust = initial_alignment(rec, still, 25, 25, c);
   ASSERT_TRUE(plain.from_still_period);
   ASSERT_TRUE(robust.from_still_period);
-  const double e_plain = (plain.gyro_bias_radps - m.gyro_bias_radps).norm(), e_robust = (robust.gyro_bias_radps - m.gyro_bias_radps).norm();
-  std::printf("motion onset in the first rest: gyro bias error %.5f rad/s plain, %.5f rad/s gated (%zu samples left out)\n", e_plain,
-              e_robust, robust.rejected_samples);
+  const double e_plain = (plain.gyro_bias_radps - m.gyro_bias_radps).norm(),
+               e_robust = (robust.gyro_bias_radps - m.gyro_bias_radps).norm();
+  std::printf(
+      "motion onset in the first rest: gyro bias error %.5f rad/s plain, %.5f rad/s gated (%zu samples left out)\n",
+      e_plain, e_robust, robust.rejected_samples);
   EXPECT_GT(e_plain, 0.01);
   EXPECT_LT(e_robust, 1e-4);  // noise-free record: only the kept samples' exact bias
   EXPECT_GE(robust.rejected_samples, 6u);

@@ -12,19 +12,19 @@
 namespace kt::validate::test {
 
 struct KickShape {
-  double rest_s = 0.4;     ///< before and after the motion
+  double rest_s = 0.4;  ///< before and after the motion
   double motion_s = 0.9;
-  double reach_m = 1.6;    ///< net forward travel
+  double reach_m = 1.6;  ///< net forward travel
 };
 
 inline Vec3 kick_position(const KickShape& k, double t) {
   const double u = std::clamp((t - k.rest_s) / k.motion_s, 0.0, 1.0);
-  const double s5 = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);      // minimum-jerk step 0 -> 1
-  const double b = std::pow(std::sin(std::numbers::pi * u), 2);       // bump, flat at both ends
+  const double s5 = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);  // minimum-jerk step 0 -> 1
+  const double b = std::pow(std::sin(std::numbers::pi * u), 2);   // bump, flat at both ends
   const double late = std::pow(std::sin(std::numbers::pi * u), 2) * u * u;
   const double x = k.reach_m * s5 - 1.6 * b * (1.0 - u) * (1.0 - u);  // backswing: back first
   const double y = 0.12 * b;
-  const double z = 1.4 * b * (1.0 - u) * (1.0 - u) + 0.8 * late;      // up behind, then up in front
+  const double z = 1.4 * b * (1.0 - u) * (1.0 - u) + 0.8 * late;  // up behind, then up in front
   return {x, y, z};
 }
 

@@ -71,7 +71,7 @@ TEST(TrackerReader, ExtraColumnsAndUnmarkedFramesSkipped) {
   const std::string text =
       "\tmass_A\t\t\t\t\n"
       "t\tframe\tx\ty\tv\t\n"
-      "0.0E0\t1.0E0\t\t\t\n"         // not marked
+      "0.0E0\t1.0E0\t\t\t\n"  // not marked
       "1.0E-2\t2.0E0\t3.0E-1\t4.0E-1\t5.0E0\n"
       "\n"
       "2.0E-2\t3.0E0\t3.1E-1\t4.1E-1\t\n";
@@ -162,11 +162,11 @@ TEST(TrackerReader, ErrorsNameFileAndLine) {
     }
     return 9999;
   };
-  EXPECT_EQ(line_of("mass_A\nt\tx\ty\n0\t1\t2\n0.1\tabc\t2\n"), 4u);     // unparseable
-  EXPECT_EQ(line_of("mass_A\nt\tx\ty\n0\t1\t2\n0\t1\t2\n"), 4u);         // time does not increase
-  EXPECT_EQ(line_of("mass_A\nt\tx\ty\n0\t1\t2\n0.1\t1\t\n"), 4u);        // half a point
-  EXPECT_EQ(line_of("mass_A\ntime\tx\ty\n0\t1\t2\n"), 2u);               // not a Tracker header
-  EXPECT_EQ(line_of("mass_A\nt\tu\tv\n0\t1\t2\n"), 2u);                  // no x, y columns
+  EXPECT_EQ(line_of("mass_A\nt\tx\ty\n0\t1\t2\n0.1\tabc\t2\n"), 4u);  // unparseable
+  EXPECT_EQ(line_of("mass_A\nt\tx\ty\n0\t1\t2\n0\t1\t2\n"), 4u);      // time does not increase
+  EXPECT_EQ(line_of("mass_A\nt\tx\ty\n0\t1\t2\n0.1\t1\t\n"), 4u);     // half a point
+  EXPECT_EQ(line_of("mass_A\ntime\tx\ty\n0\t1\t2\n"), 2u);            // not a Tracker header
+  EXPECT_EQ(line_of("mass_A\nt\tu\tv\n0\t1\t2\n"), 2u);               // no x, y columns
   EXPECT_THROW(parse_tracker_export("", "empty.txt"), InputError);
   EXPECT_THROW(parse_tracker_export("mass_A\nt\tx\ty\n", "none.txt"), InputError);  // no frames
   TrackerReadSettings s;

@@ -17,7 +17,9 @@ namespace {
 
 TEST(TimeAlign, RecoversAKnownOffsetToSubFrame) {
   // a: a speed-like bump sampled at 1 kHz; b: the same bump on a clock 0.012345 s ahead, at 240 fps.
-  const auto bump = [](double t) { return std::exp(-std::pow((t - 1.0) / 0.08, 2)) + 0.3 * std::exp(-std::pow((t - 0.7) / 0.1, 2)); };
+  const auto bump = [](double t) {
+    return std::exp(-std::pow((t - 1.0) / 0.08, 2)) + 0.3 * std::exp(-std::pow((t - 0.7) / 0.1, 2));
+  };
   const double tau = 0.012345;
   std::vector<double> ta, a, tb, b;
   for (int i = 0; i <= 2000; ++i) {

@@ -75,10 +75,10 @@ TEST_F(ValidateCli, SmoothedMethodRecoversTheOffsetAndAgreesWithTheTruth) {
   ASSERT_EQ(r.status, 0) << r.out;
   const json j = json::parse(slurp(dir_ / "val-smoothed" / "validation.json"));
   // The contract's names.
-  for (const char* key : {"time_offset_s", "position_rmse_m", "velocity_rmse_mps", "peak_speed_imu_mps",
-                          "peak_speed_video_mps", "peak_speed_error_pct", "backswing_height_imu_m",
-                          "backswing_height_video_m", "backswing_height_error_pct", "path_length_imu_m",
-                          "path_length_video_m"})
+  for (const char* key :
+       {"time_offset_s", "position_rmse_m", "velocity_rmse_mps", "peak_speed_imu_mps", "peak_speed_video_mps",
+        "peak_speed_error_pct", "backswing_height_imu_m", "backswing_height_video_m", "backswing_height_error_pct",
+        "path_length_imu_m", "path_length_video_m"})
     ASSERT_TRUE(j.contains(key) && j[key].is_number()) << key;
   for (const char* axis : {"x", "y", "z"})
     for (const char* key : {"bias_m", "loa_lower_m", "loa_upper_m", "outside_pct"})
@@ -95,7 +95,8 @@ TEST_F(ValidateCli, SmoothedMethodRecoversTheOffsetAndAgreesWithTheTruth) {
               0.02 * tk["peak_speed_mps"].get<double>());
   EXPECT_NEAR(j["backswing_height_video_m"].get<double>(), tk["backswing_height_m"].get<double>(), 0.01);
   const json a = json::parse(slurp(dir_ / "an-104-smoothed" / "kicks.json"));
-  EXPECT_NEAR(j["peak_speed_imu_mps"].get<double>(), a["kicks"][0]["peak_speed_mps"].get<double>(), 1e-4);  // trajectory.csv digits
+  EXPECT_NEAR(j["peak_speed_imu_mps"].get<double>(), a["kicks"][0]["peak_speed_mps"].get<double>(),
+              1e-4);  // trajectory.csv digits
   EXPECT_NEAR(j["backswing_height_imu_m"].get<double>(), a["kicks"][0]["backswing_height_m"].get<double>(), 0.005);
   EXPECT_LT(j["position_rmse_m"].get<double>(), 0.05);
   EXPECT_LT(j["velocity_rmse_mps"].get<double>(), 0.4);

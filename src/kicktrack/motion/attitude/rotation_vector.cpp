@@ -15,10 +15,17 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(Quat) == 4 * sizeof(d
 // series in y = (a/4)^2 up to y^7 (header comment), by Horner.
 inline void quarter_angle_series(double a2, double& c, double& s) {
   const double y = a2 * (1.0 / 16.0);
-  c = 1.0 + y * (-1.0 / 2.0 + y * (1.0 / 24.0 + y * (-1.0 / 720.0 + y * (1.0 / 40320.0 + y * (-1.0 / 3628800.0 +
-      y * (1.0 / 479001600.0 + y * (-1.0 / 87178291200.0)))))));
-  s = 0.25 * (1.0 + y * (-1.0 / 6.0 + y * (1.0 / 120.0 + y * (-1.0 / 5040.0 + y * (1.0 / 362880.0 + y * (-1.0 / 39916800.0 +
-      y * (1.0 / 6227020800.0 + y * (-1.0 / 1307674368000.0))))))));
+  c = 1.0 +
+      y * (-1.0 / 2.0 +
+           y * (1.0 / 24.0 +
+                y * (-1.0 / 720.0 + y * (1.0 / 40320.0 + y * (-1.0 / 3628800.0 +
+                                                              y * (1.0 / 479001600.0 + y * (-1.0 / 87178291200.0)))))));
+  s = 0.25 *
+      (1.0 + y * (-1.0 / 6.0 +
+                  y * (1.0 / 120.0 +
+                       y * (-1.0 / 5040.0 +
+                            y * (1.0 / 362880.0 +
+                                 y * (-1.0 / 39916800.0 + y * (1.0 / 6227020800.0 + y * (-1.0 / 1307674368000.0))))))));
 }
 
 // Exp(phi/2) = [c, v] with v = s phi, and Exp(phi) = Exp(phi/2)^2 = [c^2 - |v|^2, 2 c v].
@@ -40,14 +47,17 @@ inline void exp_from_series(double px, double py, double pz, double a2, double& 
 inline void exp_full_half_into(const Vec3& phi, Quat& full, Quat& half) {
   const double a2 = phi.squaredNorm();
   if (a2 <= kSeriesMaxA2) {
-    exp_from_series(phi.x(), phi.y(), phi.z(), a2, full.w(), full.x(), full.y(), full.z(), half.w(), half.x(), half.y(), half.z());
+    exp_from_series(phi.x(), phi.y(), phi.z(), a2, full.w(), full.x(), full.y(), full.z(), half.w(), half.x(), half.y(),
+                    half.z());
   } else {  // more than 2 rad in one sample: beyond any gyro's range at >= 50 Hz
     full = quat_exp(phi);
     half = quat_exp(0.5 * phi);
   }
 }
 
-inline double coning_factor(AttitudeUpdate update) { return update == AttitudeUpdate::ConingCorrected ? 1.0 / 12.0 : 0.0; }
+inline double coning_factor(AttitudeUpdate update) {
+  return update == AttitudeUpdate::ConingCorrected ? 1.0 / 12.0 : 0.0;
+}
 
 // The per-block working arrays of integrate_rotation_vector (structure of
 // arrays, so that the compiler vectorises the passes that do not depend on the
@@ -62,8 +72,8 @@ struct BlockScratch {
 
 // Exp(phi_k) and Exp(phi_k / 2) of the m samples k0 .. k0 + m - 1 into b.f*, b.h*;
 // alpha_prev is the last interval's alpha before k0 on entry, the block's last on return.
-void block_increments(const double* t, const double* gyro, const Vec3& bias, double coning, std::size_t m, Vec3& alpha_prev,
-                      BlockScratch& b) {
+void block_increments(const double* t, const double* gyro, const Vec3& bias, double coning, std::size_t m,
+                      Vec3& alpha_prev, BlockScratch& b) {
   // alpha_k = (w_k - b_g) dt_k into ax[j + 1] ...; a repeated (or NaN) time step gives alpha = 0, so Exp = identity.
   double repeated = 0.0;
   b.ax[0] = alpha_prev.x();
@@ -127,8 +137,8 @@ void block_increments(const double* t, const double* gyro, const Vec3& bias, dou
 // Samples 0 .. m-1 of a span: t and gyro point at the span's first sample (t[-1]
 // is the sample before it), q_last is the attitude at t[-1]; writes q_out[j],
 // h_out[j] (Eigen's x, y, z, w order) and returns the attitude at the last sample.
-Quat integrate_rotation_vector_span(const double* t, const Vec3* gyro, std::size_t n_span, const Vec3& bias, double coning,
-                                    Quat q_last, Vec3& alpha_prev, Quat* q_span, Quat* h_span) {
+Quat integrate_rotation_vector_span(const double* t, const Vec3* gyro, std::size_t n_span, const Vec3& bias,
+                                    double coning, Quat q_last, Vec3& alpha_prev, Quat* q_span, Quat* h_span) {
   BlockScratch b;
   q_last.normalize();
   for (std::size_t k0 = 0; k0 < n_span; k0 += kBlock) {
@@ -176,8 +186,9 @@ Quat integrate_rotation_vector_span(const double* t, const Vec3* gyro, std::size
 void integrate_rotation_vector(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps, const Vec3& bias,
                                AttitudeUpdate update, AttitudeTrack& out) {
   Vec3 alpha_prev = Vec3::Zero();
-  integrate_rotation_vector_span(t_s.data() + 1, gyro_radps.data() + 1, t_s.size() - 1, bias, coning_factor(update), out.q_world_sensor[0],
-                                 alpha_prev, out.q_world_sensor.data() + 1, out.q_mid.data() + 1);
+  integrate_rotation_vector_span(t_s.data() + 1, gyro_radps.data() + 1, t_s.size() - 1, bias, coning_factor(update),
+                                 out.q_world_sensor[0], alpha_prev, out.q_world_sensor.data() + 1,
+                                 out.q_mid.data() + 1);
 }
 
 }  // namespace
@@ -224,15 +235,16 @@ AttitudeStep attitude_step(const Quat& q_prev, const Vec3& gyro_unbiased_radps, 
   return s;
 }
 
-Quat integrate_attitude_span(const double* t_s, const Vec3* gyro_unbiased_radps, std::size_t m, const Quat& q0, Vec3& alpha_prev,
-                             Quat* q_end, Quat* q_mid, AttitudeUpdate update) {
+Quat integrate_attitude_span(const double* t_s, const Vec3* gyro_unbiased_radps, std::size_t m, const Quat& q0,
+                             Vec3& alpha_prev, Quat* q_end, Quat* q_mid, AttitudeUpdate update) {
   assert(update != AttitudeUpdate::FirstOrder);
   if (m == 0) return q0;
-  return integrate_rotation_vector_span(t_s + 1, gyro_unbiased_radps, m, Vec3::Zero(), coning_factor(update), q0, alpha_prev, q_end, q_mid);
+  return integrate_rotation_vector_span(t_s + 1, gyro_unbiased_radps, m, Vec3::Zero(), coning_factor(update), q0,
+                                        alpha_prev, q_end, q_mid);
 }
 
-AttitudeTrack integrate_attitude(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps, const Vec3& gyro_bias_radps,
-                                 const Quat& q0, AttitudeUpdate update) {
+AttitudeTrack integrate_attitude(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps,
+                                 const Vec3& gyro_bias_radps, const Quat& q0, AttitudeUpdate update) {
   assert(t_s.size() == gyro_radps.size());
   AttitudeTrack out;
   const std::size_t n = t_s.size();
@@ -247,7 +259,8 @@ AttitudeTrack integrate_attitude(const std::vector<double>& t_s, const std::vect
   }
   Vec3 alpha_prev = Vec3::Zero();
   for (std::size_t k = 1; k < n; ++k) {
-    const AttitudeStep s = attitude_step(out.q_world_sensor[k - 1], gyro_radps[k] - gyro_bias_radps, t_s[k] - t_s[k - 1], alpha_prev, update);
+    const AttitudeStep s = attitude_step(out.q_world_sensor[k - 1], gyro_radps[k] - gyro_bias_radps,
+                                         t_s[k] - t_s[k - 1], alpha_prev, update);
     out.q_world_sensor[k] = s.q_end;
     out.q_mid[k] = s.q_mid;
     alpha_prev = s.alpha;

@@ -90,8 +90,9 @@ struct AttitudeTrack {
 /// are the measured ones; a repeated time stamp (dt = 0) leaves the attitude.
 /// q_world_sensor[0] = q_mid[0] = q0; the later ones start from q0 / |q0|.
 /// Equal to chaining attitude_step to rounding (~1e-15 rad per 1000 steps).
-AttitudeTrack integrate_attitude(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps, const Vec3& gyro_bias_radps,
-                                 const Quat& q0, AttitudeUpdate update = AttitudeUpdate::ConingCorrected);
+AttitudeTrack integrate_attitude(const std::vector<double>& t_s, const std::vector<Vec3>& gyro_radps,
+                                 const Vec3& gyro_bias_radps, const Quat& q0,
+                                 AttitudeUpdate update = AttitudeUpdate::ConingCorrected);
 
 /// The same batch update (RotationVector or ConingCorrected) over a stretch of
 /// m samples, for a caller that integrates in stretches with a changing
@@ -101,7 +102,8 @@ AttitudeTrack integrate_attitude(const std::vector<double>& t_s, const std::vect
 /// the interval before the stretch (updated to the stretch's last). Writes
 /// q_end[0..m-1] and q_mid[0..m-1] and returns q_end[m-1] (q0 when m = 0).
 /// Chained stretches give integrate_attitude's values to rounding.
-Quat integrate_attitude_span(const double* t_s, const Vec3* gyro_unbiased_radps, std::size_t m, const Quat& q0, Vec3& alpha_prev,
-                             Quat* q_end, Quat* q_mid, AttitudeUpdate update = AttitudeUpdate::ConingCorrected);
+Quat integrate_attitude_span(const double* t_s, const Vec3* gyro_unbiased_radps, std::size_t m, const Quat& q0,
+                             Vec3& alpha_prev, Quat* q_end, Quat* q_mid,
+                             AttitudeUpdate update = AttitudeUpdate::ConingCorrected);
 
 }  // namespace kt

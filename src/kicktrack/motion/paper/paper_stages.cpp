@@ -24,8 +24,7 @@ inline Quat attitude_step(const Quat& p, const Vec3& w, double dt) {
   // dQ/dt = 1/2 Q ⊗ [0, ω]  (eq. 4);  Q_k = Q_{k-1} + dQ/dt Δt  (eqs. 5, 6)
   const Quat omega(0.0, w.x(), w.y(), w.z());
   const Quat dq = p * omega;
-  Quat next(p.w() + 0.5 * dt * dq.w(), p.x() + 0.5 * dt * dq.x(), p.y() + 0.5 * dt * dq.y(),
-            p.z() + 0.5 * dt * dq.z());
+  Quat next(p.w() + 0.5 * dt * dq.w(), p.x() + 0.5 * dt * dq.x(), p.y() + 0.5 * dt * dq.y(), p.z() + 0.5 * dt * dq.z());
   next.normalize();  // "after each update of the quaternion, the quaternion must be normalized"
   return next;
 }
@@ -103,7 +102,8 @@ Mat3 levelling_rotation(const Vec3& o, LevellingFormula formula) {
   return Rz * Ry * Rx;
 }
 
-std::vector<Vec3> remove_gravity_and_level(std::vector<Vec3> a, const Vec3& offset_init_mps2, const Mat3& T_world_init) {
+std::vector<Vec3> remove_gravity_and_level(std::vector<Vec3> a, const Vec3& offset_init_mps2,
+                                           const Mat3& T_world_init) {
   Vec3* const x = a.data();
   for (std::size_t k = 0; k < a.size(); ++k) {
     prefetch_ahead(x + k);
@@ -149,7 +149,8 @@ IntegrationResult integrate_with_resets(const std::vector<double>& t_s, std::vec
   r.stationary.assign(n, 0);
   if (n == 0) return r;
   r.p_world_m[0] = Vec3::Zero();
-  // The velocity is written over the acceleration (a[k] is read, with the a[k-1] kept in a_prev, before v[k] is written).
+  // The velocity is written over the acceleration (a[k] is read, with the a[k-1] kept in a_prev, before v[k] is
+  // written).
   std::vector<Vec3>& v_out = a;
   Vec3 a_prev = a[0];
   v_out[0] = Vec3::Zero();

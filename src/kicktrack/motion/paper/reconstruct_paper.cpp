@@ -13,7 +13,8 @@ namespace kt {
 
 void PaperSettings::validate() const {
   constexpr std::string_view what = "paper method";
-  require(gravity_window_s > 0.0 && std::isfinite(gravity_window_s), what, "gravity_window_s must be a positive number");
+  require(gravity_window_s > 0.0 && std::isfinite(gravity_window_s), what,
+          "gravity_window_s must be a positive number");
   require(accel_deadband_mps2 >= 0.0, what, "accel_deadband_mps2 must be >= 0");
   require(velocity_threshold_mps >= 0.0, what, "velocity_threshold_mps must be >= 0");
   require(reset_after_zero_samples >= 1, what, "reset_after_zero_samples must be >= 1");
@@ -70,7 +71,8 @@ Reconstruction reconstruct_paper(const ImuRecording& rec, const PaperSettings& s
   out.trajectory.v_world_mps = std::move(integ.v_world_mps);
   // q_world_sensor = q_world_init * q_init_sensor, in place (peak memory); empty unless s.attitude_per_sample.
   const Quat q_world_init(T_world_init);
-  for (std::size_t k = 0; k < q_init_sensor.size(); ++k) q_init_sensor[k] = (q_world_init * q_init_sensor[k]).normalized();
+  for (std::size_t k = 0; k < q_init_sensor.size(); ++k)
+    q_init_sensor[k] = (q_world_init * q_init_sensor[k]).normalized();
   out.trajectory.q_world_sensor = std::move(q_init_sensor);
   out.stationary = std::move(integ.stationary);
   out.saturated = detect_saturation(rec);

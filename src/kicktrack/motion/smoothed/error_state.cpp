@@ -3,7 +3,8 @@
 namespace kt::eskf {
 
 template <int NA, int NG>
-void BlockTransitionT<NA, NG>::add_sample(const MatA& A, const MatG& G, const Vec3& f_world_mps2, double dt, const SampleNoise& noise) {
+void BlockTransitionT<NA, NG>::add_sample(const MatA& A, const MatG& G, const Vec3& f_world_mps2, double dt,
+                                          const SampleNoise& noise) {
   if (!(dt > 0.0)) return;
   // Step blocks (first order in dt, with the dt^2 terms that couple into p):
   //   s_vth = dt S, s_va = -dt A, s_thg = -dt G, s_vg = -dt^2/2 S G,

@@ -88,9 +88,8 @@ class BlockTransitionT {
   /// middle is in both), f_world = R f.
   void add_sample(const MatA& A, const MatG& G, const Vec3& f_world_mps2, double dt_s, const SampleNoise& noise);
   /// The plain 15-state model: A = G = R.
-  void add_sample(const Mat3& R, const Vec3& f_world_mps2, double dt_s, const SampleNoise& noise)
-    requires(NA == kBiasOnly && NG == kBiasOnly)
-  {
+  void add_sample(const Mat3& R, const Vec3& f_world_mps2, double dt_s,
+                  const SampleNoise& noise) requires(NA == kBiasOnly && NG == kBiasOnly) {
     add_sample(R, R, f_world_mps2, dt_s, noise);
   }
   /// Phi of the whole block (N x N).

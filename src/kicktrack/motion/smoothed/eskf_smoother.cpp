@@ -32,17 +32,18 @@ class EskfRun {
   static constexpr bool accel_matrix = NA == eskf::kBiasAndMatrix, gyro_matrix = NG == eskf::kBiasAndMatrix;
 
  public:
-  EskfRun(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary, const std::vector<std::uint8_t>& saturated,
-          const FullScale& full_scale, const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings,
-          const std::vector<BridgedNoise>& bridged)
+  EskfRun(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary,
+          const std::vector<std::uint8_t>& saturated, const FullScale& full_scale, const InitialAlignment& alignment,
+          double rate_hz, const SmoothedSettings& settings, const std::vector<BridgedNoise>& bridged)
       : rec_(rec),
         stationary_(stationary),
         alignment_(alignment),
         settings_(settings),
         n_(rec.size()),
-        block_samples_(std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(settings.covariance_step_s * rate_hz)))),
-        still_block_samples_(
-            std::max<std::size_t>(block_samples_, static_cast<std::size_t>(std::lround(settings.still_covariance_step_s * rate_hz)))),
+        block_samples_(
+            std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(settings.covariance_step_s * rate_hz)))),
+        still_block_samples_(std::max<std::size_t>(
+            block_samples_, static_cast<std::size_t>(std::lround(settings.still_covariance_step_s * rate_hz)))),
         gravity_(alignment),
         propagation_(rec, settings, gravity_, eskf::SampleNoiseModel(settings.noise, full_scale, saturated, bridged)),
         smoother_(rec, out_) {}
@@ -80,7 +81,9 @@ class EskfRun {
 
  private:
   /// Blocks in a still phase are longer; block_start + 1 is the block's first sample.
-  std::size_t block_len(std::size_t start) const { return start + 1 < n_ && stationary_[start + 1] ? still_block_samples_ : block_samples_; }
+  std::size_t block_len(std::size_t start) const {
+    return start + 1 < n_ && stationary_[start + 1] ? still_block_samples_ : block_samples_;
+  }
   /// The last sample, or the last before a still/motion boundary.
   bool ends_block(std::size_t k) const { return k + 1 == n_ || stationary_[k + 1] != stationary_[k]; }
 
@@ -96,7 +99,9 @@ class EskfRun {
       VecN<N> h = VecN<N>::Zero();
       h.template segment<3>(kBa) = -gravity_.u_up_sensor;
       if constexpr (accel_matrix) h.template segment<9>(kBa + 3) = -gravity_.g_m * gravity_.vec_uuT.transpose();
-      eskf::inject<NA, NG>(f_.x, eskf::update_linear<N>(f_.P, h, nz.gravity_mps2 - gravity_.template of<accel_matrix>(f_.x), nz.gravity_sigma_mps2));
+      eskf::inject<NA, NG>(f_.x,
+                           eskf::update_linear<N>(f_.P, h, nz.gravity_mps2 - gravity_.template of<accel_matrix>(f_.x),
+                                                  nz.gravity_sigma_mps2));
     }
     nodes_.reserve(64);
     start_window(0);
@@ -150,7 +155,8 @@ class EskfRun {
       record(k);
     }
     if (!still) seen_motion_ = true;
-    const std::uint8_t flag = still ? kind : std::uint8_t{kMoving};  // kStill, or kCandidateStance for an accepted running stance
+    const std::uint8_t flag =
+        still ? kind : std::uint8_t{kMoving};  // kStill, or kCandidateStance for an accepted running stance
     for (std::size_t i = block_start_ + 1; i <= k; ++i) out_.stationary[i] = flag;
     if (kind == kStill) stance_rejections_ = 0;
     node.p_post = f_.P;
@@ -166,7 +172,8 @@ class EskfRun {
   void close_window_if_due(std::size_t k, bool still) {
     const bool last = k + 1 == n_;
     const bool end_of_still = still && (last || !stationary_[k + 1]);
-    const bool long_rest = still && settings_.smoothing_rest_s > 0.0 && rec_.t_s[k] - still_since_t_ >= settings_.smoothing_rest_s;
+    const bool long_rest =
+        still && settings_.smoothing_rest_s > 0.0 && rec_.t_s[k] - still_since_t_ >= settings_.smoothing_rest_s;
     if (!(end_of_still || last || long_rest || rec_.t_s[k] - window_start_t_ >= settings_.max_window_s)) return;
     if (long_rest && nodes_.size() == 2) {
       smoother_.filtered_only(nodes_[0], nodes_[1]);
@@ -212,13 +219,15 @@ class EskfRun {
   double still_since_t_ = -1.0;
   bool seen_motion_ = false;  ///< the level-ground update needs a motion before the still phase
   bool stance_accepted_ = false;
-  int stance_rejections_ = 0;  ///< candidate stances rejected since the last still phase  ///< the current candidate stance was taken as a stance
+  int stance_rejections_ = 0;  ///< candidate stances rejected since the last still phase  ///< the current candidate
+                               ///< stance was taken as a stance
 };
 
 }  // namespace
 
-SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary, const std::vector<std::uint8_t>& saturated,
-                          const FullScale& full_scale, const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings,
+SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary,
+                          const std::vector<std::uint8_t>& saturated, const FullScale& full_scale,
+                          const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings,
                           const std::vector<BridgedNoise>& bridged) {
   using eskf::kBiasAndMatrix;
   using eskf::kBiasOnly;
@@ -226,12 +235,19 @@ SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_
   const bool accel_matrix = nz.accel_scale_sigma_fraction > 0.0 || nz.accel_cross_axis_sigma_fraction > 0.0;
   const bool gyro_matrix = nz.gyro_scale_sigma_fraction > 0.0 || nz.gyro_cross_axis_sigma_fraction > 0.0;
   if (accel_matrix && gyro_matrix)
-    return EskfRun<kBiasAndMatrix, kBiasAndMatrix>(rec, stationary, saturated, full_scale, alignment, rate_hz, settings, bridged).run();
+    return EskfRun<kBiasAndMatrix, kBiasAndMatrix>(rec, stationary, saturated, full_scale, alignment, rate_hz, settings,
+                                                   bridged)
+        .run();
   if (accel_matrix)
-    return EskfRun<kBiasAndMatrix, kBiasOnly>(rec, stationary, saturated, full_scale, alignment, rate_hz, settings, bridged).run();
+    return EskfRun<kBiasAndMatrix, kBiasOnly>(rec, stationary, saturated, full_scale, alignment, rate_hz, settings,
+                                              bridged)
+        .run();
   if (gyro_matrix)
-    return EskfRun<kBiasOnly, kBiasAndMatrix>(rec, stationary, saturated, full_scale, alignment, rate_hz, settings, bridged).run();
-  return EskfRun<kBiasOnly, kBiasOnly>(rec, stationary, saturated, full_scale, alignment, rate_hz, settings, bridged).run();
+    return EskfRun<kBiasOnly, kBiasAndMatrix>(rec, stationary, saturated, full_scale, alignment, rate_hz, settings,
+                                              bridged)
+        .run();
+  return EskfRun<kBiasOnly, kBiasOnly>(rec, stationary, saturated, full_scale, alignment, rate_hz, settings, bridged)
+      .run();
 }
 
 }  // namespace kt

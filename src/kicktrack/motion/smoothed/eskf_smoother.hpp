@@ -64,12 +64,14 @@ struct SmoothedTrack {
   std::vector<std::uint8_t> stationary;
   Vec3 final_accel_bias_mps2 = Vec3::Zero();
   Vec3 final_gyro_bias_radps = Vec3::Zero();
-  Mat3 final_accel_matrix = Mat3::Zero();  ///< error matrices at the end (zero without their states): f = (I - M)(a - b)
+  Mat3 final_accel_matrix =
+      Mat3::Zero();  ///< error matrices at the end (zero without their states): f = (I - M)(a - b)
   Mat3 final_gyro_matrix = Mat3::Zero();
-  std::size_t windows = 0;     ///< smoothing windows
+  std::size_t windows = 0;  ///< smoothing windows
   std::size_t zupt_updates = 0;
   std::size_t zaru_updates = 0;
-  double velocity_noise_scale = 1.0;  ///< the adapted velocity process-noise scale at the end (SmoothedNoise::velocity_noise_batch)
+  double velocity_noise_scale =
+      1.0;  ///< the adapted velocity process-noise scale at the end (SmoothedNoise::velocity_noise_batch)
 };
 
 struct FullScale {
@@ -88,8 +90,9 @@ struct BridgedNoise {
 
 /// `stationary`: StillKind per sample (stationary/shoe_detector.hpp);
 /// `bridged`: sorted by sample (may be empty).
-SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary, const std::vector<std::uint8_t>& saturated,
-                          const FullScale& full_scale, const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings,
+SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary,
+                          const std::vector<std::uint8_t>& saturated, const FullScale& full_scale,
+                          const InitialAlignment& alignment, double rate_hz, const SmoothedSettings& settings,
                           const std::vector<BridgedNoise>& bridged = {});
 
 }  // namespace kt

@@ -57,7 +57,8 @@ constexpr double kMatrixVarianceFloor = 1e-14;
 inline Eigen::Matrix<double, 9, 1> matrix_prior_variance(double scale_sigma, double cross_sigma) {
   Eigen::Matrix<double, 9, 1> v;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) v(3 * i + j) = std::max(kMatrixVarianceFloor, i == j ? scale_sigma * scale_sigma : cross_sigma * cross_sigma);
+    for (int j = 0; j < 3; ++j)
+      v(3 * i + j) = std::max(kMatrixVarianceFloor, i == j ? scale_sigma * scale_sigma : cross_sigma * cross_sigma);
   return v;
 }
 
@@ -74,7 +75,8 @@ MatN<state_size(NA, NG)> initial_covariance(const InitialAlignment& al, const Sm
   Eigen::Matrix<double, NA, 1> var_a;
   var_a.template head<3>().setConstant(s.noise.accel_bias_sigma_mps2 * s.noise.accel_bias_sigma_mps2);
   if constexpr (NA == kBiasAndMatrix)
-    var_a.template tail<9>() = matrix_prior_variance(s.noise.accel_scale_sigma_fraction, s.noise.accel_cross_axis_sigma_fraction);
+    var_a.template tail<9>() =
+        matrix_prior_variance(s.noise.accel_scale_sigma_fraction, s.noise.accel_cross_axis_sigma_fraction);
   const Eigen::Matrix<double, NA, NA> P_aa = var_a.asDiagonal();
   // Level from the mean specific force absorbs its horizontal error: the rest
   // measured a + db_a + dM_a a = a + L d alpha, L = [I, F(a)] (a = the rest's
@@ -87,7 +89,8 @@ MatN<state_size(NA, NG)> initial_covariance(const InitialAlignment& al, const Sm
   const Mat3 M = J * R0 / al.gravity_mps2;
   Eigen::Matrix<double, 3, NA> L;
   L.template leftCols<3>().setIdentity();
-  if constexpr (NA == kBiasAndMatrix) L.template rightCols<9>() = matrix_sensitivity(al.gravity_mps2 * R0.row(2).transpose());
+  if constexpr (NA == kBiasAndMatrix)
+    L.template rightCols<9>() = matrix_sensitivity(al.gravity_mps2 * R0.row(2).transpose());
   const Eigen::Matrix<double, 3, NA> ML = M * L;
   P.template block<NA, NA>(kBa, kBa) = P_aa;
   P.template block<3, NA>(kTh, kBa) = ML * P_aa;
@@ -96,7 +99,8 @@ MatN<state_size(NA, NG)> initial_covariance(const InitialAlignment& al, const Sm
   const double sg = std::hypot(al.gyro_bias_sigma_radps, s.noise.gyro_bias_sigma_floor_radps);
   P.template block<3, 3>(kG, kG) = sg * sg * Mat3::Identity();
   if constexpr (NG == kBiasAndMatrix)
-    P.template block<9, 9>(kG + 3, kG + 3) = matrix_prior_variance(s.noise.gyro_scale_sigma_fraction, s.noise.gyro_cross_axis_sigma_fraction).asDiagonal();
+    P.template block<9, 9>(kG + 3, kG + 3) =
+        matrix_prior_variance(s.noise.gyro_scale_sigma_fraction, s.noise.gyro_cross_axis_sigma_fraction).asDiagonal();
   return P;
 }
 

@@ -22,8 +22,9 @@ Mat3 level_from_specific_force(const Vec3& f_sensor_mps2) {
   return R;
 }
 
-InitialAlignment initial_alignment(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary, std::size_t min_still_samples,
-                                   std::size_t fallback_samples, const StillConsistency& consistency) {
+InitialAlignment initial_alignment(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary,
+                                   std::size_t min_still_samples, std::size_t fallback_samples,
+                                   const StillConsistency& consistency) {
   InitialAlignment out;
   const std::size_t n = rec.size();
   fallback_samples = std::clamp<std::size_t>(fallback_samples, 1, n);
@@ -41,7 +42,8 @@ InitialAlignment initial_alignment(const ImuRecording& rec, const std::vector<st
   }
   // Blocks [b0, b1) of the period; with consistency checking, only those
   // whose mean rate agrees with the median block's.
-  const std::size_t L = out.from_still_period && consistency.block_samples > 0 ? consistency.block_samples : end - begin;
+  const std::size_t L =
+      out.from_still_period && consistency.block_samples > 0 ? consistency.block_samples : end - begin;
   std::vector<std::pair<std::size_t, std::size_t>> blocks;
   for (std::size_t b0 = begin; b0 < end; b0 += L) blocks.emplace_back(b0, std::min(end, b0 + L));
   if (blocks.size() > 1 && end - blocks.back().first < L / 2) {  // a short tail joins the block before it

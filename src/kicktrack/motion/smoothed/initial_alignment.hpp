@@ -30,9 +30,9 @@ struct InitialAlignment {
   Vec3 gyro_bias_radps = Vec3::Zero();
   double gyro_bias_sigma_radps = 0.0;  ///< standard error of the mean gyro
   double gravity_mps2 = 9.80665;
-  std::size_t still_samples = 0;       ///< samples of the still period that entered the means
-  std::size_t rejected_samples = 0;    ///< samples of the still period left out as not consistent with zero rate
-  bool from_still_period = false;      ///< false: fallback to the first samples
+  std::size_t still_samples = 0;     ///< samples of the still period that entered the means
+  std::size_t rejected_samples = 0;  ///< samples of the still period left out as not consistent with zero rate
+  bool from_still_period = false;    ///< false: fallback to the first samples
 };
 
 /// Which samples of the still period may enter the means (see above).
@@ -46,8 +46,9 @@ struct StillConsistency {
 /// Aligns on the first run of stationary samples when it starts within the
 /// first `fallback_samples` and lasts at least `min_still_samples`; otherwise
 /// on the first `fallback_samples` samples.
-InitialAlignment initial_alignment(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary, std::size_t min_still_samples,
-                                   std::size_t fallback_samples, const StillConsistency& consistency = {});
+InitialAlignment initial_alignment(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary,
+                                   std::size_t min_still_samples, std::size_t fallback_samples,
+                                   const StillConsistency& consistency = {});
 
 /// R_world_sensor from the mean specific force by the construction above.
 Mat3 level_from_specific_force(const Vec3& f_sensor_mps2);

@@ -52,7 +52,8 @@ class SampleNoiseModel {
 
   /// The noise of sample k (interval dt ending there), with the corrected
   /// measurements f, w and the mid-interval attitude R_mid.
-  SampleNoise at(std::size_t k, const Vec3& f, const Vec3& w, const Mat3& R_mid, double dt, double velocity_noise_scale) {
+  SampleNoise at(std::size_t k, const Vec3& f, const Vec3& w, const Mat3& R_mid, double dt,
+                 double velocity_noise_scale) {
     const double ka = nz_.accel_relative_noise_per_sqrthz, kg = nz_.gyro_relative_noise_per_sqrthz;
     const double sa2 = nz_.accel_noise_density_mps2_per_sqrthz * nz_.accel_noise_density_mps2_per_sqrthz;
     const double sg2 = nz_.gyro_noise_density_radps_per_sqrthz * nz_.gyro_noise_density_radps_per_sqrthz;
@@ -101,7 +102,8 @@ class Propagation {
   static constexpr int N = state_size(NA, NG);
   using Transition = BlockTransitionT<NA, NG>;
 
-  Propagation(const ImuRecording& rec, const SmoothedSettings& settings, const RestGravity& gravity, SampleNoiseModel noise)
+  Propagation(const ImuRecording& rec, const SmoothedSettings& settings, const RestGravity& gravity,
+              SampleNoiseModel noise)
       : rec_(rec), settings_(settings), gravity_(gravity), noise_(noise) {}
 
   /// Starts a block of m samples after `block_start`: their attitude in one
@@ -116,7 +118,8 @@ class Propagation {
       w_block_[j] = rec_.gyro_radps[block_start + 1 + j] - x.bg;
       if constexpr (gyro_matrix) w_block_[j] -= x.Mg * w_block_[j];
     }
-    integrate_attitude_span(&rec_.t_s[block_start], w_block_.data(), m, x.q, alpha_prev_, q_end_block_.data(), q_mid_block_.data());
+    integrate_attitude_span(&rec_.t_s[block_start], w_block_.data(), m, x.q, alpha_prev_, q_end_block_.data(),
+                            q_mid_block_.data());
   }
 
   /// Integrates sample k of the current block into x.
@@ -177,7 +180,8 @@ class Propagation {
     G_.template leftCols<3>() = R;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
-        if constexpr (accel_matrix) A_.col(3 + 3 * i + j) = R.col(i) * f(j) - Vec3::UnitZ() * (gravity_.g_m * gravity_.vec_uuT(3 * i + j));
+        if constexpr (accel_matrix)
+          A_.col(3 + 3 * i + j) = R.col(i) * f(j) - Vec3::UnitZ() * (gravity_.g_m * gravity_.vec_uuT(3 * i + j));
         if constexpr (gyro_matrix) G_.col(3 + 3 * i + j) = R.col(i) * w(j);
       }
     block_.add_sample(A_, G_, sub_.f_world_dt * inv, sub_.dt_s, sub_.noise);

@@ -8,9 +8,9 @@
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/core/require.hpp"
+#include "kicktrack/motion/high_g_fill.hpp"
 #include "kicktrack/motion/method.hpp"
 #include "kicktrack/motion/sample_timing.hpp"
-#include "kicktrack/motion/high_g_fill.hpp"
 #include "kicktrack/motion/saturation_bridge.hpp"
 #include "kicktrack/motion/smoothed/eskf_smoother.hpp"
 #include "kicktrack/motion/smoothed/initial_alignment.hpp"
@@ -102,8 +102,8 @@ FullScale full_scale_of(const ImuRecording& rec) {
 /// where the fit gives one, else hypot(fraction x full scale, relative x |bridged - recorded|): what the
 /// model may miss grows with what it adds to the clipped value, the clipped area. A value from the
 /// high-g accelerometer keeps its own sigma (high_g_fill.hpp). Sorted by sample.
-std::vector<BridgedNoise> bridged_noise(const ImuRecording& rec, const SaturationBridgeResult& bridge, const HighGFill& high_g,
-                                        const FullScale& fs, const SmoothedNoise& nz) {
+std::vector<BridgedNoise> bridged_noise(const ImuRecording& rec, const SaturationBridgeResult& bridge,
+                                        const HighGFill& high_g, const FullScale& fs, const SmoothedNoise& nz) {
   std::vector<BridgedNoise> out;
   out.reserve(bridge.values.size() + high_g.values.size());
   for (const BridgedValue& b : bridge.values) {
@@ -116,12 +116,13 @@ std::vector<BridgedNoise> bridged_noise(const ImuRecording& rec, const Saturatio
     out.push_back({b.sample, b.axis, sigma});
   }
   for (const BridgedValue& h : high_g.values) out.push_back({h.sample, h.axis, h.sigma});
-  std::stable_sort(out.begin(), out.end(), [](const BridgedNoise& a, const BridgedNoise& b) { return a.sample < b.sample; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const BridgedNoise& a, const BridgedNoise& b) { return a.sample < b.sample; });
   return out;
 }
 
-Warning saturation_warning(const ImuRecording& rec, const std::vector<SaturationMask>& saturated, const SaturationBridgeResult& bridge,
-                           const HighGFill& high_g) {
+Warning saturation_warning(const ImuRecording& rec, const std::vector<SaturationMask>& saturated,
+                           const SaturationBridgeResult& bridge, const HighGFill& high_g) {
   std::size_t count = 0, first = 0;
   int axes = 0;
   for (std::size_t i = 0; i < saturated.size(); ++i) {
@@ -136,11 +137,15 @@ Warning saturation_warning(const ImuRecording& rec, const std::vector<Saturation
     if (axes & (1 << a)) names += std::string(names.empty() ? "" : ", ") + axis_names[a];
   return {"saturation",
           std::to_string(count) + " samples saturated (" + names + "), first at t = " + std::to_string(rec.t_s[first]) +
-              " s; " + (high_g.values.empty() ? std::string() : std::to_string(high_g.values.size()) + " axis samples taken from the high-g accelerometer, ") +
+              " s; " +
+              (high_g.values.empty()
+                   ? std::string()
+                   : std::to_string(high_g.values.size()) + " axis samples taken from the high-g accelerometer, ") +
               std::to_string(bridge.runs_bridged) + " clipped runs reconstructed from their neighbours" +
-              (bridge.runs_left ? ", " + std::to_string(bridge.runs_left) + " runs (" + std::to_string(bridge.samples_left) +
-                                      " axis samples) too long or at an end, left as recorded"
-                                : std::string()) +
+              (bridge.runs_left
+                   ? ", " + std::to_string(bridge.runs_left) + " runs (" + std::to_string(bridge.samples_left) +
+                         " axis samples) too long or at an end, left as recorded"
+                   : std::string()) +
               "; the filter bridges them with inflated process noise",
           rec.t_s[first]};
 }
@@ -193,17 +198,19 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   StillConsistency consistency;
   if (settings.noise.zaru_gate_chi2 > 0.0) {
     const double step_samples = std::max(1.0, std::round(settings.covariance_step_s * rate_hz));
-    consistency.block_samples = static_cast<std::size_t>(std::max(step_samples, std::round(settings.still_covariance_step_s * rate_hz)));
-    consistency.block_rate_sigma_radps = settings.noise.zaru_sigma_radps / std::sqrt(static_cast<double>(consistency.block_samples) / step_samples);
+    consistency.block_samples =
+        static_cast<std::size_t>(std::max(step_samples, std::round(settings.still_covariance_step_s * rate_hz)));
+    consistency.block_rate_sigma_radps =
+        settings.noise.zaru_sigma_radps / std::sqrt(static_cast<double>(consistency.block_samples) / step_samples);
     consistency.gate_chi2 = settings.noise.zaru_gate_chi2;
   }
   // The first rest is a still phase, never a candidate stance.
   std::vector<std::uint8_t> strict = shoe.stationary;
   for (std::uint8_t& s : strict) s = s == kStill;
   const InitialAlignment alignment = initial_alignment(imu, strict, min_still, fallback, consistency);
-  const GravityCheckResult still = gravity_check(imu, shoe.stationary, alignment.q_world_sensor, alignment.gyro_bias_radps, alignment.gravity_mps2,
-                                                 shoe.accel_sigma_mps2, shoe.stance_accel_sigma_mps2, settings.stationary.false_alarm_z,
-                                                 settings.gravity_check);
+  const GravityCheckResult still = gravity_check(
+      imu, shoe.stationary, alignment.q_world_sensor, alignment.gyro_bias_radps, alignment.gravity_mps2,
+      shoe.accel_sigma_mps2, shoe.stance_accel_sigma_mps2, settings.stationary.false_alarm_z, settings.gravity_check);
   std::vector<SaturationMask> noisy = to_fill;
   for (std::size_t k = 0; k < noisy_only.size(); ++k) noisy[k] |= noisy_only[k];
   SmoothedTrack track = eskf_smooth(imu, still.stationary, noisy, full_scale, alignment, rate_hz, settings,
@@ -219,29 +226,34 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   out.p_sigma_m = std::move(track.p_sigma_m);
   out.stationary = std::move(track.stationary);
   out.still_test.resize(shoe.test_statistic.size());
-  for (std::size_t i = 0; i < shoe.test_statistic.size(); ++i) out.still_test[i] = static_cast<float>(shoe.test_statistic[i] / shoe.threshold);
+  for (std::size_t i = 0; i < shoe.test_statistic.size(); ++i)
+    out.still_test[i] = static_cast<float>(shoe.test_statistic[i] / shoe.threshold);
   out.stance_test.resize(shoe.stance_statistic.size());
-  for (std::size_t i = 0; i < shoe.stance_statistic.size(); ++i) out.stance_test[i] = static_cast<float>(shoe.stance_statistic[i] / shoe.threshold);
+  for (std::size_t i = 0; i < shoe.stance_statistic.size(); ++i)
+    out.stance_test[i] = static_cast<float>(shoe.stance_statistic[i] / shoe.threshold);
   if (!alignment.from_still_period)
-    out.warnings.push_back({"no_initial_still",
-                            "the recording does not start with a still period of " + std::to_string(settings.min_initial_still_s) +
-                                " s; gyro bias assumed zero and level taken from the first samples, accuracy is reduced",
-                            rec.t_s[0]});
+    out.warnings.push_back(
+        {"no_initial_still",
+         "the recording does not start with a still period of " + std::to_string(settings.min_initial_still_s) +
+             " s; gyro bias assumed zero and level taken from the first samples, accuracy is reduced",
+         rec.t_s[0]});
   // The adaptive velocity noise (SmoothedNoise::velocity_noise_batch) raised
   // the accelerometer's noise by more than 2x in sigma: the recording
   // integrates far worse than the model of the sensor says. The results stand
   // with widened sigmas, but the user should know.
   if (track.velocity_noise_scale > kVelocityNoiseWarnScale) {
     char msg[320];
-    std::snprintf(msg, sizeof msg,
-                  "the velocity at the start of the still phases was off by %.1fx (in sigma) what the sensor noise model "
-                  "predicts; the velocity process noise was raised to match, so the trajectory and its sigmas are less "
-                  "certain than for a sensor the model fits",
-                  std::sqrt(track.velocity_noise_scale));
+    std::snprintf(
+        msg, sizeof msg,
+        "the velocity at the start of the still phases was off by %.1fx (in sigma) what the sensor noise model "
+        "predicts; the velocity process noise was raised to match, so the trajectory and its sigmas are less "
+        "certain than for a sensor the model fits",
+        std::sqrt(track.velocity_noise_scale));
     out.warnings.push_back({"noise_model_inflated", msg, {}});
   }
   if (std::none_of(out.stationary.begin(), out.stationary.end(), [](std::uint8_t s) { return s != 0; }))
-    out.warnings.push_back({"no_still_phase", "no still phase found: no zero-velocity update possible, the trajectory drifts", {}});
+    out.warnings.push_back(
+        {"no_still_phase", "no still phase found: no zero-velocity update possible, the trajectory drifts", {}});
   if (std::any_of(out.saturated.begin(), out.saturated.end(), [](std::uint8_t s) { return s != 0; }))
     out.warnings.push_back(saturation_warning(rec, out.saturated, bridge, high_g));
   return out;

@@ -40,15 +40,14 @@ void cholesky_solve_in_place(const MatN<N>& LLt, Eigen::Matrix<double, N, K>& X)
 
 /// out = C0 + A B (R x C, with A: R x K), column by column as sums of A's columns.
 template <int R, int K, int C, typename Out>
-void multiply_add(const Eigen::Matrix<double, R, C>& C0, const Eigen::Matrix<double, R, K>& A, const Eigen::Matrix<double, K, C>& B,
-                  Out&& out) {
+void multiply_add(const Eigen::Matrix<double, R, C>& C0, const Eigen::Matrix<double, R, K>& A,
+                  const Eigen::Matrix<double, K, C>& B, Out&& out) {
   for (int j = 0; j < C; ++j) {
     Eigen::Matrix<double, R, 1> c = C0.col(j);
     for (int k = 0; k < K; ++k) c += A.col(k) * B(k, j);
     out.col(j) = c;
   }
 }
-
 
 /// RTS smoother over a window. The last NC states are constants of the
 /// sensor (the error matrices: no process noise, Phi rows [0 I]); for them
@@ -81,10 +80,8 @@ class Smoother {
       // only if rounding ever made it fail.
       Ctd_ = nj.phi_p_post_prev.template leftCols<ND>();
       llt_.compute(nj.p_prior);
-      if (llt_.info() == Eigen::Success)
-        cholesky_solve_in_place<N, ND>(llt_.matrixLLT(), Ctd_);
-      else
-        Ctd_ = Eigen::LDLT<MatN<N>>(nj.p_prior).solve(nj.phi_p_post_prev.template leftCols<ND>());
+      if (llt_.info() == Eigen::Success) cholesky_solve_in_place<N, ND>(llt_.matrixLLT(), Ctd_);
+      else Ctd_ = Eigen::LDLT<MatN<N>>(nj.p_prior).solve(nj.phi_p_post_prev.template leftCols<ND>());
       Cd_ = Ctd_.transpose();
       e_[j - 1].template head<ND>().noalias() = Cd_ * e_prior;
       e_[j - 1].template tail<NC>() = e_prior.template tail<NC>();
@@ -92,7 +89,8 @@ class Smoother {
       multiply_add(Eigen::Matrix<double, ND, N>::Zero().eval(), Cd_, D_, CD_.template topRows<ND>());
       CD_.template bottomRows<NC>() = D_.template bottomRows<NC>();
       const MatN<N>& P_post = nodes[j - 1].p_post;
-      multiply_add(Eigen::Matrix<double, N, ND>(P_post.template leftCols<ND>()), CD_, Ctd_, ps_[j - 1].template leftCols<ND>());
+      multiply_add(Eigen::Matrix<double, N, ND>(P_post.template leftCols<ND>()), CD_, Ctd_,
+                   ps_[j - 1].template leftCols<ND>());
       ps_[j - 1].template rightCols<NC>() = P_post.template rightCols<NC>() + CD_.template rightCols<NC>();
     }
     auto& tr = out_.trajectory;
@@ -105,7 +103,8 @@ class Smoother {
         // Only the navigation part of the error is needed between nodes.
         const Eigen::Matrix<double, 9, 1> e =
             i == b ? Eigen::Matrix<double, 9, 1>(e_[j].template head<9>())
-                   : Eigen::Matrix<double, 9, 1>((1.0 - alpha) * e_[j - 1].template head<9>() + alpha * e_prior.template head<9>());
+                   : Eigen::Matrix<double, 9, 1>((1.0 - alpha) * e_[j - 1].template head<9>() +
+                                                 alpha * e_prior.template head<9>());
         tr.p_world_m[i] += e.segment<3>(kP);
         tr.v_world_mps[i] += e.segment<3>(kV);
         tr.q_world_sensor[i] = (quat_exp(e.segment<3>(kTh)) * tr.q_world_sensor[i]).normalized();
@@ -128,7 +127,8 @@ class Smoother {
   /// of its block, interpolated linearly (alpha = 0 at the start).
   void write_sigmas(std::size_t i, double alpha, const MatN<N>& Pa, const MatN<N>& Pb) {
     const Mat3 pvv = (1.0 - alpha) * Pa.template block<3, 3>(kV, kV) + alpha * Pb.template block<3, 3>(kV, kV);
-    const Vec3 ppd = (1.0 - alpha) * Pa.template block<3, 3>(kP, kP).diagonal() + alpha * Pb.template block<3, 3>(kP, kP).diagonal();
+    const Vec3 ppd =
+        (1.0 - alpha) * Pa.template block<3, 3>(kP, kP).diagonal() + alpha * Pb.template block<3, 3>(kP, kP).diagonal();
     const Vec3& v = out_.trajectory.v_world_mps[i];
     const double speed = v.norm();
     const double var_speed = speed > 1e-6 ? (v.transpose() * pvv * v)(0) / (speed * speed) : pvv.trace() / 3.0;

@@ -61,7 +61,8 @@ bool stance_on_ground(const Nominal& x, const MatN<N>& P, const SmoothedSettings
   const double sigma_v = std::sqrt(std::max(0.0, P.template block<3, 3>(kV, kV).trace()));
   if (!(x.v.norm() <= widen * std::min(s.stance_gate_speed_mps, s.stance_gate_speed_sigmas * sigma_v))) return false;
   if (s.noise.level_ground_sigma_m > 0.0 && after_motion)
-    return x.p.z() <= widen * (s.stance_gate_height_m + s.stance_gate_height_sigmas * std::sqrt(std::max(0.0, P(kP + 2, kP + 2))));
+    return x.p.z() <=
+           widen * (s.stance_gate_height_m + s.stance_gate_height_sigmas * std::sqrt(std::max(0.0, P(kP + 2, kP + 2))));
   return true;
 }
 
@@ -75,12 +76,13 @@ struct StillCorrection {
 
 /// Applies the still-phase updates to (x, P) and returns their sum.
 template <int NA, int NG>
-StillCorrection<state_size(NA, NG)> still_update(Nominal& x, MatN<state_size(NA, NG)>& P, const StillBlock& b, const SmoothedNoise& nz,
-                                                  VelocityNoiseAdaptation& adaptation) {
+StillCorrection<state_size(NA, NG)> still_update(Nominal& x, MatN<state_size(NA, NG)>& P, const StillBlock& b,
+                                                 const SmoothedNoise& nz, VelocityNoiseAdaptation& adaptation) {
   constexpr int N = state_size(NA, NG), kG = gyro_index(NA);
   StillCorrection<N> c;
   const double per_step = 1.0 / std::sqrt(std::max(1.0, b.length_samples / b.block_samples));
-  const double zupt_sigma = per_step * std::hypot(nz.zupt_sigma_mps, nz.zupt_lever_arm_m * (b.gyro_mean_radps - x.bg).norm());
+  const double zupt_sigma =
+      per_step * std::hypot(nz.zupt_sigma_mps, nz.zupt_lever_arm_m * (b.gyro_mean_radps - x.bg).norm());
   if (nz.velocity_noise_batch > 0 && b.first_of_still && b.after_motion && !b.candidate_stance) {
     const Mat3 S = P.template block<3, 3>(kV, kV) + zupt_sigma * zupt_sigma * Mat3::Identity();
     adaptation.add(x.v.dot(S.ldlt().solve(x.v)) / 3.0, nz);
@@ -93,7 +95,8 @@ StillCorrection<state_size(NA, NG)> still_update(Nominal& x, MatN<state_size(NA,
   // ZARU noise is a foot that turns while it looks still (a pivot, the
   // roll onto the toes): no zero-rate update there.
   const Mat3 S_zaru = P.template block<3, 3>(kG, kG) + s_zaru * s_zaru * Mat3::Identity();
-  const bool zaru_consistent = !(nz.zaru_gate_chi2 > 0.0) || y_zaru.dot(S_zaru.ldlt().solve(y_zaru)) <= nz.zaru_gate_chi2;
+  const bool zaru_consistent =
+      !(nz.zaru_gate_chi2 > 0.0) || y_zaru.dot(S_zaru.ldlt().solve(y_zaru)) <= nz.zaru_gate_chi2;
   if (b.still_for_s >= nz.zaru_min_still_s && zaru_consistent && !b.candidate_stance) {
     const VecN<N> dx2 = update_block<N>(P, kG, y_zaru, s_zaru);
     inject<NA, NG>(x, dx2);

@@ -30,8 +30,9 @@ Quat relevel(const Quat& q, const Vec3& f_sensor_mean, double gain) {
 }  // namespace
 
 GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std::uint8_t>& candidates, const Quat& q0,
-                                 const Vec3& gyro_bias_radps, double gravity_mps2, double accel_sigma_mps2, double stance_accel_sigma_mps2,
-                                 double false_alarm_z, const GravityCheckSettings& settings) {
+                                 const Vec3& gyro_bias_radps, double gravity_mps2, double accel_sigma_mps2,
+                                 double stance_accel_sigma_mps2, double false_alarm_z,
+                                 const GravityCheckSettings& settings) {
   settings.validate();
   const std::size_t n = rec.size();
   GravityCheckResult out;
@@ -41,7 +42,7 @@ GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std:
   const Vec3 g_world(0.0, 0.0, gravity_mps2);
   Quat q = q0;
   Vec3 alpha_prev = Vec3::Zero();
-  double turned_rad = 0.0, elapsed_s = 0.0;  // since the last accepted still phase
+  double turned_rad = 0.0, elapsed_s = 0.0;                                // since the last accepted still phase
   double tilt_var0 = settings.tilt_sigma0_rad * settings.tilt_sigma0_rad;  // tilt variance right after it
   std::size_t k = 0;
   while (k < n) {
@@ -71,7 +72,8 @@ GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std:
       if (e > 0) {
         const double dt = rec.t_s[e] - rec.t_s[e - 1];
         if (dt > 0.0) {
-          const AttitudeStep st = attitude_step(qr, rec.gyro_radps[e] - gyro_bias_radps, dt, alpha_r, AttitudeUpdate::ConingCorrected);
+          const AttitudeStep st =
+              attitude_step(qr, rec.gyro_radps[e] - gyro_bias_radps, dt, alpha_r, AttitudeUpdate::ConingCorrected);
           q_mid = st.q_mid;
           qr = st.q_end;
           turned_r += (rec.gyro_radps[e] - gyro_bias_radps).norm() * dt;
@@ -84,7 +86,8 @@ GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std:
     }
     const double m = static_cast<double>(e - k);
     const Vec3 a_mean = a_sum / m;
-    const double s_th2 = tilt_var0 + std::pow(settings.gyro_relative_sigma * turned_rad, 2) + std::pow(settings.gyro_bias_sigma_radps * elapsed_s, 2);
+    const double s_th2 = tilt_var0 + std::pow(settings.gyro_relative_sigma * turned_rad, 2) +
+                         std::pow(settings.gyro_bias_sigma_radps * elapsed_s, 2);
     const double sigma_a = candidates[k] == kCandidateStance ? stance_accel_sigma_mps2 : accel_sigma_mps2;
     const double g2 = gravity_mps2 * gravity_mps2, sa2 = sigma_a * sigma_a;
     const double var = sa2 + g2 * s_th2;

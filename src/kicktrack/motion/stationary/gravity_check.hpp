@@ -52,7 +52,8 @@ struct GravityCheckResult {
 /// detector's per-sample sigma of still samples / of candidate stances;
 /// `false_alarm_z` as in ShoeSettings.
 GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std::uint8_t>& candidates, const Quat& q0,
-                                 const Vec3& gyro_bias_radps, double gravity_mps2, double accel_sigma_mps2, double stance_accel_sigma_mps2,
-                                 double false_alarm_z, const GravityCheckSettings& settings);
+                                 const Vec3& gyro_bias_radps, double gravity_mps2, double accel_sigma_mps2,
+                                 double stance_accel_sigma_mps2, double false_alarm_z,
+                                 const GravityCheckSettings& settings);
 
 }  // namespace kt

@@ -25,8 +25,10 @@ void ShoeSettings::validate() const {
   require_positive(stance_half_stride_s, what, "stance_half_stride_s");
   require_non_negative(stance_exclusion_s, what, "stance_exclusion_s");
   require_non_negative(stance_min_still_run_s, what, "stance_min_still_run_s");
-  require(stance_relative_threshold >= 1.0 && std::isfinite(stance_relative_threshold), what, "stance_relative_threshold must be >= 1");
-  require(stance_max_threshold >= 1.0 && std::isfinite(stance_max_threshold), what, "stance_max_threshold must be >= 1");
+  require(stance_relative_threshold >= 1.0 && std::isfinite(stance_relative_threshold), what,
+          "stance_relative_threshold must be >= 1");
+  require(stance_max_threshold >= 1.0 && std::isfinite(stance_max_threshold), what,
+          "stance_max_threshold must be >= 1");
 }
 
 double chi_square_quantile(double dof, double z) {
@@ -68,8 +70,8 @@ InitialStats initial_stats(const ImuRecording& rec, std::size_t n) {
 /// sample k is c m_k within [gamma, gamma_max], m_k the smallest T' within
 /// +-half_stride samples: each stride's stillest window and what is nearly as
 /// still around it.
-void mark_candidate_stances(ShoeResult& out, const std::vector<std::uint8_t>& saturated, std::size_t half_stride, double c,
-                            double gamma_max, std::size_t exclusion, std::size_t min_still_run) {
+void mark_candidate_stances(ShoeResult& out, const std::vector<std::uint8_t>& saturated, std::size_t half_stride,
+                            double c, double gamma_max, std::size_t exclusion, std::size_t min_still_run) {
   const std::size_t n = out.stationary.size();
   // The still samples of runs of at least min_still_run samples.
   std::vector<std::uint8_t> long_still(n, 0);
@@ -129,11 +131,12 @@ ShoeResult detect_stationary(const ImuRecording& rec, double rate_hz, const std:
   if (!(rate_hz > 0.0)) throw InputError({rec.source, {}, {}}, "stationary detector: sample rate must be > 0");
   const std::size_t n = rec.size();
   ShoeResult out;
-  out.window_samples = std::max(settings.min_window_samples, static_cast<int>(std::lround(settings.window_s * rate_hz)));
+  out.window_samples =
+      std::max(settings.min_window_samples, static_cast<int>(std::lround(settings.window_s * rate_hz)));
   const std::size_t w = static_cast<std::size_t>(out.window_samples);
   if (n < w)
-    throw InputError({rec.source, {}, {}}, "recording has " + std::to_string(n) + " samples; the stationary window needs at least " +
-                                               std::to_string(w));
+    throw InputError({rec.source, {}, {}}, "recording has " + std::to_string(n) +
+                                               " samples; the stationary window needs at least " + std::to_string(w));
 
   // Noise, gravity and gyro bias: from the start of the recording when it looks still.
   const double tol_a = settings.plant_accel_tolerance_mps2, tol_w = settings.plant_gyro_tolerance_radps;
@@ -141,7 +144,8 @@ ShoeResult detect_stationary(const ImuRecording& rec, double rate_hz, const std:
   double s_w = settings.gyro_noise_density_radps_per_sqrthz * std::sqrt(0.5 * rate_hz);
   double g = 9.80665;
   Vec3 b_g = Vec3::Zero();
-  const std::size_t n0 = std::min(n, std::max(w, static_cast<std::size_t>(std::lround(settings.noise_estimate_s * rate_hz))));
+  const std::size_t n0 =
+      std::min(n, std::max(w, static_cast<std::size_t>(std::lround(settings.noise_estimate_s * rate_hz))));
   const InitialStats st = initial_stats(rec, n0);
   if (st.accel_noise < tol_a && st.gyro_noise < tol_w && st.gyro_mean.norm() < 5.0 * tol_w &&
       std::abs(st.gravity - 9.80665) < 0.15 * 9.80665) {
@@ -201,8 +205,8 @@ ShoeResult detect_stationary(const ImuRecording& rec, double rate_hz, const std:
     const auto half_stride = static_cast<std::size_t>(std::lround(settings.stance_half_stride_s * rate_hz));
     const auto exclusion = static_cast<std::size_t>(std::lround(settings.stance_exclusion_s * rate_hz));
     const auto min_still_run = static_cast<std::size_t>(std::lround(settings.stance_min_still_run_s * rate_hz));
-    mark_candidate_stances(out, saturated, half_stride, settings.stance_relative_threshold, settings.stance_max_threshold * out.threshold,
-                           exclusion, min_still_run);
+    mark_candidate_stances(out, saturated, half_stride, settings.stance_relative_threshold,
+                           settings.stance_max_threshold * out.threshold, exclusion, min_still_run);
   }
   return out;
 }

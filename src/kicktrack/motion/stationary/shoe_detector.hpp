@@ -44,7 +44,7 @@
 namespace kt {
 
 struct ShoeSettings {
-  double window_s = 0.03;      ///< window length (3 samples at 100 Hz)
+  double window_s = 0.03;  ///< window length (3 samples at 100 Hz)
   int min_window_samples = 3;
   /// Datasheet white-noise densities (ICM-20649), used when the recording does
   /// not start still.
