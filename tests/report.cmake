@@ -32,12 +32,12 @@ add_test(NAME report_example_analyze
           --out ${KT_BROWSER_DIR}/example --report)
 set_tests_properties(report_example_analyze PROPERTIES FIXTURES_SETUP report_example_page)
 
-# A long session (1 h at 100 Hz, 582 kicks: tests/browser/session_fixture.cpp, two sessions in turn), made once per
+# A long session (1 h at 100 Hz: tests/browser/session_fixture.cpp, twelve sessions of twelve sensors in turn), made once per
 # test run -> `analyze --report` as a user would -> tests/browser/session_test.mjs.
 add_executable(session_fixture browser/session_fixture.cpp)
 target_link_libraries(session_fixture PRIVATE kicktrack::kicktrack kicktrack_options)
 set(KT_SESSION_DIR ${KT_BROWSER_DIR}/session)
-add_test(NAME report_session_fixture COMMAND session_fixture ${KT_SESSION_DIR}/recording.csv 3600 100 2)
+add_test(NAME report_session_fixture COMMAND session_fixture ${KT_SESSION_DIR}/recording.csv 3600 100 12)
 add_test(NAME report_session_analyze
   COMMAND kicktrack_cli analyze ${KT_SESSION_DIR}/recording.csv --out ${KT_SESSION_DIR}/analysis --report -q
           --player "Test Player" --foot right --session-date 2026-03-01T10:00:00)

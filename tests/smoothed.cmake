@@ -5,6 +5,7 @@ kicktrack_test(smoothed_tests SOURCES
   unit/smoothed/test_attitude.cpp
   unit/smoothed/test_shoe_detector.cpp
   unit/smoothed/test_gravity_check.cpp
+  unit/smoothed/test_joined_sessions.cpp
   unit/smoothed/test_smoothed_method.cpp
   unit/smoothed/test_error_state.cpp
   unit/smoothed/test_kick_frame.cpp

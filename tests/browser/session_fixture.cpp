@@ -1,11 +1,12 @@
 // A long training session for the report's browser test, as x-io CSV:
 //   session_fixture OUT.csv DURATION_S RATE_HZ [SEEDS]
-// Simulated sessions (`kicktrack simulate --scenario session`, SEEDS of them in turn, default 2:
+// Simulated sessions (`kicktrack simulate --scenario session`, SEEDS of them in turn, default 12:
 // 3-5 kicks of 5-14 m/s with walking steps and still plant phases, the
 // ICM-20649's errors) are joined end to end until DURATION_S. Each seed has its
 // own rest pose on the foot; every part is turned so that its first rest has the
 // first part's tilt, so the joins are not a sensor that moved on the foot (which
-// kicks.json would rightly flag). 1 h at 100 Hz gives 582 kicks.
+// kicks.json would rightly flag); each seed is its own sensor, so the gyro and
+// accelerometer offsets change at every join.
 #include <Eigen/Geometry>
 #include <cstdio>
 #include <filesystem>
@@ -21,9 +22,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const double duration_s = std::stod(argv[2]), rate_hz = std::stod(argv[3]);
-  // more distinct sessions join worse: at some joins the reconstruction diverges (1000 m/s "kicks",
-  // kicks.json flags them), which is no help for a test of the report
-  const std::uint64_t seeds = argc == 5 ? std::stoull(argv[4]) : 2;
+  const std::uint64_t seeds = argc == 5 ? std::stoull(argv[4]) : 12;
   kt::sim::SimulationSettings s = kt::sim::scenario_settings("session");
   s.sensor.rate_hz = rate_hz;
   s.validate();

@@ -251,6 +251,16 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
         std::sqrt(track.velocity_noise_scale));
     out.warnings.push_back({"noise_model_inflated", msg, {}});
   }
+  if (still.reacquired_runs > 0) {
+    char msg[400];
+    std::snprintf(
+        msg, sizeof msg,
+        "the sensor's tilt could not be followed from one rest to the next (%zu %s, first at t = %.2f s): the "
+        "gyroscope's offset changed (a restarted sensor, recordings joined) or the sensor was knocked; it "
+        "was measured again at a long rest, and the kicks around it are less certain",
+        still.reacquired_runs, still.reacquired_runs == 1 ? "time" : "times", still.first_reacquired_t_s);
+    out.warnings.push_back({"attitude_reacquired", msg, still.first_reacquired_t_s});
+  }
   if (std::none_of(out.stationary.begin(), out.stationary.end(), [](std::uint8_t s) { return s != 0; }))
     out.warnings.push_back(
         {"no_still_phase", "no still phase found: no zero-velocity update possible, the trajectory drifts", {}});

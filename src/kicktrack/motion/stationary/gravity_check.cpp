@@ -15,6 +15,7 @@ void GravityCheckSettings::validate() const {
   require_non_negative(gyro_relative_sigma, what, "gyro_relative_sigma");
   require_non_negative(gyro_bias_sigma_radps, what, "gyro_bias_sigma_radps");
   require_non_negative(tilt_sigma0_rad, what, "tilt_sigma0_rad");
+  require_non_negative(reacquire_min_still_s, what, "reacquire_min_still_s");
 }
 
 namespace {
@@ -41,6 +42,7 @@ GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std:
   const double gate = chi_square_quantile(3.0, false_alarm_z);
   const Vec3 g_world(0.0, 0.0, gravity_mps2);
   Quat q = q0;
+  Vec3 bias_radps = gyro_bias_radps;  // re-measured when the attitude is re-acquired
   Vec3 alpha_prev = Vec3::Zero();
   double turned_rad = 0.0, elapsed_s = 0.0;                                // since the last accepted still phase
   double tilt_var0 = settings.tilt_sigma0_rad * settings.tilt_sigma0_rad;  // tilt variance right after it
@@ -50,7 +52,7 @@ GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std:
       if (k > 0) {
         const double dt = rec.t_s[k] - rec.t_s[k - 1];
         if (dt > 0.0) {
-          const Vec3 w = rec.gyro_radps[k] - gyro_bias_radps;
+          const Vec3 w = rec.gyro_radps[k] - bias_radps;
           const AttitudeStep st = attitude_step(q, w, dt, alpha_prev, AttitudeUpdate::ConingCorrected);
           q = st.q_end;
           alpha_prev = st.alpha;
@@ -63,7 +65,7 @@ GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std:
     }
     // Candidate run [k, e): world-frame mean acceleration, integrating through it.
     std::size_t e = k;
-    Vec3 a_sum = Vec3::Zero(), f_sum = Vec3::Zero();
+    Vec3 a_sum = Vec3::Zero(), f_sum = Vec3::Zero(), w_sum = Vec3::Zero();
     Quat qr = q;
     Vec3 alpha_r = alpha_prev;
     double turned_r = 0.0;
@@ -73,15 +75,16 @@ GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std:
         const double dt = rec.t_s[e] - rec.t_s[e - 1];
         if (dt > 0.0) {
           const AttitudeStep st =
-              attitude_step(qr, rec.gyro_radps[e] - gyro_bias_radps, dt, alpha_r, AttitudeUpdate::ConingCorrected);
+              attitude_step(qr, rec.gyro_radps[e] - bias_radps, dt, alpha_r, AttitudeUpdate::ConingCorrected);
           q_mid = st.q_mid;
           qr = st.q_end;
-          turned_r += (rec.gyro_radps[e] - gyro_bias_radps).norm() * dt;
+          turned_r += (rec.gyro_radps[e] - bias_radps).norm() * dt;
           alpha_r = st.alpha;
         }
       }
       a_sum += q_mid * rec.accel_mps2[e] - g_world;
       f_sum += rec.accel_mps2[e];
+      w_sum += rec.gyro_radps[e];
       ++e;
     }
     const double m = static_cast<double>(e - k);
@@ -100,6 +103,14 @@ GravityCheckResult gravity_check(const ImuRecording& rec, const std::vector<std:
       const double gain = s_th2 / (s_th2 + r);
       q = relevel(qr, f_sum / m, gain);
       tilt_var0 = s_th2 * r / (s_th2 + r);
+      turned_rad = elapsed_s = 0.0;
+    } else if (settings.reacquire_min_still_s > 0.0 && candidates[k] == kStill &&
+               rec.t_s[e - 1] - rec.t_s[k] >= settings.reacquire_min_still_s) {
+      // The attitude was lost (see the header): this run's rate is the bias, its specific force the level.
+      if (out.reacquired_runs++ == 0) out.first_reacquired_t_s = rec.t_s[k];
+      bias_radps = w_sum / m;
+      q = relevel(qr, f_sum / m, 1.0);
+      tilt_var0 = sa2 / g2 + settings.tilt_sigma0_rad * settings.tilt_sigma0_rad;
       turned_rad = elapsed_s = 0.0;
     } else {
       for (std::size_t i = k; i < e; ++i) out.stationary[i] = 0;

@@ -23,6 +23,18 @@
 // kept) towards the level of its mean specific force, whose variance is
 // r = sigma_a^2/g^2 + sigma_theta0^2, by the gain K = sigma_theta^2 /
 // (sigma_theta^2 + r), and P_0 = sigma_theta^2 r / (sigma_theta^2 + r).
+//
+// The propagated attitude can be lost: the gyro bias changes (a sensor that
+// was restarted, recordings of two sensors joined, a large temperature
+// change), a gyro clips or the sensor is knocked. Its tilt error then grows
+// faster than sigma_theta, and every later run would fail, leaving the filter
+// without a zero-velocity update for the rest of the recording. A still-kind
+// run (not a candidate stance) lasting at least reacquire_min_still_s that
+// fails is therefore taken as still and re-acquires the attitude: the gyro bias
+// becomes the run's mean rate and the attitude is levelled on its mean specific
+// force (K = 1, P_0 = r). A foot that passes SHOE for that long (|f| ~ g,
+// near-zero rate, seconds) yet accelerates in the world frame is far less
+// likely than a lost attitude.
 // Linear time.
 #include <cstdint>
 #include <vector>
@@ -38,12 +50,17 @@ struct GravityCheckSettings {
   double gyro_bias_sigma_radps = 2.0e-3;
   /// Tilt uncertainty right after a still phase (levelling from the mean specific force).
   double tilt_sigma0_rad = 5.0e-3;
+  /// A still run at least this long that fails the check re-acquires the
+  /// attitude and the gyro bias (see above), s; 0 = never.
+  double reacquire_min_still_s = 2.0;
   void validate() const;
 };
 
 struct GravityCheckResult {
   std::vector<std::uint8_t> stationary;  ///< the candidates that passed
   std::size_t rejected_runs = 0;
+  std::size_t reacquired_runs = 0;    ///< runs that failed but re-acquired the attitude (kept)
+  double first_reacquired_t_s = 0.0;  ///< the start of the first of them
 };
 
 /// `candidates`: the SHOE mask (StillKind per sample, shoe_detector.hpp; a run
