@@ -19,6 +19,7 @@ kicktrack_test(bench_scoring_tests
   SOURCES
     unit/sim/test_bench_scoring.cpp
     unit/sim/test_bench_through_files.cpp
+    unit/sim/test_bench_kick_numbers.cpp
     ${PROJECT_SOURCE_DIR}/bench/accuracy/scoring.cpp
     ${PROJECT_SOURCE_DIR}/bench/accuracy/summary.cpp
     ${PROJECT_SOURCE_DIR}/bench/accuracy/through_files.cpp

@@ -22,7 +22,7 @@ KickScore truth_part(const sim::Simulation& sim, std::size_t index) {
   const sim::TrueKick& k = sim.kicks[index];
   KickScore out;
   out.seed = sim.seed;
-  out.kick_index = index;
+  out.kick_number = index + 1;
   out.true_peak_speed_mps = k.metrics.peak_speed_mps;
   out.true_backswing_height_m = k.metrics.backswing_height_m;
   out.true_path_length_m = k.metrics.path_length_m;

@@ -30,9 +30,9 @@ namespace kt::bench {
 /// One true kick as one method saw it.
 struct KickScore {
   std::uint64_t seed = 0;
-  std::size_t kick_index = 0;  ///< within the recording
-  int detections = 0;          ///< matched detections (1 = detected exactly once)
-  bool method_failed = false;  ///< the method threw on this recording: no trajectory, no detection
+  std::size_t kick_number = 1;  ///< within the recording, from 1 (as in kicks.json and every other output)
+  int detections = 0;           ///< matched detections (1 = detected exactly once)
+  bool method_failed = false;   ///< the method threw on this recording: no trajectory, no detection
   // truth (true kick metrics)
   double true_peak_speed_mps = 0.0;
   double true_backswing_height_m = 0.0;

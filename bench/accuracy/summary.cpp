@@ -197,7 +197,7 @@ nlohmann::json to_json(const Row& r) {
 
 nlohmann::json to_json(const KickScore& k) {
   return {{"seed", k.seed},
-          {"kick", k.kick_index},
+          {"kick", k.kick_number},
           {"detections", k.detections},
           {"method_failed", k.method_failed},
           {"saturated_samples", k.saturated_samples},

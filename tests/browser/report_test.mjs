@@ -6,64 +6,19 @@
 // time slider, the play button or the view presets do not change the view, or
 // when an IMU line is not red or a video line not blue. Saves screenshots of
 // the page, the 3D view in several states and every figure (figures/*.png).
-import { existsSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { mkdirSync } from 'node:fs';
 import { join, resolve } from 'node:path';
-import { pathToFileURL } from 'node:url';
 
-const [reportArg, shotsArg, ...flags] = process.argv.slice(2);
-if (!reportArg || !shotsArg) {
-  console.error('usage: node report_test.mjs REPORT_HTML SCREENSHOT_DIR [--expect-video]');
-  process.exit(2);
-}
+import { makeChecker, openBrowser, openReport, parseArguments } from './harness.mjs';
+
+const { report, shots: shotsArg, flags } =
+  parseArguments('node report_test.mjs REPORT_HTML SCREENSHOT_DIR [--expect-video]');
 const expectVideo = flags.includes('--expect-video');
-const executablePath = process.env.KICKTRACK_CHROMIUM || '/usr/bin/chromium';
-if (!existsSync(executablePath)) {
-  console.error(`FAIL: Chromium not found at ${executablePath} (apt-get install chromium; scripts/apt-packages.txt)`);
-  process.exit(1);
-}
-const report = resolve(reportArg);
-if (!existsSync(report)) {
-  console.error(`FAIL: no report at ${report}`);
-  process.exit(1);
-}
-let chromium;
+const { check, finish } = makeChecker();
+const browser = await openBrowser({ consoleTypes: 'error' });
+const { page, console: consoleErrors, requests } = browser;
 try {
-  ({ chromium } = await import('playwright-core'));
-} catch (e) {
-  console.error('FAIL: playwright-core is not installed in tests/browser/node_modules: run scripts/install-web.sh');
-  process.exit(1);
-}
-mkdirSync(shotsArg, { recursive: true });
-
-let passed = 0, failed = 0;
-function check(ok, what, detail = '') {
-  if (ok) { passed++; console.log(`ok - ${what}`); }
-  else { failed++; console.log(`not ok - ${what}${detail ? ': ' + detail : ''}`); }
-}
-
-const userDataDir = mkdtempSync(join(tmpdir(), 'kicktrack-chromium-'));
-const context = await chromium.launchPersistentContext(userDataDir, {
-  executablePath,
-  headless: true,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-         '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-  viewport: { width: 1400, height: 1000 },
-  deviceScaleFactor: 1,
-});
-const consoleErrors = [], requests = [];
-try {
-  await context.route('**/*', (route) => {
-    const url = route.request().url();
-    if (url.startsWith('file:') || url.startsWith('data:')) return route.continue();
-    requests.push(url);
-    return route.abort();
-  });
-  const page = context.pages()[0] ?? (await context.newPage());
-  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
-  page.on('pageerror', (e) => consoleErrors.push(String(e)));
-  await page.goto(pathToFileURL(report).href, { waitUntil: 'load' });
-  await page.waitForFunction(() => window.ktReady === true, null, { timeout: 10000 });
+  await openReport(page, report);
 
   const info = await page.evaluate(() => ({
     viewers: document.querySelectorAll('.kt-viewer').length,
@@ -170,9 +125,7 @@ try {
 } finally {
   check(consoleErrors.length === 0, 'no console errors', consoleErrors.join(' | '));
   check(requests.length === 0, 'no network requests (self-contained page)', requests.join(' '));
-  await context.close();
-  rmSync(userDataDir, { recursive: true, force: true });
+  await browser.close();
 }
-console.log(`browser: ${passed} passed, ${failed} failed`);
 console.log(`screenshots in ${resolve(shotsArg)}`);
-process.exit(failed === 0 ? 0 : 1);
+finish('browser');

@@ -1,6 +1,7 @@
 // A long training session for the report's browser test, as x-io CSV:
-//   session_fixture OUT.csv DURATION_S RATE_HZ [SEEDS]
-// Simulated sessions (`kicktrack simulate --scenario session`, SEEDS of them in turn, default 12:
+//   session_fixture OUT.csv DURATION_S RATE_HZ [SEEDS [FIRST_SEED]]
+// Simulated sessions (`kicktrack simulate --scenario session`, SEEDS of them in turn from
+// FIRST_SEED on, defaults 12 and 1:
 // 3-5 kicks of 5-14 m/s with walking steps and still plant phases, the
 // ICM-20649's errors) are joined end to end until DURATION_S. Each seed has its
 // own rest pose on the foot; every part is turned so that its first rest has the
@@ -17,12 +18,13 @@
 #include "kicktrack/sim/simulate.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 4 && argc != 5) {
-    std::fprintf(stderr, "usage: session_fixture OUT.csv DURATION_S RATE_HZ [SEEDS]\n");
+  if (argc < 4 || argc > 6) {
+    std::fprintf(stderr, "usage: session_fixture OUT.csv DURATION_S RATE_HZ [SEEDS [FIRST_SEED]]\n");
     return 2;
   }
   const double duration_s = std::stod(argv[2]), rate_hz = std::stod(argv[3]);
-  const std::uint64_t seeds = argc == 5 ? std::stoull(argv[4]) : 12;
+  const std::uint64_t seeds = argc >= 5 ? std::stoull(argv[4]) : 12;
+  const std::uint64_t first_seed = argc == 6 ? std::stoull(argv[5]) : 1;
   kt::sim::SimulationSettings s = kt::sim::scenario_settings("session");
   s.sensor.rate_hz = rate_hz;
   s.validate();
@@ -34,7 +36,7 @@ int main(int argc, char** argv) {
   // accelerometer's full scale is left out: turned, its clipped samples would no longer sit on a
   // rail, and nothing could tell them from true values.
   std::vector<kt::ImuRecording> parts;
-  for (std::uint64_t seed = 1; parts.size() < seeds; ++seed) {
+  for (std::uint64_t seed = first_seed; parts.size() < seeds; ++seed) {
     kt::ImuRecording r = kt::sim::simulate(seed, s).recording;
     bool clipped = false;
     for (const kt::Vec3& a : r.accel_mps2) clipped = clipped || a.cwiseAbs().maxCoeff() > 0.9 * 30.0 * 9.80665;

@@ -10,96 +10,19 @@
 // zooms), nothing overflows horizontally at 390 px and 768 px. The load time
 // (navigation start to window.ktReady) is measured and printed, not asserted:
 // speed is a benchmark's business. Measurements go to SCREENSHOT_DIR/measured.json.
-import { existsSync, mkdirSync, mkdtempSync, rmSync, statSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { dirname, join, resolve } from 'node:path';
-import { pathToFileURL } from 'node:url';
+import { statSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
 
-const [reportArg, shotsArg, ...flags] = process.argv.slice(2);
-if (!reportArg || !shotsArg) {
-  console.error('usage: node session_test.mjs REPORT_HTML SCREENSHOT_DIR [--min-kicks N]');
-  process.exit(2);
-}
-const minKicks = flags.includes('--min-kicks') ? parseInt(flags[flags.indexOf('--min-kicks') + 1], 10) : 100;
-const executablePath = process.env.KICKTRACK_CHROMIUM || '/usr/bin/chromium';
-if (!existsSync(executablePath)) {
-  console.error(`FAIL: Chromium not found at ${executablePath} (apt-get install chromium; scripts/apt-packages.txt)`);
-  process.exit(1);
-}
-const report = resolve(reportArg);
-if (!existsSync(report)) {
-  console.error(`FAIL: no report at ${report}`);
-  process.exit(1);
-}
-let chromium;
-try {
-  ({ chromium } = await import('playwright-core'));
-} catch (e) {
-  console.error('FAIL: playwright-core is not installed in tests/browser/node_modules: run scripts/install-web.sh');
-  process.exit(1);
-}
-mkdirSync(shotsArg, { recursive: true });
+import { checkNarrowScreens, makeChecker, openBrowser, openReport, parseArguments, textProblems } from './harness.mjs';
 
-let passed = 0, failed = 0;
-function check(ok, what, detail = '') {
-  if (ok) { passed++; console.log(`ok - ${what}${detail ? ' (' + detail + ')' : ''}`); }
-  else { failed++; console.log(`not ok - ${what}${detail ? ': ' + detail : ''}`); }
-}
-
-// Every visible <text> of every figure: inside its SVG, and not over another one.
-async function textProblems(page) {
-  return page.evaluate(() => {
-    const problems = [];
-    let texts = 0;
-    document.querySelectorAll('figure > svg').forEach((svg) => {
-      const box = svg.getBoundingClientRect();
-      if (box.width === 0) return;
-      const file = svg.parentElement.getAttribute('data-file');
-      const rects = [];
-      svg.querySelectorAll('text').forEach((t) => {
-        const r = t.getBoundingClientRect();
-        if (r.width === 0 || r.height === 0 || !t.textContent.trim()) return;  // hidden (other unit) or empty
-        texts++;
-        if (r.left < box.left - 0.5 || r.right > box.right + 0.5 || r.top < box.top - 0.5 || r.bottom > box.bottom + 0.5)
-          problems.push(`${file}: "${t.textContent}" outside the figure`);
-        rects.push({ r, s: t.textContent });
-      });
-      // glyph boxes include the line's ascent and descent: let neighbours touch by 2 px
-      for (let i = 0; i < rects.length; i++)
-        for (let j = i + 1; j < rects.length; j++) {
-          const a = rects[i].r, b = rects[j].r;
-          const w = Math.min(a.right, b.right) - Math.max(a.left, b.left);
-          const h = Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top);
-          if (w > 2 && h > 2) problems.push(`${file}: "${rects[i].s}" over "${rects[j].s}"`);
-        }
-    });
-    return { problems, texts };
-  });
-}
-
-const userDataDir = mkdtempSync(join(tmpdir(), 'kicktrack-chromium-'));
-const context = await chromium.launchPersistentContext(userDataDir, {
-  executablePath,
-  headless: true,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-         '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-  viewport: { width: 1400, height: 1000 },
-  deviceScaleFactor: 1,
-});
-const messages = [], requests = [], loaded = [];
+const { report, shots: shotsArg, value } = parseArguments('node session_test.mjs REPORT_HTML SCREENSHOT_DIR [--min-kicks N]');
+const minKicks = parseInt(value('--min-kicks', '100'), 10);
+const { check, finish } = makeChecker();
+const browser = await openBrowser({ consoleTypes: 'all' });
+const { page, console: messages, requests, loaded } = browser;
 const measured = { page_bytes: statSync(report).size };
 try {
-  await context.route('**/*', (route) => {
-    const url = route.request().url();
-    if (url.startsWith('file:') || url.startsWith('data:')) { loaded.push(url); return route.continue(); }
-    requests.push(url);
-    return route.abort();
-  });
-  const page = context.pages()[0] ?? (await context.newPage());
-  page.on('console', (m) => messages.push(`${m.type()}: ${m.text()}`));
-  page.on('pageerror', (e) => messages.push(String(e)));
-  await page.goto(pathToFileURL(report).href, { waitUntil: 'load' });
-  await page.waitForFunction(() => window.ktReady === true, null, { timeout: 60000 });
+  await openReport(page, report, 60000);
   measured.load_ms = await page.evaluate(() => performance.now());
   console.log(`# load time (navigation start to ktReady): ${measured.load_ms.toFixed(0)} ms`);
   console.log(`# report.html: ${(measured.page_bytes / 1e6).toFixed(2)} MB`);
@@ -215,35 +138,13 @@ try {
   check(await page.locator('section.kt-kick').count() === 1, 'choosing another kick replaces the detail');
 
   // narrow screens: nothing wider than the window
-  for (const width of [768, 390]) {
-    await page.setViewportSize({ width, height: 900 });
-    await page.waitForTimeout(200);
-    const over = await page.evaluate(() => {
-      const w = document.documentElement.clientWidth;
-      const wide = [...document.querySelectorAll('body *')].filter((e) => {
-        const r = e.getBoundingClientRect();
-        if (r.width === 0) return false;
-        let p = e.parentElement;  // inside a horizontal scroller is fine (the tables)
-        while (p && p !== document.body) {
-          if (getComputedStyle(p).overflowX !== 'visible') return false;
-          p = p.parentElement;
-        }
-        return r.right > w + 1 || r.left < -1;
-      });
-      return { scroll: document.documentElement.scrollWidth, client: w,
-               wide: wide.slice(0, 5).map((e) => e.tagName + '.' + e.className + ' ' + Math.round(e.getBoundingClientRect().right)) };
-    });
-    check(over.scroll <= over.client && over.wide.length === 0, `nothing overflows horizontally at ${width} px`, JSON.stringify(over));
-    await page.screenshot({ path: join(shotsArg, `session_${width}px.png`), fullPage: false });
-  }
+  await checkNarrowScreens(page, check, shotsArg, 'session');
 } catch (e) {
   check(false, 'the page could be driven', String(e && e.stack || e));
 } finally {
   check(messages.length === 0, 'no console message', messages.slice(0, 5).join(' | '));
   check(requests.length === 0, 'no network requests', requests.join(' '));
-  await context.close();
-  rmSync(userDataDir, { recursive: true, force: true });
+  await browser.close();
 }
 writeFileSync(join(shotsArg, 'measured.json'), JSON.stringify(measured, null, 2) + '\n');
-console.log(`browser (session): ${passed} passed, ${failed} failed`);
-process.exit(failed === 0 ? 0 : 1);
+finish('browser (session)');

@@ -56,7 +56,8 @@ TEST(GravityCheckReacquire, ALongRestAfterAGyroBiasStepTakesTheAttitudeAgain) {
   // Without re-acquisition every rest after the step fails, for good.
   GravityCheckSettings never;
   never.reacquire_min_still_s = 0.0;
-  const GravityCheckResult old = gravity_check(c.rec, c.candidates, Quat::Identity(), Vec3::Zero(), kG, 0.6, 0.6, 2.33, never);
+  const GravityCheckResult old =
+      gravity_check(c.rec, c.candidates, Quat::Identity(), Vec3::Zero(), kG, 0.6, 0.6, 2.33, never);
   EXPECT_EQ(old.rejected_runs, 2u);
   EXPECT_EQ(old.stationary[600], 0);
   EXPECT_EQ(old.stationary[950], 0);
