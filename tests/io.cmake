@@ -6,6 +6,7 @@ kicktrack_test(test_io
     unit/io/test_bad_input.cpp
     unit/io/test_detect_and_settings.cpp
     unit/io/test_csv_dialects.cpp
+    unit/io/test_csv_header_names.cpp
     unit/io/test_round_trip.cpp
     unit/io/test_format_fixed.cpp
     unit/io/test_parse_number.cpp

@@ -16,40 +16,80 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+/// The checks every layout passes: each slot at most once, all of ax..gz, hax..haz all or none.
+/// `what` prefixes the messages.
+void finish_spec(ColumnSpec& out, const std::string& what, const std::string& source, std::optional<std::size_t> line) {
+  std::array<bool, kSlotCount> seen{};
+  for (int slot : out.slot_of_column) {
+    if (slot == kSkip) continue;
+    if (seen[static_cast<std::size_t>(slot)])
+      throw InputError({source, line, {}},
+                       what + ": column '" + std::string(kSlotNames[static_cast<std::size_t>(slot)]) + "' given twice");
+    seen[static_cast<std::size_t>(slot)] = true;
+  }
+  for (int s = kAx; s <= kGz; ++s)
+    if (!seen[static_cast<std::size_t>(s)])
+      throw InputError({source, line, {}}, what + ": missing '" + std::string(kSlotNames[static_cast<std::size_t>(s)]) +
+                                               "'; all of ax, ay, az, gx, gy, gz are needed (t is optional)");
+  const int high_g = seen[kHax] + seen[kHay] + seen[kHaz];
+  if (high_g != 0 && high_g != 3)
+    throw InputError({source, line, {}}, what + ": the high-g accelerometer needs all of hax, hay, haz (or none)");
+  out.has_time = seen[kT];
+  out.has_high_g = high_g == 3;
+}
+
 }  // namespace
+
+int slot_of_name(std::string_view name) {
+  for (int s = 0; s < kSlotCount; ++s) {
+    const std::string_view known = kSlotNames[static_cast<std::size_t>(s)];
+    if (known.size() != name.size()) continue;
+    bool same = true;
+    for (std::size_t i = 0; i < name.size() && same; ++i)
+      same = (name[i] >= 'A' && name[i] <= 'Z' ? static_cast<char>(name[i] - 'A' + 'a') : name[i]) == known[i];
+    if (same) return s;
+  }
+  return kSkip;
+}
+
+std::optional<HeaderSpec> column_spec_from_header(const std::vector<std::string>& fields, std::size_t n_columns,
+                                                  const std::string& source, std::size_t line) {
+  HeaderSpec out;
+  bool names_a_slot = false;
+  for (std::size_t c = 0; c < fields.size(); ++c) {
+    const int slot = slot_of_name(trim(fields[c]));
+    names_a_slot = names_a_slot || slot != kSkip;
+    out.spec.slot_of_column.push_back(slot);
+    if (slot == kSkip) out.unknown.push_back("column " + std::to_string(c + 1) + " '" + fields[c] + "'");
+  }
+  if (!names_a_slot) return std::nullopt;
+  const std::string what = "the header names its columns";
+  if (fields.size() != n_columns)
+    throw InputError({source, line, {}}, what + ", but " + std::to_string(fields.size()) +
+                                             " of them where the first data row has " + std::to_string(n_columns) +
+                                             "; give every column a name, or the layout with --columns");
+  finish_spec(out.spec, what, source, line);
+  return out;
+}
 
 ColumnSpec parse_column_spec(const std::string& spec) {
   ColumnSpec out;
-  std::array<bool, kSlotCount> seen{};
   std::string_view rest = spec;
   for (;;) {
     const std::size_t comma = rest.find(',');
     const std::string_view name = trim(rest.substr(0, comma));
     int slot = kSkip;
     if (name != "-") {
-      for (int s = 0; s < kSlotCount; ++s)
-        if (name == kSlotNames[static_cast<std::size_t>(s)]) slot = s;
+      slot = slot_of_name(name);
       if (slot == kSkip)
         throw InputError({}, "--columns '" + spec + "': unknown column name '" + std::string(name) +
                                  "'; expected t, ax, ay, az, gx, gy, gz, hax, hay, haz or - (skip)");
-      if (seen[static_cast<std::size_t>(slot)])
-        throw InputError({}, "--columns '" + spec + "': column '" + std::string(name) + "' given twice");
-      seen[static_cast<std::size_t>(slot)] = true;
     }
     out.slot_of_column.push_back(slot);
     if (comma == std::string_view::npos) break;
     rest.remove_prefix(comma + 1);
   }
-  for (int s = kAx; s <= kGz; ++s)
-    if (!seen[static_cast<std::size_t>(s)])
-      throw InputError({}, "--columns '" + spec + "': missing '" +
-                               std::string(kSlotNames[static_cast<std::size_t>(s)]) +
-                               "'; all of ax, ay, az, gx, gy, gz are needed (t is optional)");
-  const int high_g = seen[kHax] + seen[kHay] + seen[kHaz];
-  if (high_g != 0 && high_g != 3)
-    throw InputError({}, "--columns '" + spec + "': the high-g accelerometer needs all of hax, hay, haz (or none)");
-  out.has_time = seen[kT];
-  out.has_high_g = high_g == 3;
+  finish_spec(out, "--columns '" + spec + "'", {}, std::nullopt);
   return out;
 }
 

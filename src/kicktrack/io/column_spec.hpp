@@ -4,7 +4,10 @@
 // haz, and "-" (skip this column), in file order,
 // e.g. "-,ax,-,ay,-,az,-,gx,-,gy,-,gz,-" for the left foot of gaitmap's file.
 #include <array>
+#include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace kt::io {
@@ -23,6 +26,24 @@ struct ColumnSpec {
 /// Parses "t,ax,...". Throws kt::InputError (no location) on an unknown name,
 /// a duplicate, or missing accelerometer / gyroscope axes.
 ColumnSpec parse_column_spec(const std::string& spec);
+
+/// The slot a column name stands for (t, ax, ..., haz; case ignored), or kSkip.
+/// The one list of the names, for --columns and for a header line.
+int slot_of_name(std::string_view name);
+
+/// A header line that names its columns (the line just above the first data row,
+/// its fields split like the data's): when at least one field is a slot name, the
+/// layout it gives, with its other fields skipped and listed in `unknown`
+/// ("column 8 'temp'"); nothing when no field is a slot name (the header then
+/// says nothing the reader understands). Throws kt::InputError at `source`:`line`
+/// when it names a slot but not as many columns as the data has, names one twice,
+/// misses one of ax..gz, or gives only part of hax, hay, haz.
+struct HeaderSpec {
+  ColumnSpec spec;
+  std::vector<std::string> unknown;
+};
+std::optional<HeaderSpec> column_spec_from_header(const std::vector<std::string>& fields, std::size_t n_columns,
+                                                  const std::string& source, std::size_t line);
 
 /// The default layout for a table with `n_columns` numeric columns:
 /// 7 or more -> t,ax,ay,az,gx,gy,gz (the rest ignored); 6 -> ax..gz.

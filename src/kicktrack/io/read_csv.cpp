@@ -4,13 +4,18 @@
 //    has two); blank and '#' lines are skipped anywhere;
 //  * the separator (';', tab, ',' or blanks) and a decimal comma are sniffed
 //    from the first data row;
-//  * columns from --columns, else 7+ columns = t,ax,ay,az,gx,gy,gz and
-//    6 = ax,ay,az,gx,gy,gz;
+//  * columns from --columns, else from a header line above the data that names
+//    them (t, ax, ..., haz: column_spec.hpp), else 7+ columns = t,ax,ay,az,gx,gy,gz
+//    and 6 = ax,ay,az,gx,gy,gz;
 //  * an optional high-g accelerometer (hax,hay,haz in --columns) in --high-g-unit
 //    (default: the accelerometer's unit);
 //  * units from --accel-unit/--gyro-unit/--time-unit, or inferred
 //    (recording_checks.hpp) with an "inferred_unit" warning.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <string>
+#include <vector>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/io/column_spec.hpp"
@@ -64,6 +69,67 @@ bool blank_tokens_use_decimal_comma(std::string_view line) {
   return tokens > 1;
 }
 
+/// The fields of a header line, split as the data rows are (quotes and blanks around a name dropped).
+std::vector<std::string> header_fields(std::string_view line, const Dialect& d) {
+  std::vector<std::string> out;
+  auto clean = [](std::string_view f) {
+    while (!f.empty() && (f.front() == ' ' || f.front() == '\t' || f.front() == '"' || f.front() == '\''))
+      f.remove_prefix(1);
+    while (!f.empty() &&
+           (f.back() == ' ' || f.back() == '\t' || f.back() == '\r' || f.back() == '"' || f.back() == '\''))
+      f.remove_suffix(1);
+    return std::string(f);
+  };
+  if (d.whitespace()) {
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && is_separator(line[i])) ++i;
+      if (i >= line.size()) break;
+      std::size_t j = i;
+      while (j < line.size() && !is_separator(line[j])) ++j;
+      out.push_back(clean(line.substr(i, j - i)));
+      i = j;
+    }
+    return out;
+  }
+  for (;;) {
+    const std::size_t at = line.find(d.sep);
+    out.push_back(clean(line.substr(0, at)));
+    if (at == std::string_view::npos) return out;
+    line.remove_prefix(at + 1);
+  }
+}
+
+/// The layout when no --columns is given: a header that names the columns, else by their count.
+ColumnSpec layout_without_columns(std::string_view header, std::size_t header_line, const TableLayout& layout,
+                                  const std::string& source, std::size_t first_row_line, ImuRecording& rec,
+                                  std::string& origin) {
+  if (header_line > 0)
+    if (const auto named =
+            column_spec_from_header(header_fields(header, layout.dialect), layout.n_columns, source, header_line)) {
+      origin = fmt::format("the header, line {}", header_line);
+      if (!named->unknown.empty())
+        rec.warnings.push_back(
+            {"unknown_column",
+             fmt::format("{} of the header (line {}) not read: not one of t, ax, ay, az, gx, "
+                         "gy, gz, hax, hay, haz; name the columns with --columns if it is one of them",
+                         fmt::join(named->unknown, ", "), header_line),
+             std::nullopt});
+      return named->spec;
+    }
+  origin = fmt::format("the first data row, line {}", first_row_line);
+  ColumnSpec spec = default_column_spec(layout.n_columns, source, first_row_line);
+  if (layout.n_columns > 7)
+    rec.warnings.push_back(
+        {"unknown_column",
+         fmt::format("columns 8 to {} are not read: no header names the columns, so the first 7 are taken as "
+                     "t,ax,ay,az,gx,gy,gz; name them in a header or with --columns (hax,hay,haz for a high-g "
+                     "accelerometer, - to skip)",
+                     layout.n_columns),
+         std::nullopt});
+  return spec;
+}
+
 Dialect sniff_dialect(std::string_view line) {
   const bool comma = line.find(',') != std::string_view::npos;
   if (line.find(';') != std::string_view::npos) return {';', comma};
@@ -83,8 +149,11 @@ ImuRecording parse_csv(std::string_view text, const std::string& source, const R
   auto line_at = [&] { return std::string_view(c.p, static_cast<std::size_t>(line_end(c.p, c.end) - c.p)); };
 
   // Headers: the leading content lines that are not all numbers.
-  std::size_t headers = 0;
+  std::size_t headers = 0, header_line = 0;
+  std::string_view header;  // the last header line, just above the data
   while (skip_to_content(c) && !looks_numeric(line_at())) {
+    header = line_at();
+    header_line = c.line;
     if (++headers > kMaxHeaderLines)
       fail_at(source, c.line,
               fmt::format("no numeric data row in the first {} lines; rows of numbers expected", kMaxHeaderLines));
@@ -110,8 +179,7 @@ ImuRecording parse_csv(std::string_view text, const std::string& source, const R
                           settings.columns, spec.slot_of_column.size(), layout.n_columns, describe(layout.dialect)));
     layout.columns_origin = fmt::format("the first data row, line {}", c.line);
   } else {
-    spec = default_column_spec(layout.n_columns, source, c.line);
-    layout.columns_origin = fmt::format("the first data row, line {}", c.line);
+    spec = layout_without_columns(header, header_line, layout, source, c.line, rec, layout.columns_origin);
   }
   layout.slot_of_column = spec.slot_of_column;
   layout.has_time = spec.has_time;
