@@ -1,6 +1,7 @@
 #include "kicktrack/pipeline/analyze.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 
 #include "kicktrack/core/error.hpp"
@@ -20,9 +21,21 @@ void AnalyzeSettings::validate() const {
 
 namespace {
 
+/// A reconstruction with no still phase has no zero-velocity reference: its path is the
+/// integrated drift of the sensor's errors, not a measurement. Refused (kt::InputError).
+void require_a_rest(const Reconstruction& r, const ImuRecording& rec) {
+  if (std::any_of(r.stationary.begin(), r.stationary.end(), [](std::uint8_t s) { return s != 0; })) return;
+  throw InputError({rec.source, {}, {}},
+                   fmt::format("the foot never stood still in these {:.1f} s (no still phase found): without a rest "
+                               "there is no zero-velocity reference and the path only drifts; record with the foot "
+                               "at rest before and after each kick",
+                               rec.size() ? rec.t_s.back() - rec.t_s.front() : 0.0));
+}
+
 /// One segment: reconstruct, detect kicks, kick frame; kick indices offset by `first_index`.
 void analyze_segment(const ImuRecording& seg, const AnalyzeSettings& s, std::size_t first_index, Analysis& a) {
   Reconstruction r = reconstruct(seg, s.method);
+  require_a_rest(r, seg);
   KickDetection det = detect_kicks(r, s.kicks);
   if (s.frame == OutputFrame::Kick) to_kick_frame(r, det.kicks);  // kick/kick_frame.hpp: frame of the first kick
   require_finite(r, seg);
@@ -59,6 +72,7 @@ Analysis analyze(ImuRecording rec, const AnalyzeSettings& s) {
   if (segments.size() <= 1) {  // the whole recording at once
     a.recording = std::move(input);
     a.reconstruction = reconstruct(a.recording, s.method);
+    require_a_rest(a.reconstruction, a.recording);
     KickDetection det = detect_kicks(a.reconstruction, s.kicks);
     a.kicks = std::move(det.kicks);
     a.warnings = a.recording.warnings;

@@ -70,8 +70,8 @@ void expect_main_slots(const ImuRecording& rec) {
 }
 
 TEST(CsvHeaderNames, TheSimulatorsHighGHeaderGivesTheHighGChannel) {
-  const ImuRecording rec = parse_recording(table({"t", "ax", "ay", "az", "gx", "gy", "gz", "hax", "hay", "haz"}),
-                                           "highg.csv", si());
+  const ImuRecording rec =
+      parse_recording(table({"t", "ax", "ay", "az", "gx", "gy", "gz", "hax", "hay", "haz"}), "highg.csv", si());
   expect_main_slots(rec);
   ASSERT_EQ(rec.high_g_accel_mps2.size(), 50u);
   EXPECT_NEAR(rec.high_g_accel_mps2[10].x(), 1.0, 1e-12);
@@ -89,8 +89,7 @@ TEST(CsvHeaderNames, ColumnsInAnyOrderAnyCaseQuotedOrBlankSeparated) {
 }
 
 TEST(CsvHeaderNames, AnUnknownNameIsSkippedWithAWarning) {
-  const ImuRecording rec =
-      parse_recording(table({"t", "ax", "ay", "temp", "az", "gx", "gy", "gz"}), "temp.csv", si());
+  const ImuRecording rec = parse_recording(table({"t", "ax", "ay", "temp", "az", "gx", "gy", "gz"}), "temp.csv", si());
   expect_main_slots(rec);
   ASSERT_EQ(count_warnings(rec, "unknown_column"), 1u);
   const auto w = std::find_if(rec.warnings.begin(), rec.warnings.end(),
