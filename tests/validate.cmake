@@ -7,5 +7,5 @@ kicktrack_test(validate_tests
     unit/validate/test_validate_kick.cpp)
 # End to end through the CLI: simulate --video, analyze, validate (single and batch), bad input.
 kicktrack_test(validate_cli_tests
-  SOURCES unit/validate/test_validate_cli.cpp
+  SOURCES unit/validate/test_validate_cli.cpp unit/validate/test_validate_views.cpp
   DEPS nlohmann_json::nlohmann_json)

@@ -20,8 +20,7 @@ const std::string kHex = std::string(KICKTRACK_SOURCE_DIR) + "/examples/gentle-k
 std::string xio_at_rest(long seconds) {
   return "{ echo 'Time (s),Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),Accelerometer X (g),"
          "Accelerometer Y (g),Accelerometer Z (g)'; awk 'BEGIN { for (i = 0; i < " +
-         std::to_string(seconds * 100) +
-         "; i++) printf \"%.2f,0.1,-0.2,0.1,0.01,-0.02,1.0\\n\", i / 100 }'; }";
+         std::to_string(seconds * 100) + "; i++) printf \"%.2f,0.1,-0.2,0.1,0.01,-0.02,1.0\\n\", i / 100 }'; }";
 }
 
 TEST(CliLimits, TenHoursWithTooLittleMemoryIsAnOutOfMemoryErrorInABatch) {
@@ -45,10 +44,10 @@ TEST(CliLimits, AnInputThatShrinksWhileReadEndsInAStatusNotASignal) {
   // the read): whichever, the result is a recording read whole, or read short and refused
   // (its last line cut), never a SIGBUS of a mapped file.
   for (const char* delay : {"0", "0.02", "0.1"}) {
-    const auto r = run_shell("cp " + rec.string() + " " + (root / "cut.xio.csv").string() + " && (" + kCli +
-                             " analyze " + (root / "cut.xio.csv").string() + " -q --out " + (root / "o").string() +
-                             " & p=$!; sleep " + delay + "; truncate -s 1M " + (root / "cut.xio.csv").string() +
-                             "; wait $p)");
+    const auto r =
+        run_shell("cp " + rec.string() + " " + (root / "cut.xio.csv").string() + " && (" + kCli + " analyze " +
+                  (root / "cut.xio.csv").string() + " -q --out " + (root / "o").string() + " & p=$!; sleep " + delay +
+                  "; truncate -s 1M " + (root / "cut.xio.csv").string() + "; wait $p)");
     EXPECT_TRUE(r.status == 0 || r.status == 1) << "delay " << delay << ": status " << r.status << "\n" << r.out;
     if (r.status == 1) {
       EXPECT_NE(r.out.find("cut.xio.csv"), std::string::npos) << r.out;

@@ -1,6 +1,8 @@
 #include "kicktrack/validate/validate_kick.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/validate/signal.hpp"
@@ -145,6 +147,8 @@ void ValidationSettings::validate() const {
     throw InputError({}, "the fixed time offset must be within ±" + num(max_clock_offset_s, 0) + " s");
   if (!(warn_peak_speed_pct > 0.0 && max_peak_speed_pct >= warn_peak_speed_pct))
     throw InputError({}, "the pairing limits must be positive, the error limit at least the warning limit");
+  if (!(max_kick_axis_angle_deg > 0.0 && max_kick_axis_angle_deg <= 90.0))
+    throw InputError({}, "the kick axis angle limit must be within (0, 90] degrees");
   if (!(motion_threshold_mps > 0.0)) throw InputError({}, "the motion threshold must be positive");
   if (!(correlation_pad_s >= 0.0)) throw InputError({}, "the correlation padding must not be negative");
   if (!(min_correlation >= -1.0 && min_correlation <= 1.0))
@@ -154,6 +158,22 @@ void ValidationSettings::validate() const {
 }
 
 namespace {
+
+/// The side view looks across the kick: the video's kick direction lies along its forward
+/// axis x (either way); about 90 degrees off, the views are swapped or mapped wrongly.
+void check_view_roles(const KickValidation& r, const ValidationSettings& s, const std::string& video_src,
+                      const std::string& kick) {
+  const Vec3& d = r.kick_direction_video;
+  const double horizontal = std::hypot(d.x(), d.y());
+  if (!(horizontal > 0.0)) return;
+  const double angle_deg = std::acos(std::min(1.0, std::abs(d.x()) / horizontal)) * 180.0 / std::numbers::pi;
+  if (angle_deg > s.max_kick_axis_angle_deg)
+    throw InputError({video_src, {}, {}},
+                     "in the video, " + kick + " runs " + num(angle_deg, 0) +
+                         " degrees across the side view's forward axis: the side and front views look swapped "
+                         "(--side is the camera looking across the kick), or --side-axes / --front-axes map them "
+                         "wrongly");
+}
 
 /// Is the video of the IMU's kick? The clock offset and the peak speeds must agree (ValidationSettings).
 void check_pairing(KickValidation& r, const ValidationSettings& s, const std::string& video_src,
@@ -282,6 +302,7 @@ KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& 
   r.peak_speed_error_pct = pct(r.imu.peak_speed_mps, r.video.peak_speed_mps);
   r.backswing_height_error_pct = pct(r.imu.backswing_height_m, r.video.backswing_height_m);
   r.path_length_error_pct = pct(r.imu.path_length_m, r.video.path_length_m);
+  check_view_roles(r, s, video.side_source, kick_name(r.kick_index, kick));
   check_pairing(r, s, video.side_source, kick_name(r.kick_index, kick));
   std::vector<double> dp, dv, dvk, dspeed;
   std::array<std::vector<double>, 3> dax, imu_ax, video_ax;

@@ -75,6 +75,10 @@ struct ValidationSettings {
   double warn_peak_speed_pct = 20.0;
   double max_peak_speed_pct = 50.0;
   double max_clock_offset_s = 3600.0;
+  /// The video's kick direction (horizontal, forward swing) more than this
+  /// (degrees) off the side view's forward axis, either way: an error (the side
+  /// and front views swapped, or their axis mappings wrong).
+  double max_kick_axis_angle_deg = 60.0;
 
   void validate() const;  ///< throws kt::InputError
 };
