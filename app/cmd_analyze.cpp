@@ -388,6 +388,11 @@ void add_analyze_command(CLI::App& app) {
                   "stride: 2-3.4)")
       ->capture_default_str()
       ->group(kg);
+  cmd->add_option("--kick-min-peak-over-next-motion", k.min_peak_over_next_motion,
+                  "... and, when it runs on through a running stance, its peak speed is this many times the next "
+                  "motion's (0: not required)")
+      ->capture_default_str()
+      ->group(kg);
   cmd->add_option("--kick-min-backswing-m", k.min_backswing_retreat_m,
                   "... and the foot first moves back by this (0: not required)")
       ->capture_default_str()

@@ -147,6 +147,7 @@ def analyze(
     kick_min_backswing_height_m: Optional[float] = None,
     kick_min_backswing_m: Optional[float] = None,
     kick_min_peak_to_mean_speed: Optional[float] = None,
+    kick_min_peak_over_next_motion: Optional[float] = None,
     player: Optional[str] = None,
     foot: Optional[str] = None,
     session_date: Optional[str] = None,

@@ -184,6 +184,7 @@ AnalyzeSettings take_analyze_settings(Keywords& kw, const std::string& method) {
   if (auto v = kw.number("kick_min_backswing_height_m")) k.min_backswing_height_m = *v;
   if (auto v = kw.number("kick_min_backswing_m")) k.min_backswing_retreat_m = *v;
   if (auto v = kw.number("kick_min_peak_to_mean_speed")) k.min_peak_to_mean_speed = *v;
+  if (auto v = kw.number("kick_min_peak_over_next_motion")) k.min_peak_over_next_motion = *v;
   s.validate();
   return s;
 }
@@ -204,6 +205,7 @@ const std::vector<std::string>& analyze_option_names() {
                                               "kick_min_backswing_height_m",
                                               "kick_min_backswing_m",
                                               "kick_min_peak_to_mean_speed",
+                                              "kick_min_peak_over_next_motion",
                                               "player",
                                               "foot",
                                               "session_date"};

@@ -2,6 +2,7 @@
 kicktrack_test(test_io
   SOURCES
     unit/io/test_hex_codec.cpp
+    unit/io/test_rest_gravity.cpp
     unit/io/test_read_real_files.cpp
     unit/io/test_bad_input.cpp
     unit/io/test_detect_and_settings.cpp

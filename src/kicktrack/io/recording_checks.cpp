@@ -16,6 +16,8 @@ namespace kt::io::detail {
 namespace {
 
 constexpr std::size_t kMaxStatSamples = 200000;
+/// The share of samples with the smallest |gyro| over which the |accel| at rest is judged.
+constexpr double kStillestShare = 0.2;
 constexpr std::size_t kGapsListed = 5;
 
 std::vector<double> sampled_norms(const std::vector<Vec3>& v) {
@@ -149,7 +151,17 @@ void finish_times(ImuRecording& rec, std::optional<double> rate_hz, double gap_w
          longest_at_s});
 }
 
-double median_accel_norm(const ImuRecording& rec) { return quantile(sampled_norms(rec.accel_mps2), 0.5); }
+double median_accel_norm(const ImuRecording& rec) {
+  std::vector<double> a = sampled_norms(rec.accel_mps2);
+  if (rec.gyro_radps.size() != rec.accel_mps2.size()) return quantile(std::move(a), 0.5);
+  const std::vector<double> w = sampled_norms(rec.gyro_radps);
+  const double stillest = quantile(w, kStillestShare);
+  std::vector<double> at_rest;
+  at_rest.reserve(a.size() / 4 + 1);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (w[i] <= stillest) at_rest.push_back(a[i]);
+  return quantile(std::move(at_rest), 0.5);
+}
 double p99_gyro_norm(const ImuRecording& rec) { return quantile(sampled_norms(rec.gyro_radps), 0.99); }
 
 AccelUnit resolve_accel_unit(ImuRecording& rec, AccelUnit declared, const std::string& where) {
@@ -289,10 +301,13 @@ void check_sensor_alive(ImuRecording& rec) {
   }
   const double median_g = detail::median_accel_norm(rec) / kStandardGravity_mps2;
   if (!(median_g >= kMinMedianAccel_g && median_g <= kMaxMedianAccel_g))
-    throw InputError(file, fmt::format("the median |accel| is {:.3g} g; a foot IMU recording has about 1 g (from {:g} "
-                                       "to {:g}): the unit is wrong (m/s^2 given as g?), or the sensor is faulty or "
-                                       "saturated",
-                                       median_g, kMinMedianAccel_g, kMaxMedianAccel_g));
+    throw InputError(
+        file,
+        fmt::format(
+            "the median |accel| is {:.3g} g over the sensor's stillest moments; a foot IMU "
+            "reads about 1 g at rest (from {:g} to {:g}): the unit is wrong (m/s^2 given as g?), or the sensor is faulty or "
+            "saturated",
+            median_g, kMinMedianAccel_g, kMaxMedianAccel_g));
   const char* names[6] = {"accelerometer x", "accelerometer y", "accelerometer z",
                           "gyroscope x",     "gyroscope y",     "gyroscope z"};
   std::string stuck;

@@ -35,8 +35,11 @@ void finish_times(ImuRecording& rec, std::optional<double> rate_hz, double gap_w
 /// std::nth_element on the array of positive steps. Requires k < their count.
 double kth_smallest_positive_step(const std::vector<double>& t, std::size_t k);
 
-/// Median |accel| over the recording (over at most ~200 000 evenly spaced
-/// samples), in the units the values are in.
+/// Median |accel| over the sensor's stillest samples (the fifth of the samples with the
+/// smallest |gyro|; all samples when there is no gyroscope), over at most ~200 000 evenly
+/// spaced samples, in the units the values are in. A foot at rest or in a stance reads about
+/// 1 g there, however much of the recording is running (whose median over all samples
+/// reaches 3-4 g).
 double median_accel_norm(const ImuRecording& rec);
 /// The 99th percentile of |gyro| (same sampling), in the units the values are in.
 double p99_gyro_norm(const ImuRecording& rec);

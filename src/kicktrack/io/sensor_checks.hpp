@@ -1,8 +1,9 @@
 #pragma once
 // Recording-level plausibility of the sensor, judged before an analysis (the
-// readers themselves parse any well-formed table): a foot IMU spends most of a
-// recording near 1 g (at rest, walking, between kicks), so the median |accel|
-// lies within [kMinMedianAccel_g, kMaxMedianAccel_g]; outside, the unit is
+// readers themselves parse any well-formed table): a foot IMU reads about 1 g
+// while it is still (at rest, in a stance), so the median |accel| over its
+// stillest samples (detail::median_accel_norm) lies within [kMinMedianAccel_g,
+// kMaxMedianAccel_g]; outside, the unit is
 // wrong (m/s^2 read as g), the sensor is dead (all zeros) or saturated
 // throughout, or the data are noise. An axis that never changes is stuck.
 #include <cstddef>

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <string>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/core/runs.hpp"
 
 namespace kt {
 
@@ -16,6 +18,8 @@ void KickSettings::validate() const {
   if (!(min_motion_s >= 0.0)) throw InputError({}, "kick detection: min_motion_s must be >= 0");
   if (!(min_peak_to_mean_speed >= 0.0) || !std::isfinite(min_peak_to_mean_speed))
     throw InputError({}, "kick detection: min_peak_to_mean_speed must be >= 0");
+  if (!(min_peak_over_next_motion >= 0.0) || !std::isfinite(min_peak_over_next_motion))
+    throw InputError({}, "kick detection: min_peak_over_next_motion must be >= 0");
 }
 
 namespace {
@@ -35,32 +39,54 @@ std::vector<Segment> motion_segments(const Reconstruction& rec, const KickSettin
   still.resize(n, 0);
   // Still runs shorter than min_still_s do not split motion; a running
   // stance (2) always does: it is short by nature.
-  for (std::size_t k = 0; k < n;) {
-    if (!still[k]) {
-      ++k;
-      continue;
-    }
-    std::size_t j = k;
-    bool stance = false;
-    while (j < n && still[j]) stance |= still[j++] == 2;
-    const bool at_edge = k == 0 || j == n;
-    if (!at_edge && !stance && t[j - 1] - t[k] < s.min_still_s) std::fill(still.begin() + k, still.begin() + j, 0);
-    k = j;
-  }
+  for_each_run(
+      0, n, [&](std::size_t k) { return still[k] != 0; },
+      [&](std::size_t k, std::size_t j) {
+        const bool stance = std::find(still.begin() + k, still.begin() + j, 2) != still.begin() + j;
+        const bool at_edge = k == 0 || j == n;
+        if (!at_edge && !stance && t[j - 1] - t[k] < s.min_still_s) std::fill(still.begin() + k, still.begin() + j, 0);
+      });
   std::vector<Segment> segs;
-  for (std::size_t k = 0; k < n;) {
-    if (still[k]) {
-      ++k;
-      continue;
-    }
-    std::size_t j = k;
-    while (j < n && !still[j]) ++j;
-    const std::size_t start = k > 0 ? k - 1 : 0;
-    const std::size_t end = j < n ? j : n - 1;
-    if (t[end] - t[start] >= s.min_motion_s) segs.push_back({start, end});
-    k = j;
-  }
+  for_each_run(
+      0, n, [&](std::size_t k) { return still[k] == 0; },
+      [&](std::size_t k, std::size_t j) {
+        const std::size_t start = k > 0 ? k - 1 : 0;
+        const std::size_t end = j < n ? j : n - 1;
+        if (t[end] - t[start] >= s.min_motion_s) segs.push_back({start, end});
+      });
   return segs;
+}
+
+/// The peak speed of segs[i + 1] when segs[i] runs straight into it through a running
+/// stance (every sample between them is a stance sample, Reconstruction::stationary = 2).
+std::optional<double> next_motion_peak_mps(const Reconstruction& rec, const std::vector<Segment>& segs, std::size_t i) {
+  const std::vector<std::uint8_t>& st = rec.stationary;
+  const std::vector<Vec3>& v = rec.trajectory.v_world_mps;
+  if (i + 1 >= segs.size() || st.size() != v.size() || segs[i + 1].start < segs[i].end) return std::nullopt;
+  for (std::size_t k = segs[i].end; k <= segs[i + 1].start; ++k)
+    if (st[k] != 2) return std::nullopt;
+  double peak_sq = 0.0;
+  for (std::size_t k = segs[i + 1].start; k <= segs[i + 1].end; ++k) peak_sq = std::max(peak_sq, v[k].squaredNorm());
+  return std::sqrt(peak_sq);
+}
+
+/// Motions that were not kicks, by the rule that rejected them.
+struct Rejected {
+  std::size_t slow = 0, unrested = 0, low = 0, forward_only = 0, stride = 0;
+};
+
+/// The no_kick warning's text: why no motion was a kick.
+std::string no_kick_reason(const Rejected& r, const KickSettings& s) {
+  std::string why = "no kick found";
+  if (r.slow + r.unrested + r.low + r.forward_only + r.stride == 0)
+    return why + ": the sensor never moved between still phases";
+  return why + ": " + std::to_string(r.slow) + " motion(s) slower than " + std::to_string(s.min_peak_speed_mps) +
+         " m/s, " + std::to_string(r.unrested) + " fastest at a still end (velocity not at rest), " +
+         std::to_string(r.low) + " with a backswing lower than " + std::to_string(s.min_backswing_height_m) +
+         " m (steps?) and " + std::to_string(r.forward_only) + " without a backswing retreat of " +
+         std::to_string(s.min_backswing_retreat_m) + " m, " + std::to_string(r.stride) +
+         " running stride(s) (peak below " + std::to_string(s.min_peak_to_mean_speed) +
+         "x the mean speed, or below the next stride's)";
 }
 
 }  // namespace
@@ -123,8 +149,11 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
     out.warnings.push_back({"no_kick", "no kick found: the recording is too short", std::nullopt});
     return out;
   }
-  std::size_t slow = 0, unrested = 0, low = 0, forward_only = 0, stride = 0;
-  for (const Segment& seg : motion_segments(rec, s)) {
+  Rejected rejected;
+  auto& [slow, unrested, low, forward_only, stride] = rejected;
+  const std::vector<Segment> segs = motion_segments(rec, s);
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const Segment& seg = segs[i];
     KickMetrics m = kick_metrics(rec, seg.start, seg.end);
     if (m.peak_speed_mps < s.min_peak_speed_mps) {
       ++slow;
@@ -153,6 +182,14 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
       ++stride;
       continue;
     }
+    // The first stride of a run from rest has a low mean speed, but the strides
+    // after it are faster; a kick is faster than the motion it runs into.
+    if (s.min_peak_over_next_motion > 0.0)
+      if (const auto next = next_motion_peak_mps(rec, segs, i);
+          next && m.peak_speed_mps < s.min_peak_over_next_motion * *next) {
+        ++stride;
+        continue;
+      }
     // Optionally the foot must also retreat against the kick direction between
     // its start and the peak.
     if (s.min_backswing_retreat_m > 0.0) {
@@ -172,18 +209,7 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
                               m.peak_speed_time_s});
     out.kicks.push_back(m);
   }
-  if (out.kicks.empty()) {
-    std::string why = "no kick found";
-    if (slow + unrested + low + forward_only + stride > 0)
-      why += ": " + std::to_string(slow) + " motion(s) slower than " + std::to_string(s.min_peak_speed_mps) + " m/s, " +
-             std::to_string(unrested) + " fastest at a still end (velocity not at rest), " + std::to_string(low) +
-             " with a backswing lower than " + std::to_string(s.min_backswing_height_m) + " m (steps?) and " +
-             std::to_string(forward_only) + " without a backswing retreat of " +
-             std::to_string(s.min_backswing_retreat_m) + " m, " + std::to_string(stride) +
-             " running stride(s) (peak below " + std::to_string(s.min_peak_to_mean_speed) + "x the mean speed)";
-    else why += ": the sensor never moved between still phases";
-    out.warnings.push_back({"no_kick", why, std::nullopt});
-  }
+  if (out.kicks.empty()) out.warnings.push_back({"no_kick", no_kick_reason(rejected, s), std::nullopt});
   return out;
 }
 

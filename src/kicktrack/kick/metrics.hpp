@@ -45,9 +45,15 @@ struct KickSettings {
   /// speed over the motion (displacement / duration): a running stride's
   /// peak is 2-3.4x it, a kick's 5x and more. 0 turns the rule off.
   double min_peak_to_mean_speed = 4.0;
+  /// A motion that runs on through a running stance into the next motion is a
+  /// kick only when its peak speed is at least this many times the next
+  /// motion's: the first stride of a run from rest is slower than the strides
+  /// after it, a shot is the fastest motion of its run. 0 turns the rule off.
+  double min_peak_over_next_motion = 1.0;
   /// Still phases shorter than this do not split a motion segment (a running
-  /// stance, Reconstruction::stationary = 2, always does).
-  double min_still_s = 0.05;
+  /// stance, Reconstruction::stationary = 2, always does). 0: every still phase
+  /// splits, as each is a moment the method took the foot's velocity as zero.
+  double min_still_s = 0.0;
   /// Motion segments shorter than this are ignored (a twitch, not a kick).
   double min_motion_s = 0.15;
 

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/core/runs.hpp"
 #include "kicktrack/motion/constrained_lsq.hpp"
 
 namespace kt {
@@ -134,16 +135,13 @@ void polynomial_run(const ImuRecording& rec, const std::vector<SaturationMask>& 
   ++out.runs_bridged;
 }
 
-/// Calls f(a, b) for every run of `bit` in saturated[from..to].
+/// Calls f(a, b) for every run a..b (inclusive) of `bit` in saturated[from..to].
 template <class F>
-void for_each_run(const std::vector<SaturationMask>& saturated, SaturationMask bit, std::size_t from, std::size_t to,
-                  F&& f) {
-  for (std::size_t k = from; k <= to && k < saturated.size(); ++k) {
-    if (!(saturated[k] & bit)) continue;
-    const std::size_t a = k;
-    while (k + 1 <= to && k + 1 < saturated.size() && (saturated[k + 1] & bit)) ++k;
-    f(a, k);
-  }
+void for_each_clipped_run(const std::vector<SaturationMask>& saturated, SaturationMask bit, std::size_t from,
+                          std::size_t to, F&& f) {
+  for_each_run(
+      from, std::min(to + 1, saturated.size()), [&](std::size_t k) { return (saturated[k] & bit) != 0; },
+      [&](std::size_t begin, std::size_t end) { f(begin, end - 1); });
 }
 
 // ---- rigid-body model ---------------------------------------------------------
@@ -251,7 +249,7 @@ bool rigid_body_cluster(const ImuRecording& rec, const std::vector<SaturationMas
   // Covariance of θ from the residual scatter, Σ = σ² (Aᵀ W A)⁺, and of each bridged value.
   const Eigen::MatrixXd cov = sigma * sigma * cod.pseudoInverse() * cod.pseudoInverse().transpose();
   for (int axis = 0; axis < 3; ++axis) {
-    for_each_run(saturated, saturation_bit(axis), a, b, [&](std::size_t ra, std::size_t rb) {
+    for_each_clipped_run(saturated, saturation_bit(axis), a, b, [&](std::size_t ra, std::size_t rb) {
       // The run's error is one error of θ, common to its samples: the sigma of each sample is
       // set so that the run's sum has the variance of the correlated errors (1ᵀ Σ_run 1).
       Eigen::MatrixXd B(static_cast<Eigen::Index>(rb - ra + 1), unknowns);
@@ -287,14 +285,14 @@ SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vec
   const Limits lim = limits_of(rec, s);
   // Gyro first: the rigid-body accelerometer model uses the bridged gyro.
   for (int c = 0; c < 3; ++c)
-    for_each_run(saturated, saturation_bit(c + 3), 0, n - 1, [&](std::size_t a, std::size_t b) {
+    for_each_clipped_run(saturated, saturation_bit(c + 3), 0, n - 1, [&](std::size_t a, std::size_t b) {
       polynomial_run(rec, saturated, c + 3, a, b, gyro_full_scale_radps[c], s, lim, out);
     });
   const std::vector<BridgedValue> gyro_values = out.values;
   const std::vector<SaturationMask> gyro_bridged = out.bridged;
   auto polynomial_accel = [&](std::size_t from, std::size_t to) {
     for (int c = 0; c < 3; ++c)
-      for_each_run(saturated, saturation_bit(c), from, to, [&](std::size_t a, std::size_t b) {
+      for_each_clipped_run(saturated, saturation_bit(c), from, to, [&](std::size_t a, std::size_t b) {
         polynomial_run(rec, saturated, c, a, b, accel_full_scale_mps2[c], s, lim, out);
       });
   };

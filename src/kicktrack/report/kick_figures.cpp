@@ -27,32 +27,37 @@ std::vector<Span> phase_spans(const KickMetrics& m, bool labelled) {
           {m.peak_speed_time_s, m.end_s, colour::phase_follow, labelled ? "follow-through" : "", op}};
 }
 
-Series marker_series(const std::string& label, double x, double y, Marker mk, const char* col, bool filled,
-                     const std::string& cls) {
-  Series s;
+namespace {
+
+/// The fields a marker-only series of either kind shares.
+template <class S>
+S marker_only(const std::string& label, Marker mk, const char* col, bool filled, const std::string& cls,
+              double marker_px) {
+  S s;
   s.label = label;
-  s.x = {x};
-  s.y = {y};
   s.colour = col;
   s.draw_line = false;
-  s.marker_px = 6.5;
+  s.marker_px = marker_px;
   s.marker = mk;
   s.marker_filled = filled;
   s.css_class = cls;
   return s;
 }
 
+}  // namespace
+
+Series marker_series(const std::string& label, double x, double y, Marker mk, const char* col, bool filled,
+                     const std::string& cls) {
+  Series s = marker_only<Series>(label, mk, col, filled, cls, 6.5);
+  s.x = {x};
+  s.y = {y};
+  return s;
+}
+
 Series3 marker3(const std::string& label, const Vec3& p, Marker mk, const char* col, bool filled,
                 const std::string& cls) {
-  Series3 s;
-  s.label = label;
+  Series3 s = marker_only<Series3>(label, mk, col, filled, cls, 7.0);
   s.p_world_m = {p};
-  s.colour = col;
-  s.draw_line = false;
-  s.marker_px = 7.0;
-  s.marker = mk;
-  s.marker_filled = filled;
-  s.css_class = cls;
   return s;
 }
 

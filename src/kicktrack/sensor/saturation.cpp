@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "kicktrack/core/runs.hpp"
 #include "kicktrack/core/units.hpp"
 
 namespace kt {
@@ -214,13 +215,12 @@ std::vector<SaturationMask> partly_clipped(const ImuRecording& rec, const std::v
   const auto min_run = static_cast<std::size_t>(std::max(1, s.partial_min_run));
   for (int a = 0; a < 3; ++a) {
     const SaturationMask bit = saturation_bit(a);
-    for (std::size_t k = 0; k < n;) {
-      std::size_t e = k;
-      while (e < n && (clipped[e] & bit)) ++e;
-      if (e - k >= min_run)
-        for (std::size_t i = k; i < e; ++i) runs[i] |= bit;
-      k = e == k ? k + 1 : e;
-    }
+    for_each_run(
+        0, n, [&](std::size_t k) { return (clipped[k] & bit) != 0; },
+        [&](std::size_t begin, std::size_t end) {
+          if (end - begin >= min_run)
+            for (std::size_t i = begin; i < end; ++i) runs[i] |= bit;
+        });
   }
   double rail = 0.0;
   for (std::size_t k = 0; k < n; ++k)

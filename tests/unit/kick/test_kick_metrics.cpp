@@ -222,11 +222,14 @@ TEST(KickDetection, ARunUpKickIsFoundOnceFromItsLastStanceAndNoStrideIsAKick) {
   const KickMetrics& k = d.kicks[0];
   EXPECT_NEAR(k.start_s, 0.5 + 4 * kStrideS + kStanceS, 2e-3);  // the last stance's end
   EXPECT_NEAR(k.backswing_height_m, 0.5, 1e-3);                 // above that stance
-  // Without the rule every stride is a "kick" too.
+  // Without the stride rules every stride is a "kick" too.
   s.min_peak_to_mean_speed = 0.0;
+  s.min_peak_over_next_motion = 0.0;
   EXPECT_EQ(detect_kicks(r, s).kicks.size(), 5u);
-  // Marked as plain still (1), the 40 ms stances would not split the motion: one long "kick" from the first rest.
+  // Marked as plain still (1) and with still phases of at least 50 ms required, the 40 ms stances
+  // would not split the motion: one long "kick" from the first rest.
   for (auto& v : r.stationary) v = v ? 1 : 0;
+  s.min_still_s = 0.05;
   const KickDetection merged = detect_kicks(r, s);
   ASSERT_EQ(merged.kicks.size(), 1u);
   EXPECT_LT(merged.kicks[0].start_s, 0.6);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "kicktrack/core/error.hpp"
@@ -150,51 +151,58 @@ Warning saturation_warning(const ImuRecording& rec, const std::vector<Saturation
           rec.t_s[first]};
 }
 
-}  // namespace
+/// What the filter measures: the recording with its clipped runs filled (from the high-g
+/// accelerometer first, then bridged from their neighbours), and the masks that say where.
+struct FilledMeasurements {
+  std::vector<SaturationMask> to_fill;  ///< clipped, plus partly clipped axes with a high-g channel
+  std::vector<SaturationMask> noisy;    ///< to_fill, plus partly clipped axes that only get a clip's noise
+  HighGFill high_g;
+  SaturationBridgeResult bridge;
+  std::optional<ImuRecording> filled;   ///< with the high-g values, when there are any
+  std::optional<ImuRecording> bridged;  ///< with the bridged values too, when there are any
 
-Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSettings& settings) {
-  settings.validate();
-  if (rec.size() < 2) throw InputError({rec.source, {}, {}}, "the smoothed method needs at least 2 samples");
-  const double rate_hz = nominal_rate_hz(rec);  // the reader's (core/require.hpp)
+  const ImuRecording& measured(const ImuRecording& rec) const { return filled ? *filled : rec; }
+  const ImuRecording& imu(const ImuRecording& rec) const { return bridged ? *bridged : measured(rec); }
+};
 
-  Reconstruction out;
-  out.method = Method::Smoothed;
-  out.saturated = detect_saturation(rec);
-  // Clipped runs reconstructed from their neighbours (saturation_bridge.hpp); `imu` is what the filter sees.
-  const FullScale full_scale = full_scale_of(rec);
-  // A high-g accelerometer's values first where it is not saturated itself (high_g_fill.hpp);
-  // they then count as measured for the bridge, which fills what is left.
-  // The axes that may hide a clip inside their interval (sensor/saturation.hpp, rule 4):
-  // with a high-g channel they take its values; without one, they stay as recorded
-  // with the noise of a clip (partial_clip_noise_fraction) where a sample is the mean of
-  // its interval (instant samples have no partly clipped interval).
-  std::vector<SaturationMask> to_fill = out.saturated;
+/// A high-g accelerometer's values first where it is not saturated itself (high_g_fill.hpp);
+/// they then count as measured for the bridge, which fills what is left (saturation_bridge.hpp).
+/// The axes that may hide a clip inside their interval (sensor/saturation.hpp, rule 4): with a
+/// high-g channel they take its values; without one, they stay as recorded with the noise of a
+/// clip (partial_clip_noise_fraction) where a sample is the mean of its interval (instant samples
+/// have no partly clipped interval).
+FilledMeasurements fill_clipped(const ImuRecording& rec, const std::vector<SaturationMask>& saturated,
+                                const FullScale& full_scale, const SmoothedSettings& settings) {
+  FilledMeasurements f;
+  f.to_fill = saturated;
   std::vector<SaturationMask> noisy_only;
   if (!rec.high_g_accel_mps2.empty()) {
-    const std::vector<SaturationMask> partial = partly_clipped(rec, out.saturated);
-    for (std::size_t k = 0; k < partial.size(); ++k) to_fill[k] |= partial[k];
+    const std::vector<SaturationMask> partial = partly_clipped(rec, saturated);
+    for (std::size_t k = 0; k < partial.size(); ++k) f.to_fill[k] |= partial[k];
   } else if (settings.partial_clip_noise_fraction > 0.0 && rec.sample_timing == SampleTiming::IntervalEnd) {
     SaturationSettings partial_settings;
     partial_settings.partial_interval_fraction = settings.partial_clip_noise_fraction;
-    noisy_only = partly_clipped(rec, out.saturated, partial_settings);
+    noisy_only = partly_clipped(rec, saturated, partial_settings);
   }
-  const HighGFill high_g = fill_from_high_g(rec, to_fill, settings.high_g);
-  std::vector<SaturationMask> unfilled = to_fill;
+  f.high_g = fill_from_high_g(rec, f.to_fill, settings.high_g);
+  std::vector<SaturationMask> unfilled = f.to_fill;
   SaturationBridgeResult high_g_values;
-  high_g_values.values = high_g.values;
-  for (std::size_t k = 0; k < high_g.filled.size(); ++k) unfilled[k] &= static_cast<SaturationMask>(~high_g.filled[k]);
-  const ImuRecording filled_rec = high_g.values.empty() ? ImuRecording{} : apply_bridge(rec, high_g_values);
-  const ImuRecording& measured = high_g.values.empty() ? rec : filled_rec;
-  const SaturationBridgeResult bridge =
-      bridge_saturation(measured, unfilled, full_scale.accel_mps2, full_scale.gyro_radps, settings.saturation_bridge);
-  const ImuRecording bridged_rec = bridge.values.empty() ? ImuRecording{} : apply_bridge(measured, bridge);
-  const ImuRecording& imu = bridge.values.empty() ? measured : bridged_rec;
-  const ShoeResult shoe = detect_stationary(imu, rate_hz, out.saturated, settings.stationary);
-  const auto min_still = static_cast<std::size_t>(std::lround(settings.min_initial_still_s * rate_hz));
-  const auto fallback = static_cast<std::size_t>(std::lround(settings.fallback_initial_s * rate_hz));
-  // Only the part of the first rest whose rate is consistent with zero (to the
-  // zero-rate update's sigma for a still block, gated as the filter gates it)
-  // gives the gyro bias and the level (initial_alignment.hpp).
+  high_g_values.values = f.high_g.values;
+  for (std::size_t k = 0; k < f.high_g.filled.size(); ++k)
+    unfilled[k] &= static_cast<SaturationMask>(~f.high_g.filled[k]);
+  if (!f.high_g.values.empty()) f.filled = apply_bridge(rec, high_g_values);
+  f.bridge = bridge_saturation(f.measured(rec), unfilled, full_scale.accel_mps2, full_scale.gyro_radps,
+                               settings.saturation_bridge);
+  if (!f.bridge.values.empty()) f.bridged = apply_bridge(f.measured(rec), f.bridge);
+  f.noisy = f.to_fill;
+  for (std::size_t k = 0; k < noisy_only.size(); ++k) f.noisy[k] |= noisy_only[k];
+  return f;
+}
+
+/// The first rest's consistency test (initial_alignment.hpp): only the part of the first rest
+/// whose rate is consistent with zero (to the zero-rate update's sigma for a still block,
+/// gated as the filter gates it) gives the gyro bias and the level.
+StillConsistency first_rest_consistency(const SmoothedSettings& settings, double rate_hz) {
   StillConsistency consistency;
   if (settings.noise.zaru_gate_chi2 > 0.0) {
     const double step_samples = std::max(1.0, std::round(settings.covariance_step_s * rate_hz));
@@ -204,33 +212,22 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
         settings.noise.zaru_sigma_radps / std::sqrt(static_cast<double>(consistency.block_samples) / step_samples);
     consistency.gate_chi2 = settings.noise.zaru_gate_chi2;
   }
-  // The first rest is a still phase, never a candidate stance.
-  std::vector<std::uint8_t> strict = shoe.stationary;
-  for (std::uint8_t& s : strict) s = s == kStill;
-  const InitialAlignment alignment = initial_alignment(imu, strict, min_still, fallback, consistency);
-  const GravityCheckResult still = gravity_check(
-      imu, shoe.stationary, alignment.q_world_sensor, alignment.gyro_bias_radps, alignment.gravity_mps2,
-      shoe.accel_sigma_mps2, shoe.stance_accel_sigma_mps2, settings.stationary.false_alarm_z, settings.gravity_check);
-  std::vector<SaturationMask> noisy = to_fill;
-  for (std::size_t k = 0; k < noisy_only.size(); ++k) noisy[k] |= noisy_only[k];
-  SmoothedTrack track = eskf_smooth(imu, still.stationary, noisy, full_scale, alignment, rate_hz, settings,
-                                    bridged_noise(rec, bridge, high_g, full_scale, settings.noise));
-  // The state at each sample's true instant (sample_timing.hpp): the integration ends each
-  // interval at its time stamp, the centre of an instant sample's interval is half a sample earlier.
-  if (rec.sample_timing == SampleTiming::Instant) to_sample_instants(track.trajectory);
-  advance_trajectory(track.trajectory, rec.sensor_delay_s, &track.speed_sigma_mps, &track.p_sigma_m);
-  anchor_output_frame(track.trajectory);
+  return consistency;
+}
 
-  out.trajectory = std::move(track.trajectory);
-  out.speed_sigma_mps = std::move(track.speed_sigma_mps);
-  out.p_sigma_m = std::move(track.p_sigma_m);
-  out.stationary = std::move(track.stationary);
+/// The detector's statistics for signals.csv, relative to its threshold.
+void store_still_tests(const ShoeResult& shoe, Reconstruction& out) {
   out.still_test.resize(shoe.test_statistic.size());
   for (std::size_t i = 0; i < shoe.test_statistic.size(); ++i)
     out.still_test[i] = static_cast<float>(shoe.test_statistic[i] / shoe.threshold);
   out.stance_test.resize(shoe.stance_statistic.size());
   for (std::size_t i = 0; i < shoe.stance_statistic.size(); ++i)
     out.stance_test[i] = static_cast<float>(shoe.stance_statistic[i] / shoe.threshold);
+}
+
+/// The warnings of a reconstruction: no first rest, an inflated noise model, no still phase, saturation.
+void add_warnings(const ImuRecording& rec, const SmoothedSettings& settings, const InitialAlignment& alignment,
+                  double velocity_noise_scale, const FilledMeasurements& f, Reconstruction& out) {
   if (!alignment.from_still_period)
     out.warnings.push_back(
         {"no_initial_still",
@@ -241,21 +238,61 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   // the accelerometer's noise by more than 2x in sigma: the recording
   // integrates far worse than the model of the sensor says. The results stand
   // with widened sigmas, but the user should know.
-  if (track.velocity_noise_scale > kVelocityNoiseWarnScale) {
+  if (velocity_noise_scale > kVelocityNoiseWarnScale) {
     char msg[320];
     std::snprintf(
         msg, sizeof msg,
         "the velocity at the start of the still phases was off by %.1fx (in sigma) what the sensor noise model "
         "predicts; the velocity process noise was raised to match, so the trajectory and its sigmas are less "
         "certain than for a sensor the model fits",
-        std::sqrt(track.velocity_noise_scale));
+        std::sqrt(velocity_noise_scale));
     out.warnings.push_back({"noise_model_inflated", msg, {}});
   }
   if (std::none_of(out.stationary.begin(), out.stationary.end(), [](std::uint8_t s) { return s != 0; }))
     out.warnings.push_back(
         {"no_still_phase", "no still phase found: no zero-velocity update possible, the trajectory drifts", {}});
   if (std::any_of(out.saturated.begin(), out.saturated.end(), [](std::uint8_t s) { return s != 0; }))
-    out.warnings.push_back(saturation_warning(rec, out.saturated, bridge, high_g));
+    out.warnings.push_back(saturation_warning(rec, out.saturated, f.bridge, f.high_g));
+}
+
+}  // namespace
+
+Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSettings& settings) {
+  settings.validate();
+  if (rec.size() < 2) throw InputError({rec.source, {}, {}}, "the smoothed method needs at least 2 samples");
+  const double rate_hz = nominal_rate_hz(rec);  // the reader's (core/require.hpp)
+
+  Reconstruction out;
+  out.method = Method::Smoothed;
+  out.saturated = detect_saturation(rec);
+  const FullScale full_scale = full_scale_of(rec);
+  const FilledMeasurements f = fill_clipped(rec, out.saturated, full_scale, settings);
+  const ImuRecording& imu = f.imu(rec);  // what the filter sees
+  const ShoeResult shoe = detect_stationary(imu, rate_hz, out.saturated, settings.stationary);
+  const auto min_still = static_cast<std::size_t>(std::lround(settings.min_initial_still_s * rate_hz));
+  const auto fallback = static_cast<std::size_t>(std::lround(settings.fallback_initial_s * rate_hz));
+  // The first rest is a still phase, never a candidate stance.
+  std::vector<std::uint8_t> strict = shoe.stationary;
+  for (std::uint8_t& s : strict) s = s == kStill;
+  const InitialAlignment alignment =
+      initial_alignment(imu, strict, min_still, fallback, first_rest_consistency(settings, rate_hz));
+  const GravityCheckResult still = gravity_check(
+      imu, shoe.stationary, alignment.q_world_sensor, alignment.gyro_bias_radps, alignment.gravity_mps2,
+      shoe.accel_sigma_mps2, shoe.stance_accel_sigma_mps2, settings.stationary.false_alarm_z, settings.gravity_check);
+  SmoothedTrack track = eskf_smooth(imu, still.stationary, f.noisy, full_scale, alignment, rate_hz, settings,
+                                    bridged_noise(rec, f.bridge, f.high_g, full_scale, settings.noise));
+  // The state at each sample's true instant (sample_timing.hpp): the integration ends each
+  // interval at its time stamp, the centre of an instant sample's interval is half a sample earlier.
+  if (rec.sample_timing == SampleTiming::Instant) to_sample_instants(track.trajectory);
+  advance_trajectory(track.trajectory, rec.sensor_delay_s, &track.speed_sigma_mps, &track.p_sigma_m);
+  anchor_output_frame(track.trajectory);
+
+  out.trajectory = std::move(track.trajectory);
+  out.speed_sigma_mps = std::move(track.speed_sigma_mps);
+  out.p_sigma_m = std::move(track.p_sigma_m);
+  out.stationary = std::move(track.stationary);
+  store_still_tests(shoe, out);
+  add_warnings(rec, settings, alignment, track.velocity_noise_scale, f, out);
   return out;
 }
 

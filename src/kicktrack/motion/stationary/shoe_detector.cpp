@@ -7,6 +7,7 @@
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/core/require.hpp"
+#include "kicktrack/core/runs.hpp"
 
 namespace kt {
 
@@ -75,12 +76,12 @@ void mark_candidate_stances(ShoeResult& out, const std::vector<std::uint8_t>& sa
   const std::size_t n = out.stationary.size();
   // The still samples of runs of at least min_still_run samples.
   std::vector<std::uint8_t> long_still(n, 0);
-  for (std::size_t k = 0; k < n;) {
-    std::size_t e = k;
-    while (e < n && out.stationary[e] == kStill) ++e;
-    if (e - k >= std::max<std::size_t>(min_still_run, 1)) std::fill(long_still.begin() + k, long_still.begin() + e, 1);
-    k = e == k ? k + 1 : e;
-  }
+  for_each_run(
+      0, n, [&](std::size_t k) { return out.stationary[k] == kStill; },
+      [&](std::size_t begin, std::size_t end) {
+        if (end - begin >= std::max<std::size_t>(min_still_run, 1))
+          std::fill(long_still.begin() + begin, long_still.begin() + end, 1);
+      });
   // Distance (samples) to the nearest of them, capped at exclusion + 1.
   std::vector<std::size_t> to_still(n, exclusion + 1);
   for (std::size_t k = 0, d = exclusion + 1; k < n; ++k) {
@@ -107,20 +108,12 @@ void mark_candidate_stances(ShoeResult& out, const std::vector<std::uint8_t>& sa
     const double thr = std::clamp(c * local_min[i], out.threshold, gamma_max);
     return out.stance_statistic[i] < thr && (saturated.empty() || saturated[i] == 0);
   };
-  std::size_t k = 0;
-  while (k < n) {
-    if (!loose(k)) {
-      ++k;
-      continue;
-    }
-    std::size_t e = k;
-    bool near_still = false;
-    while (e < n && loose(e)) near_still |= to_still[e++] <= exclusion;
-    if (!near_still)
-      for (std::size_t i = k; i < e; ++i)
-        if (out.stationary[i] != kStill) out.stationary[i] = kCandidateStance;
-    k = e;
-  }
+  for_each_run(0, n, loose, [&](std::size_t begin, std::size_t end) {
+    if (std::any_of(to_still.begin() + begin, to_still.begin() + end, [&](std::size_t d) { return d <= exclusion; }))
+      return;
+    for (std::size_t i = begin; i < end; ++i)
+      if (out.stationary[i] != kStill) out.stationary[i] = kCandidateStance;
+  });
 }
 
 }  // namespace
