@@ -225,9 +225,11 @@ void store_still_tests(const ShoeResult& shoe, Reconstruction& out) {
     out.stance_test[i] = static_cast<float>(shoe.stance_statistic[i] / shoe.threshold);
 }
 
-/// The warnings of a reconstruction: no first rest, an inflated noise model, no still phase, saturation.
+/// The warnings of a reconstruction: no first rest, an inflated noise model, a re-acquired attitude,
+/// no still phase, saturation.
 void add_warnings(const ImuRecording& rec, const SmoothedSettings& settings, const InitialAlignment& alignment,
-                  double velocity_noise_scale, const FilledMeasurements& f, Reconstruction& out) {
+                  const GravityCheckResult& still, double velocity_noise_scale, const FilledMeasurements& f,
+                  Reconstruction& out) {
   if (!alignment.from_still_period)
     out.warnings.push_back(
         {"no_initial_still",
@@ -302,7 +304,7 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   out.p_sigma_m = std::move(track.p_sigma_m);
   out.stationary = std::move(track.stationary);
   store_still_tests(shoe, out);
-  add_warnings(rec, settings, alignment, track.velocity_noise_scale, f, out);
+  add_warnings(rec, settings, alignment, still, track.velocity_noise_scale, f, out);
   return out;
 }
 
