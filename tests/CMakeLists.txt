@@ -1,7 +1,17 @@
-# One GoogleTest executable per module; each module's tests are declared in
-# tests/<module>.cmake (owned by that module's work) with kicktrack_test().
+# The tests mirror the sources: tests/unit/<module>/ tests src/kicktrack/<module>/
+# (unit/app the command-line program end to end, unit/bench the benchmarks'
+# scoring), one GoogleTest executable <module>_tests per module, declared in
+# tests/<module>.cmake with kicktrack_test(). Helpers shared by the tests
+# (temporary folders, running the CLI, analytic motions, the real recordings)
+# live in tests/support/ and are included as "support/NAME.hpp".
 include(GoogleTest)
 set(KICKTRACK_SHARED_DATA "${PROJECT_SOURCE_DIR}/data/real" CACHE PATH "The real recordings (data/real)")
+
+# The compiled helpers (tests/support/*.cpp), built once for every executable that needs them.
+add_library(kicktrack_test_support STATIC support/analytic_kick.cpp support/xml_check.cpp)
+target_link_libraries(kicktrack_test_support PUBLIC kicktrack::kicktrack nlohmann_json::nlohmann_json fmt::fmt
+                                             PRIVATE kicktrack_options)
+target_include_directories(kicktrack_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 
 function(kicktrack_test name)
   cmake_parse_arguments(KT "" "" "SOURCES;DEPS" ${ARGN})
@@ -16,8 +26,8 @@ function(kicktrack_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(part core sensor io paper smoothed saturation kick sim calib validate report cli trust python)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
+foreach(module core sensor io calib motion kick sim validate report pipeline stream app bench python)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${module}.cmake)
   endif()
 endforeach()

@@ -4,7 +4,5 @@ kicktrack_test(calib_tests
     unit/calib/test_accel_fit.cpp
     unit/calib/test_calibrate.cpp
     unit/calib/test_bad_input.cpp
-    unit/calib/test_calibrate_cli.cpp
     unit/calib/test_kick_sensor.cpp
-    unit/calib/test_analyze_calibration_cli.cpp
   DEPS nlohmann_json::nlohmann_json)

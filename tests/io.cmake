@@ -1,5 +1,6 @@
-# Tests of the io module's recording readers and writers (docs/input-formats.md).
-kicktrack_test(test_io
+# Tests of the io module's recording readers and writers (docs/input-formats.md),
+# and the fuzzers' findings (fuzz/regressions/) replayed through every reader.
+kicktrack_test(io_tests
   SOURCES
     unit/io/test_hex_codec.cpp
     unit/io/test_read_real_files.cpp
@@ -11,4 +12,6 @@ kicktrack_test(test_io
     unit/io/test_parse_number.cpp
     unit/io/test_estimate_rows.cpp
     unit/io/test_median_step.cpp
-    unit/io/test_atomic_dir.cpp)
+    unit/io/test_atomic_dir.cpp
+    unit/io/test_fuzz_regressions.cpp
+  DEPS nlohmann_json::nlohmann_json)

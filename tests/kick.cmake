@@ -1,2 +1,6 @@
-kicktrack_test(test_kick SOURCES unit/kick/test_kick_metrics.cpp)
-kicktrack_test(test_plausibility SOURCES unit/kick/test_plausibility.cpp)
+# Tests of the kick module: kick metrics, the kick frame, plausibility flags.
+kicktrack_test(kick_tests
+  SOURCES
+    unit/kick/test_kick_metrics.cpp
+    unit/kick/test_kick_frame.cpp
+    unit/kick/test_plausibility.cpp)

@@ -3,19 +3,15 @@ kicktrack_test(report_tests
   SOURCES
     unit/report/test_plots.cpp
     unit/report/test_figures.cpp
-    unit/report/test_cli.cpp
     unit/report/test_layout.cpp
     unit/report/test_plain_words.cpp
-    unit/report/analytic_kick.cpp
-    unit/report/xml_check.cpp
-  DEPS nlohmann_json::nlohmann_json fmt::fmt)
+  DEPS kicktrack_test_support)
 
 # The page in a real browser: a hand-built analysis + validation folder ->
 # `kicktrack report` -> headless Chromium (tests/browser/report_test.mjs).
 # Screenshots land in <build>/tests/report-browser/screenshots.
-add_executable(report_fixture unit/report/report_fixture.cpp unit/report/analytic_kick.cpp)
-target_link_libraries(report_fixture PRIVATE kicktrack::kicktrack nlohmann_json::nlohmann_json fmt::fmt kicktrack_options)
-target_include_directories(report_fixture PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_executable(report_fixture browser/report_fixture.cpp)
+target_link_libraries(report_fixture PRIVATE kicktrack_test_support kicktrack_options)
 
 set(KT_BROWSER_DIR ${CMAKE_CURRENT_BINARY_DIR}/report-browser)
 add_test(NAME report_browser_fixture

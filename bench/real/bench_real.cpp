@@ -13,8 +13,8 @@
 
 #include "../common/smoothed_overrides.hpp"
 #include "kicktrack/motion/method.hpp"
-#include "pyshoe_vicon.hpp"
-#include "real_data.hpp"
+#include "support/pyshoe_vicon.hpp"
+#include "support/real_data.hpp"
 
 using namespace kt;
 

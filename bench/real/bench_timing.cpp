@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "kicktrack/motion/method.hpp"
-#include "real_data.hpp"
+#include "support/real_data.hpp"
 
 using namespace kt;
 

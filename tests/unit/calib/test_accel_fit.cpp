@@ -1,10 +1,10 @@
 // The accelerometer models against analytic truth.
 #include <gtest/gtest.h>
 
-#include "calib_test_util.hpp"
 #include "kicktrack/calib/accel_fit.hpp"
 #include "kicktrack/calib/coverage.hpp"
 #include "kicktrack/core/error.hpp"
+#include "support/calib_test_util.hpp"
 
 namespace kt::calib {
 namespace {

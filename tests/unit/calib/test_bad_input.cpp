@@ -4,9 +4,9 @@
 
 #include <algorithm>
 
-#include "calib_test_util.hpp"
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/error.hpp"
+#include "support/calib_test_util.hpp"
 
 namespace kt::calib {
 namespace {

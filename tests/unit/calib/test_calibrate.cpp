@@ -8,10 +8,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "calib_test_util.hpp"
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/sensor/saturation.hpp"
+#include "support/calib_test_util.hpp"
 
 namespace kt::calib {
 namespace {

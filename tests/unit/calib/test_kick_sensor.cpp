@@ -4,10 +4,10 @@
 // still-pose calibration can see, to the calibration's accuracy.
 #include <gtest/gtest.h>
 
-#include "calib_test_util.hpp"
 #include "kicktrack/calib/calibration.hpp"
 #include "kicktrack/calib/simulate_calibration.hpp"
 #include "kicktrack/sim/simulate.hpp"
+#include "support/calib_test_util.hpp"
 
 namespace kt::calib {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "io_test_util.hpp"
 #include "kicktrack/io/read.hpp"
+#include "support/io_test_util.hpp"
 
 namespace kt::io {
 namespace {

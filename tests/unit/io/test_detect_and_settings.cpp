@@ -4,9 +4,9 @@
 
 #include <limits>
 
-#include "io_test_util.hpp"
 #include "kicktrack/io/column_spec.hpp"
 #include "kicktrack/io/read.hpp"
+#include "support/io_test_util.hpp"
 
 namespace kt::io {
 namespace {

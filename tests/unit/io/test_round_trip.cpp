@@ -7,11 +7,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "io_test_util.hpp"
 #include "kicktrack/core/units.hpp"
 #include "kicktrack/io/hex_codec.hpp"
 #include "kicktrack/io/read.hpp"
 #include "kicktrack/io/write_recording.hpp"
+#include "support/io_test_util.hpp"
 
 namespace kt::io {
 namespace {

@@ -11,9 +11,9 @@
 #include "kicktrack/report/kick_figures.hpp"
 #include "kicktrack/report/overlay_frame.hpp"
 #include "kicktrack/report/report.hpp"
-#include "temp_dir.hpp"
-#include "unit/report/analytic_kick.hpp"
-#include "unit/report/xml_check.hpp"
+#include "support/analytic_kick.hpp"
+#include "support/temp_dir.hpp"
+#include "support/xml_check.hpp"
 
 namespace kt::report {
 namespace {

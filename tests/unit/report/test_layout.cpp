@@ -17,8 +17,8 @@
 #include "kicktrack/pipeline/analyze.hpp"
 #include "kicktrack/report/report.hpp"
 #include "kicktrack/sim/simulate.hpp"
-#include "temp_dir.hpp"
-#include "unit/report/xml_check.hpp"
+#include "support/temp_dir.hpp"
+#include "support/xml_check.hpp"
 
 namespace kt::report {
 namespace {

@@ -8,7 +8,7 @@
 #include "kicktrack/report/plot3d.hpp"
 #include "kicktrack/report/svg_document.hpp"
 #include "kicktrack/report/ticks.hpp"
-#include "unit/report/xml_check.hpp"
+#include "support/xml_check.hpp"
 
 namespace kt::report {
 namespace {

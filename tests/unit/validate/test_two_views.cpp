@@ -5,12 +5,12 @@
 #include <cmath>
 #include <numbers>
 
-#include "kick_fixture.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/validate/signal.hpp"
 #include "kicktrack/validate/time_align.hpp"
 #include "kicktrack/validate/tracker_export.hpp"
 #include "kicktrack/validate/two_views.hpp"
+#include "support/kick_fixture.hpp"
 
 namespace kt::validate {
 namespace {

@@ -6,10 +6,10 @@
 
 #include <numbers>
 
-#include "kick_fixture.hpp"
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/validate/tracker_export.hpp"
 #include "kicktrack/validate/validate_kick.hpp"
+#include "support/kick_fixture.hpp"
 
 namespace kt::validate {
 namespace {

@@ -7,8 +7,8 @@
 #include <map>
 
 #include "kicktrack/motion/method.hpp"
-#include "pyshoe_vicon.hpp"
-#include "real_data.hpp"
+#include "support/pyshoe_vicon.hpp"
+#include "support/real_data.hpp"
 
 namespace kt {
 namespace {

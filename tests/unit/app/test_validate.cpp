@@ -14,7 +14,7 @@
 #include <sstream>
 #include <vector>
 
-#include "cli/run_cli.hpp"
+#include "support/run_cli.hpp"
 
 namespace fs = std::filesystem;
 using kt::test::fresh_dir;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/run_cli.hpp"
+#include "support/run_cli.hpp"
 
 namespace fs = std::filesystem;
 using kt::test::fresh_dir;

@@ -1,5 +1,5 @@
 // The smoothed method on an uncalibrated sensor, against analytic truth
-// (tests/unit/smoothed/analytic_motion.hpp): the accelerometer bias along the
+// (tests/support/analytic_motion.hpp): the accelerometer bias along the
 // first rest's up direction (absorbed by the gravity that rest measures) and
 // the gyro bias refined by the rest after the motion.
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 #include "kicktrack/motion/method.hpp"
 #include "kicktrack/motion/smoothed/eskf_smoother.hpp"
 #include "kicktrack/motion/smoothed/initial_alignment.hpp"
-#include "unit/smoothed/analytic_motion.hpp"
+#include "support/analytic_motion.hpp"
 
 namespace kt {
 namespace {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "cli/run_cli.hpp"
+#include "support/run_cli.hpp"
 
 namespace {
 

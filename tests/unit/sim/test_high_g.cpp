@@ -11,7 +11,7 @@
 #include "kicktrack/io/read.hpp"
 #include "kicktrack/sim/simulate.hpp"
 #include "kicktrack/sim/write_simulation.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace kt::sim {
 namespace {

@@ -1,4 +1,4 @@
-// The smoothed method against analytic truth (tests/unit/smoothed/analytic_motion.hpp).
+// The smoothed method against analytic truth (tests/support/analytic_motion.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/method.hpp"
 #include "kicktrack/motion/smoothed/output_frame.hpp"
-#include "unit/smoothed/analytic_motion.hpp"
+#include "support/analytic_motion.hpp"
 
 namespace kt {
 namespace {

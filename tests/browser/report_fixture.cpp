@@ -7,7 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "unit/report/analytic_kick.hpp"
+#include "support/analytic_kick.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 2) {

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "cli/run_cli.hpp"
+#include "support/run_cli.hpp"
 
 namespace fs = std::filesystem;
 using kt::test::fresh_dir;

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "calib_test_util.hpp"
 #include "kicktrack/io/write_recording.hpp"
+#include "support/calib_test_util.hpp"
 
 namespace kt::calib {
 namespace {

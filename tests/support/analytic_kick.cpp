@@ -1,4 +1,4 @@
-#include "unit/report/analytic_kick.hpp"
+#include "support/analytic_kick.hpp"
 
 #include <fmt/format.h>
 #include <cmath>

@@ -8,7 +8,7 @@
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/sim/simulate.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "through_files.hpp"
 
 namespace kt::bench {

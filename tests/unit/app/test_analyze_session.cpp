@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/run_cli.hpp"
+#include "support/run_cli.hpp"
 
 namespace fs = std::filesystem;
 using kt::test::fresh_dir;

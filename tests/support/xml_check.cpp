@@ -1,4 +1,4 @@
-#include "unit/report/xml_check.hpp"
+#include "support/xml_check.hpp"
 
 #include <cctype>
 #include <sstream>

@@ -7,9 +7,9 @@
 #include <sstream>
 #include <vector>
 
-#include "temp_dir.hpp"
-#include "unit/report/analytic_kick.hpp"
-#include "unit/report/xml_check.hpp"
+#include "support/analytic_kick.hpp"
+#include "support/temp_dir.hpp"
+#include "support/xml_check.hpp"
 
 namespace {
 

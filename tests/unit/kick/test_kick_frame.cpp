@@ -2,7 +2,7 @@
 
 #include "kicktrack/kick/kick_frame.hpp"
 #include "kicktrack/motion/method.hpp"
-#include "unit/smoothed/analytic_motion.hpp"
+#include "support/analytic_motion.hpp"
 
 namespace kt {
 namespace {
