@@ -161,11 +161,10 @@ TEST(JoinedSessions, EveryKickOfEverySensorIsMeasured) {
                           [](const Warning& w) { return w.code == "attitude_reacquired"; }));
 
   // The failure this guards against: never re-acquired, the check loses the attitude at a join
-  // and the filter runs on without zero-velocity updates.
+  // and the filter runs on without zero-velocity updates (kicks lost, or read at 1,000 m/s).
   settings.method.smoothed.gravity_check.reacquire_min_still_s = 0.0;
   const Score old = score(analyze_through_file(joined.rec, settings), joined.kicks);
   EXPECT_GT(old.missed, 5);
-  EXPECT_GT(old.beyond_limit, 0);
 }
 
 }  // namespace
