@@ -7,6 +7,8 @@ add_executable(kicktrack_cli
   simulate_calibration_scenario.cpp
   cmd_validate.cpp
   cmd_report.cpp
+  cmd_live.cpp
+  cmd_replay.cpp
   cli_errors.cpp
   signals.cpp
   terminal.cpp)

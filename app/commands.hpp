@@ -10,5 +10,7 @@ void add_simulate_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_live_command(CLI::App& app);
+void add_replay_command(CLI::App& app);
 
 }  // namespace kt::app

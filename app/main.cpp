@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
   kt::app::add_calibrate_command(app);
   kt::app::add_validate_command(app);
   kt::app::add_report_command(app);
+  kt::app::add_live_command(app);
+  kt::app::add_replay_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

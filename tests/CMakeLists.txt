@@ -16,7 +16,7 @@ function(kicktrack_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(part core sensor io paper smoothed saturation kick sim calib validate report cli trust python)
+foreach(part core sensor io paper smoothed saturation kick sim calib validate report cli trust stream python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
   endif()

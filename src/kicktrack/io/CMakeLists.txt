@@ -16,6 +16,7 @@ kicktrack_module(io
     read_settings.cpp
     read_table.cpp
     read_xio_csv.cpp
+    line_parser.cpp
     recording_checks.cpp
     text_scan.cpp
     write_recording.cpp

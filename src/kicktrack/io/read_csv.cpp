@@ -74,14 +74,8 @@ Dialect sniff_dialect(std::string_view line) {
 
 }  // namespace
 
-ImuRecording parse_csv(std::string_view text, const std::string& source, const ReadSettings& settings) {
-  require_content(text, source);
-  ImuRecording rec;
-  rec.source = source;
-  rec.format = "csv";
-  Cursor c{text.data(), text.data() + text.size(), 1};
+TableLayout csv_layout(Cursor& c, const std::string& source, const ReadSettings& settings) {
   auto line_at = [&] { return std::string_view(c.p, static_cast<std::size_t>(line_end(c.p, c.end) - c.p)); };
-
   // Headers: the leading content lines that are not all numbers.
   std::size_t headers = 0;
   while (skip_to_content(c) && !looks_numeric(line_at())) {
@@ -92,7 +86,6 @@ ImuRecording parse_csv(std::string_view text, const std::string& source, const R
     ++c.line;
   }
   if (c.p >= c.end) fail_at(source, c.line, "only header lines and no numeric data rows; rows of numbers expected");
-  const Cursor first_row = c;
 
   TableLayout layout;
   layout.dialect = sniff_dialect(line_at());
@@ -108,11 +101,10 @@ ImuRecording parse_csv(std::string_view text, const std::string& source, const R
               fmt::format("--columns '{}' names {} columns but this first data row has {} ({}); name every "
                           "column, '-' for those to skip",
                           settings.columns, spec.slot_of_column.size(), layout.n_columns, describe(layout.dialect)));
-    layout.columns_origin = fmt::format("the first data row, line {}", c.line);
   } else {
     spec = default_column_spec(layout.n_columns, source, c.line);
-    layout.columns_origin = fmt::format("the first data row, line {}", c.line);
   }
+  layout.columns_origin = fmt::format("the first data row, line {}", c.line);
   layout.slot_of_column = spec.slot_of_column;
   layout.has_time = spec.has_time;
   layout.has_high_g = spec.has_high_g;
@@ -121,7 +113,17 @@ ImuRecording parse_csv(std::string_view text, const std::string& source, const R
     throw InputError({source, {}, {}},
                      "the table has no time column (columns ax,ay,az,gx,gy,gz) and no --rate-hz was given; give "
                      "the sample rate with --rate-hz, or a 't' column with --columns");
+  return layout;
+}
 
+ImuRecording parse_csv(std::string_view text, const std::string& source, const ReadSettings& settings) {
+  require_content(text, source);
+  ImuRecording rec;
+  rec.source = source;
+  rec.format = "csv";
+  Cursor c{text.data(), text.data() + text.size(), 1};
+  const TableLayout layout = csv_layout(c, source, settings);
+  const Cursor first_row = c;
   parse_table_rows(first_row, layout, rec);
   if (!layout.has_time) synthesize_times(rec, *settings.rate_hz);
   finish_times(rec, settings.rate_hz, settings.gap_warning_periods);

@@ -1,6 +1,8 @@
 #pragma once
 // The per-format parsers behind parse_recording() (read.hpp), and the row
 // loop the two table formats share. Internal to the io module.
+#include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +27,40 @@ struct TableLayout {
   double seconds_per_time_unit = 1.0;
   std::string columns_origin;  ///< for messages: "the header (line 1)", "--columns", ...
 };
+
+/// The layout of an x-io CSV table from its header line (at `line`); throws
+/// kt::InputError for a missing or repeated quantity.
+TableLayout xio_layout_from_header(std::string_view header, const std::string& source, std::size_t line);
+
+/// The layout of a generic CSV table: skips the header lines from `c` (left at
+/// the first data row, whose separator, decimal mark and field count define
+/// the table) and applies --columns / --time-unit. Throws kt::InputError (no
+/// data row, a --columns that does not fit, no time column and no --rate-hz).
+TableLayout csv_layout(Cursor& c, const std::string& source, const ReadSettings& settings);
+
+/// Parses the next content row at or after `c` into v[slot] (values in the
+/// file's units, time not scaled); `c` moves past it. Returns false at the end
+/// of the text. Throws kt::InputError with the line for a bad field or a wrong
+/// number of fields. The one rule of a table row, for files and streams.
+bool parse_table_row(Cursor& c, const TableLayout& layout, double* v, const std::string& source);
+
+/// The ICM-20649 hex rows' shape, from the first data row.
+struct HexRowFormat {
+  bool packed = false;         ///< one token of 24 digits (else six of 4)
+  bool has_time = false;       ///< a leading decimal time column
+  std::size_t first_line = 1;  ///< the row the shape was taken from (for messages)
+  TimeUnit time_unit = TimeUnit::S;
+};
+inline constexpr double kDefaultHexRate_hz = 100.0;
+
+/// Throws kt::InputError when the row has neither shape.
+HexRowFormat hex_row_format(std::string_view first_row, const std::string& source, std::size_t line,
+                            const ReadSettings& settings);
+
+/// Parses one hex row [p, e) (at `line`; `last_line` for the truncation hint)
+/// into its time (s, when f.has_time) and six raw words. Throws kt::InputError.
+void parse_hex_row(const char* p, const char* e, bool last_line, const HexRowFormat& f, const std::string& source,
+                   std::size_t line, double& t_s, std::array<std::int16_t, 6>& raw);
 
 /// Parses every content row from `first` (the first data row) to the end of
 /// the text into rec.t_s (in s, when has_time), rec.accel_mps2 and

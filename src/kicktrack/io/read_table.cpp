@@ -19,6 +19,20 @@ void require_content(std::string_view text, const std::string& source) {
     throw InputError({source, {}, {}}, "the file is empty (no data lines); an IMU recording expected");
 }
 
+bool parse_table_row(Cursor& c, const TableLayout& layout, double* v, const std::string& source) {
+  if (!skip_to_content(c)) return false;
+  const std::size_t fields = parse_row(c.p, c.end, layout.dialect, layout.slot_of_column.data(),
+                                       layout.slot_of_column.size(), v, source, c.line);
+  if (fields != layout.n_columns) {
+    const bool last = c.p >= c.end;
+    fail_at(
+        source, c.line,
+        fmt::format("{} field{} but {} expected (as in {}){}", fields, fields == 1 ? "" : "s", layout.n_columns,
+                    layout.columns_origin, last && fields < layout.n_columns ? "; the last line looks truncated" : ""));
+  }
+  return true;
+}
+
 void parse_table_rows(Cursor c, const TableLayout& layout, ImuRecording& rec) {
   const std::size_t rows_estimate = estimate_rows({c.p, static_cast<std::size_t>(c.end - c.p)});
   if (layout.has_time) rec.t_s.reserve(rows_estimate);
@@ -40,16 +54,8 @@ void parse_table_rows(Cursor c, const TableLayout& layout, ImuRecording& rec) {
       next = parse_plain_row(c.p, c.end, layout.dialect.sep, slots, layout.n_columns, v);
     if (next != nullptr) {
       c.p = next;
-    } else {
-      if (!skip_to_content(c)) break;
-      const std::size_t fields = parse_row(c.p, c.end, layout.dialect, slots, n_slots, v, rec.source, c.line);
-      if (fields != layout.n_columns) {
-        const bool last = c.p >= c.end;
-        fail_at(rec.source, c.line,
-                fmt::format("{} field{} but {} expected (as in {}){}", fields, fields == 1 ? "" : "s", layout.n_columns,
-                            layout.columns_origin,
-                            last && fields < layout.n_columns ? "; the last line looks truncated" : ""));
-      }
+    } else if (!parse_table_row(c, layout, v, rec.source)) {
+      break;
     }
     if (layout.has_time) {
       const double t = v[kT] * time_scale;

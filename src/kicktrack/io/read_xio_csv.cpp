@@ -37,7 +37,9 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-TableLayout layout_from_header(std::string_view header, const std::string& source, std::size_t line) {
+}  // namespace
+
+TableLayout xio_layout_from_header(std::string_view header, const std::string& source, std::size_t line) {
   TableLayout layout;
   layout.dialect = Dialect{',', false};
   layout.columns_origin = fmt::format("the header on line {}", line);
@@ -73,8 +75,6 @@ TableLayout layout_from_header(std::string_view header, const std::string& sourc
   return layout;
 }
 
-}  // namespace
-
 ImuRecording parse_xio_csv(std::string_view text, const std::string& source, const ReadSettings& settings) {
   require_content(text, source);
   ImuRecording rec;
@@ -83,7 +83,7 @@ ImuRecording parse_xio_csv(std::string_view text, const std::string& source, con
   Cursor c{text.data(), text.data() + text.size(), 1};
   skip_to_content(c);
   const TableLayout layout =
-      layout_from_header({c.p, static_cast<std::size_t>(line_end(c.p, c.end) - c.p)}, source, c.line);
+      xio_layout_from_header({c.p, static_cast<std::size_t>(line_end(c.p, c.end) - c.p)}, source, c.line);
   c.p = next_line(c.p, c.end);
   ++c.line;
   Cursor first_row = c;

@@ -47,6 +47,10 @@ json kick_json(const KickMetrics& k, std::size_t number, const KickPlausibility*
 
 }  // namespace
 
+std::string kick_json_text(const KickMetrics& k, std::size_t number, const KickPlausibility* p) {
+  return kick_json(k, number, p).dump();
+}
+
 std::string kicks_json(const AnalysisResult& r) {
   json j;
   j["method"] = r.method;

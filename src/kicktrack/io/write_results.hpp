@@ -34,6 +34,10 @@ struct AnalysisResult {
 /// kicks.json as a JSON text (the contract: method, sample_rate_hz, samples, warnings, kicks).
 std::string kicks_json(const AnalysisResult& result);
 
+/// One kick of kicks.json (its "kicks" entry, the same fields) as a one-line JSON
+/// object; `number` is the kick's number from 1, `plausibility` may be null.
+std::string kick_json_text(const KickMetrics& kick, std::size_t number, const KickPlausibility* plausibility);
+
 /// kicks.csv as text: one row per kick, units in the headers (io/write_kicks_csv.cpp).
 std::string kicks_csv(const AnalysisResult& result);
 
