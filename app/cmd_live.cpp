@@ -2,11 +2,11 @@
 // reported as soon as the still phase closing it is confirmed: a line on
 // standard output and a JSON line appended to the session file (docs/live.md).
 // SOURCE: "-" (standard input), tcp://HOST:PORT, or a serial device path.
+#include <fmt/format.h>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <deque>
-#include <fmt/format.h>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -27,9 +27,9 @@ using Clock = std::chrono::steady_clock;
 using stream::Interruption;
 using stream::LiveEvent;
 
-constexpr std::size_t kHeadLines = 64;       ///< content lines the format is learnt from
+constexpr std::size_t kHeadLines = 64;        ///< content lines the format is learnt from
 constexpr std::size_t kGarbageWarnings = 10;  ///< malformed lines warned about one by one
-constexpr double kPoll_s = 0.02;             ///< longest wait for bytes before the clocks are checked
+constexpr double kPoll_s = 0.02;              ///< longest wait for bytes before the clocks are checked
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }

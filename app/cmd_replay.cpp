@@ -16,10 +16,10 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <fmt/format.h>
 #include <memory>
 #include <thread>
 
@@ -129,8 +129,9 @@ std::vector<Line> timed_lines(std::string_view text, const ReplayOptions& o) {
     p = e;
   }
   const std::size_t head_end = std::min(lines.size(), kHeadLines);
-  const std::string_view head = lines.empty() ? text : text.substr(0, lines[head_end - 1].text.data() +
-                                                                         lines[head_end - 1].text.size() - text.data());
+  const std::string_view head =
+      lines.empty() ? text
+                    : text.substr(0, lines[head_end - 1].text.data() + lines[head_end - 1].text.size() - text.data());
   io::LineParser parser(head, o.input, o.read);
   io::LineSample s;
   for (std::size_t i = parser.first_data_line() - 1; i < lines.size(); ++i) {
@@ -154,8 +155,8 @@ void play(int fd, const std::vector<Line>& lines, double speed, bool pty) {
     const Line& l = lines[i];
     if (l.t_s) {
       if (!t0) t0 = *l.t_s;
-      const auto due = start + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>((*l.t_s - *t0) / speed));
+      const auto due =
+          start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((*l.t_s - *t0) / speed));
       if (due > Clock::now()) {
         if (!batch.empty()) write_all(fd, batch.data(), batch.size());
         batch.clear();
@@ -168,8 +169,7 @@ void play(int fd, const std::vector<Line>& lines, double speed, bool pty) {
   }
   write_all(fd, batch.data(), batch.size());
   if (pty) std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the reader drains the terminal
-  std::printf("replayed %zu lines in %.2f s\n", sent,
-              std::chrono::duration<double>(Clock::now() - start).count());
+  std::printf("replayed %zu lines in %.2f s\n", sent, std::chrono::duration<double>(Clock::now() - start).count());
 }
 
 void run(const ReplayOptions& o) {
@@ -192,7 +192,9 @@ void run(const ReplayOptions& o) {
 void add_replay_command(CLI::App& app) {
   auto o = std::make_shared<ReplayOptions>();
   auto* cmd = app.add_subcommand("replay", "play a recording as a live stream (TCP or a pty), for `kicktrack live`");
-  cmd->add_option("input", o->input, "recording file (any format `analyze` reads)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("input", o->input, "recording file (any format `analyze` reads)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--to", o->to, "listen on tcp://HOST:PORT (PORT 0: a free port) and play to the first client");
   cmd->add_flag("--pty", o->pty, "play into a new pseudo-terminal (its path is printed)");
   cmd->add_option("--speed", o->speed, "playback speed: 1 is real time, 10 ten times faster")

@@ -8,10 +8,10 @@
 //     from the arrival of the sample that confirms a kick to its report (session file).
 #include <sys/resource.h>
 
+#include <fmt/format.h>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -86,7 +86,8 @@ struct Agreement {
 Agreement agreement(const std::string& scenario, double rate_hz, int seeds, const fs::path& dir) {
   Agreement a{scenario, rate_hz};
   for (int seed = 1; seed <= seeds; ++seed) {
-    const ImuRecording sim_rec = sim::simulate(static_cast<std::uint64_t>(seed), settings_for(scenario, rate_hz)).recording;
+    const ImuRecording sim_rec =
+        sim::simulate(static_cast<std::uint64_t>(seed), settings_for(scenario, rate_hz)).recording;
     const fs::path file = dir / fmt::format("{}-{}-{}.xio.csv", scenario, rate_hz, seed);
     io::write_xio_csv(sim_rec, file.string());
     const Analysis batch = analyze(io::read_recording(file.string(), {}), AnalyzeSettings{});
@@ -104,7 +105,8 @@ Agreement agreement(const std::string& scenario, double rate_hz, int seeds, cons
         a.worst_speed = std::max(a.worst_speed, rel(l.peak_speed_mps, b.peak_speed_mps));
         a.worst_height = std::max(a.worst_height, rel(l.backswing_height_m, b.backswing_height_m));
         a.worst_path = std::max(a.worst_path, rel(l.path_length_m, b.path_length_m));
-        for (const double d : {l.start_s - b.start_s, l.end_s - b.end_s, l.backswing_top_time_s - b.backswing_top_time_s})
+        for (const double d :
+             {l.start_s - b.start_s, l.end_s - b.end_s, l.backswing_top_time_s - b.backswing_top_time_s})
           a.worst_time_s = std::max(a.worst_time_s, std::abs(d));
       }
   }
@@ -155,7 +157,8 @@ Latency latency(double rate_hz, const fs::path& dir) {
   const fs::path file = dir / fmt::format("latency-{}.xio.csv", rate_hz), session = dir / "latency.jsonl";
   io::write_xio_csv(rec, file.string());
   fs::remove(session);
-  FILE* replay = popen((std::string(KICKTRACK_CLI) + " replay " + file.string() + " --to tcp://127.0.0.1:0").c_str(), "r");
+  FILE* replay =
+      popen((std::string(KICKTRACK_CLI) + " replay " + file.string() + " --to tcp://127.0.0.1:0").c_str(), "r");
   char line[256] = {};
   if (!replay || !std::fgets(line, sizeof line, replay)) return l;
   std::string url(line);
@@ -206,22 +209,32 @@ int main(int argc, char** argv) {
     const LongRun r = long_stream(rate, rate > 500.0 ? long_min / 5.0 : long_min);
     std::printf("%8.0f %8.1f %10zu %7zu %14.0f %12zu %10.1f\n", r.rate_hz, r.minutes, r.samples, r.kicks,
                 r.samples_per_cpu_s, r.peak_window, r.peak_rss_mb);
-    out["long_stream"].push_back({{"rate_hz", r.rate_hz}, {"minutes", r.minutes}, {"samples", r.samples},
-                                  {"kicks", r.kicks}, {"samples_per_cpu_s", r.samples_per_cpu_s},
-                                  {"peak_window_samples", r.peak_window}, {"peak_rss_mb", r.peak_rss_mb}});
+    out["long_stream"].push_back({{"rate_hz", r.rate_hz},
+                                  {"minutes", r.minutes},
+                                  {"samples", r.samples},
+                                  {"kicks", r.kicks},
+                                  {"samples_per_cpu_s", r.samples_per_cpu_s},
+                                  {"peak_window_samples", r.peak_window},
+                                  {"peak_rss_mb", r.peak_rss_mb}});
   }
-  std::printf("\nlive vs batch (x-io CSV through the readers)\n%10s %7s %5s %6s %6s %7s %9s %9s %9s %9s\n",
-              "scenario", "rate_Hz", "recs", "batch", "live", "matched", "speed_%", "height_%", "path_%", "times_s");
-  for (const auto& [scenario, rate] : {std::pair{"session", 100.0}, std::pair{"fast-rate", 400.0},
-                                       std::pair{"fast-rate", 1000.0}}) {
+  std::printf("\nlive vs batch (x-io CSV through the readers)\n%10s %7s %5s %6s %6s %7s %9s %9s %9s %9s\n", "scenario",
+              "rate_Hz", "recs", "batch", "live", "matched", "speed_%", "height_%", "path_%", "times_s");
+  for (const auto& [scenario, rate] :
+       {std::pair{"session", 100.0}, std::pair{"fast-rate", 400.0}, std::pair{"fast-rate", 1000.0}}) {
     const Agreement a = agreement(scenario, rate, rate > 500.0 ? std::max(1, seeds / 3) : seeds, dir);
-    std::printf("%10s %7.0f %5zu %6zu %6zu %7zu %9.3f %9.3f %9.3f %9.3f\n", a.scenario.c_str(), a.rate_hz,
-                a.recordings, a.batch_kicks, a.live_kicks, a.matched, 100 * a.worst_speed, 100 * a.worst_height,
-                100 * a.worst_path, a.worst_time_s);
-    out["agreement"].push_back({{"scenario", a.scenario}, {"rate_hz", a.rate_hz}, {"recordings", a.recordings},
-                                {"batch_kicks", a.batch_kicks}, {"live_kicks", a.live_kicks}, {"matched", a.matched},
-                                {"worst_peak_speed_rel", a.worst_speed}, {"worst_backswing_height_rel", a.worst_height},
-                                {"worst_path_length_rel", a.worst_path}, {"worst_time_s", a.worst_time_s}});
+    std::printf("%10s %7.0f %5zu %6zu %6zu %7zu %9.3f %9.3f %9.3f %9.3f\n", a.scenario.c_str(), a.rate_hz, a.recordings,
+                a.batch_kicks, a.live_kicks, a.matched, 100 * a.worst_speed, 100 * a.worst_height, 100 * a.worst_path,
+                a.worst_time_s);
+    out["agreement"].push_back({{"scenario", a.scenario},
+                                {"rate_hz", a.rate_hz},
+                                {"recordings", a.recordings},
+                                {"batch_kicks", a.batch_kicks},
+                                {"live_kicks", a.live_kicks},
+                                {"matched", a.matched},
+                                {"worst_peak_speed_rel", a.worst_speed},
+                                {"worst_backswing_height_rel", a.worst_height},
+                                {"worst_path_length_rel", a.worst_path},
+                                {"worst_time_s", a.worst_time_s}});
   }
   if (with_latency) {
     std::printf("\nlatency: replay --speed 1 over TCP into live\n%8s %6s %10s %10s\n", "rate_Hz", "kicks", "median_s",
@@ -229,7 +242,8 @@ int main(int argc, char** argv) {
     for (const double rate : {100.0, 1000.0}) {
       const Latency l = latency(rate, dir);
       std::printf("%8.0f %6zu %10.3f %10.3f\n", l.rate_hz, l.kicks, l.median_s, l.max_s);
-      out["latency"].push_back({{"rate_hz", l.rate_hz}, {"kicks", l.kicks}, {"median_s", l.median_s}, {"max_s", l.max_s}});
+      out["latency"].push_back(
+          {{"rate_hz", l.rate_hz}, {"kicks", l.kicks}, {"median_s", l.median_s}, {"max_s", l.max_s}});
     }
   }
   std::ofstream(json_path) << out.dump(2) << "\n";

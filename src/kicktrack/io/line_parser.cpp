@@ -129,8 +129,8 @@ LineParser& LineParser::operator=(LineParser&&) noexcept = default;
 
 bool LineParser::parse(std::string_view line, std::size_t line_number, LineSample& out) {
   Impl& m = *impl_;
-  const bool ok = m.format == Format::Icm20649Hex ? m.parse_hex(line, line_number, out)
-                                                  : m.parse_table(line, line_number, out);
+  const bool ok =
+      m.format == Format::Icm20649Hex ? m.parse_hex(line, line_number, out) : m.parse_table(line, line_number, out);
   if (!ok) return false;
   constexpr double kMaxAccel_mps2 = detail::kMaxPlausibleAccel_g * kStandardGravity_mps2;
   constexpr double kMaxGyro_radps = detail::kMaxPlausibleGyro_dps * kDegToRad;

@@ -55,7 +55,7 @@ class LineParser {
   /// the line for a malformed one or for values beyond any MEMS sensor.
   bool parse(std::string_view line, std::size_t line_number, LineSample& out);
 
- ~LineParser();
+  ~LineParser();
   LineParser(LineParser&&) noexcept;
   LineParser& operator=(LineParser&&) noexcept;
 

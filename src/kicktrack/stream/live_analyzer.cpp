@@ -50,12 +50,18 @@ void LiveSettings::validate() const {
 
 std::string to_string(Interruption why) {
   switch (why) {
-    case Interruption::TimeGap: return "time_gap";
-    case Interruption::NoData: return "no_data";
-    case Interruption::Disconnected: return "disconnected";
-    case Interruption::TooLong: return "too_long";
-    case Interruption::Stopped: return "stopped";
-    case Interruption::EndOfStream: return "end_of_stream";
+    case Interruption::TimeGap:
+      return "time_gap";
+    case Interruption::NoData:
+      return "no_data";
+    case Interruption::Disconnected:
+      return "disconnected";
+    case Interruption::TooLong:
+      return "too_long";
+    case Interruption::Stopped:
+      return "stopped";
+    case Interruption::EndOfStream:
+      return "end_of_stream";
   }
   return "stopped";
 }

@@ -44,12 +44,13 @@ struct LiveSettings {
 
 /// Why a motion in progress ended without its closing still phase.
 enum class Interruption { TimeGap, NoData, Disconnected, TooLong, Stopped, EndOfStream };
-std::string to_string(Interruption why);  ///< "time_gap", "no_data", "disconnected", "too_long", "stopped", "end_of_stream"
+std::string to_string(
+    Interruption why);  ///< "time_gap", "no_data", "disconnected", "too_long", "stopped", "end_of_stream"
 
 struct LiveEvent {
-  bool complete = true;  ///< a kick (true) or an interrupted motion (false)
+  bool complete = true;    ///< a kick (true) or an interrupted motion (false)
   std::size_t number = 0;  ///< the kick's number from 1 (complete events)
-  KickMetrics kick;      ///< complete events: the metrics, positions in the window's world frame
+  KickMetrics kick;        ///< complete events: the metrics, positions in the window's world frame
   KickPlausibility plausibility;
   Interruption why = Interruption::Stopped;  ///< incomplete events
   double start_s = 0.0, last_s = 0.0;        ///< incomplete events: the motion's first and last sample times

@@ -3,9 +3,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <cerrno>
 #include <cstring>
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "kicktrack/core/error.hpp"
@@ -79,8 +79,7 @@ void SessionFile::write_summary(const LiveStats& s, double rate_hz, const Sessio
 }
 
 std::string describe(const LiveEvent& e) {
-  if (!e.complete)
-    return fmt::format("motion {:.2f}-{:.2f} s incomplete ({})", e.start_s, e.last_s, to_string(e.why));
+  if (!e.complete) return fmt::format("motion {:.2f}-{:.2f} s incomplete ({})", e.start_s, e.last_s, to_string(e.why));
   const KickMetrics& k = e.kick;
   std::string flags;
   for (const std::string& f : e.plausibility.flags) flags += "  [" + f + "]";

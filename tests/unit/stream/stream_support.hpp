@@ -96,8 +96,8 @@ inline std::string slurp(const std::filesystem::path& f) {
 
 /// A fresh folder for one test of this process.
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() /
-                 ("kicktrack-stream-" + name + "-" + std::to_string(::getpid()));
+  const auto d =
+      std::filesystem::temp_directory_path() / ("kicktrack-stream-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;

@@ -53,7 +53,8 @@ TEST(LineParser, ReadsGenericTablesWithInferredOrGivenUnits) {
     const Vec3 a = rec.accel_mps2[i], w = rec.gyro_radps[i];
     g_dps += fmt::format("{},{},{},{},{},{},{}\n", rec.t_s[i], a.x() / 9.80665, a.y() / 9.80665, a.z() / 9.80665,
                          w.x() * 57.29577951308232, w.y() * 57.29577951308232, w.z() * 57.29577951308232);
-    si_tab += fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\n", rec.t_s[i] * 1000.0, a.x(), a.y(), a.z(), w.x(), w.y(), w.z());
+    si_tab +=
+        fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\n", rec.t_s[i] * 1000.0, a.x(), a.y(), a.z(), w.x(), w.y(), w.z());
   }
   expect_as_reader(g_dps, {}, "csv g deg/s");
   io::ReadSettings ms;

@@ -92,8 +92,8 @@ TEST(LiveCli, ReplayOverTcpAtTenTimesGivesTheKicksOfAnalyze) {
   Replay replay(rec.string() + " --to tcp://127.0.0.1:0 --speed 10");
   ASSERT_TRUE(replay.endpoint.starts_with("listening on tcp://127.0.0.1:")) << replay.endpoint;
   const std::string url = replay.endpoint.substr(std::string("listening on ").size());
-  const CliResult r = run_shell(cli() + " live " + url + " --session " + (dir / "s.jsonl").string() +
-                                " --reconnect-timeout-s 0.3");
+  const CliResult r =
+      run_shell(cli() + " live " + url + " --session " + (dir / "s.jsonl").string() + " --reconnect-timeout-s 0.3");
   EXPECT_EQ(replay.finish(), 0);
   EXPECT_EQ(r.status, 1) << r.out;  // the replay ended: the connection is gone for good
   EXPECT_NE(r.out.find("could not be reopened within 0.3 s"), std::string::npos) << r.out;
@@ -136,12 +136,10 @@ TEST(LiveCli, GarbageLinesAreSkippedCountedAndWarned) {
   const fs::path rec = simulated_session(dir, 13) / "recording.xio.csv";
   const auto batch = batch_kicks(rec, dir / "batch");
   // in the first rest, and where the foot moves: the line lost mid-kick is one sample of many
-  std::ofstream(dir / "bad.csv") << with_lines(slurp(rec), {{150, "garbage"},
-                                                            {400, "0.5,1,2"},
-                                                            {900, "\x01\x02\xff binary"},
-                                                            {1200, "4.5,1,2,3,4,5,6,7,8,9"}});
-  const CliResult r = run_shell(cli() + " live - --session " + (dir / "s.jsonl").string() + " < " +
-                                (dir / "bad.csv").string());
+  std::ofstream(dir / "bad.csv") << with_lines(
+      slurp(rec), {{150, "garbage"}, {400, "0.5,1,2"}, {900, "\x01\x02\xff binary"}, {1200, "4.5,1,2,3,4,5,6,7,8,9"}});
+  const CliResult r =
+      run_shell(cli() + " live - --session " + (dir / "s.jsonl").string() + " < " + (dir / "bad.csv").string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("4 malformed lines skipped"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("-:150: "), std::string::npos) << r.out;  // each warning names its line
@@ -175,8 +173,8 @@ TEST(LiveCli, ATwoSecondGapMidKickReportsItIncomplete) {
         k[m] = k[m].get<double>() + 2.0;
     expected.push_back(k);
   }
-  const CliResult r = run_shell(cli() + " live - --session " + (dir / "s.jsonl").string() + " < " +
-                                (dir / "gap.csv").string());
+  const CliResult r =
+      run_shell(cli() + " live - --session " + (dir / "s.jsonl").string() + " < " + (dir / "gap.csv").string());
   ASSERT_EQ(r.status, 0) << r.out;
   const auto incomplete = session_lines(dir / "s.jsonl", "incomplete");
   ASSERT_EQ(incomplete.size(), 1u) << r.out;
@@ -231,7 +229,7 @@ TEST(LiveCli, ADisconnectionMidKickIsReconnectedAndTheKickReportedIncomplete) {
   std::thread feeder([&, first = first, rest = rest] {
     int c = server.accept_one();
     TestServer::send_all(c, first);
-    ::close(c);  // the sensor vanishes mid-kick ...
+    ::close(c);               // the sensor vanishes mid-kick ...
     c = server.accept_one();  // ... and comes back: the stream goes on where it was
     TestServer::send_all(c, rest);
     ::close(c);
