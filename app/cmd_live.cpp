@@ -262,6 +262,8 @@ void add_live_command(CLI::App& app) {
   cmd->add_option("--kick-min-peak-speed-mps", k.min_peak_speed_mps, "as `analyze`")->capture_default_str();
   cmd->add_option("--kick-min-backswing-height-m", k.min_backswing_height_m, "as `analyze`")->capture_default_str();
   cmd->add_option("--kick-min-peak-to-mean-speed", k.min_peak_to_mean_speed, "as `analyze`")->capture_default_str();
+  cmd->add_option("--kick-min-peak-over-next-motion", k.min_peak_over_next_motion, "as `analyze`")
+      ->capture_default_str();
   cmd->add_option("--smoothed-level-ground-sigma-m", o->live.analyze.method.smoothed.noise.level_ground_sigma_m,
                   "as `analyze`")
       ->capture_default_str();
