@@ -102,25 +102,24 @@ std::vector<std::string> header_fields(std::string_view line, const Dialect& d) 
 
 /// The layout when no --columns is given: a header that names the columns, else by their count.
 ColumnSpec layout_without_columns(std::string_view header, std::size_t header_line, const TableLayout& layout,
-                                  const std::string& source, std::size_t first_row_line, ImuRecording& rec,
+                                  const std::string& source, std::size_t first_row_line, std::vector<Warning>& warnings,
                                   std::string& origin) {
   if (header_line > 0)
     if (const auto named =
             column_spec_from_header(header_fields(header, layout.dialect), layout.n_columns, source, header_line)) {
       origin = fmt::format("the header, line {}", header_line);
       if (!named->unknown.empty())
-        rec.warnings.push_back(
-            {"unknown_column",
-             fmt::format("{} of the header (line {}) not read: not one of t, ax, ay, az, gx, "
-                         "gy, gz, hax, hay, haz; name the columns with --columns if it is one of them",
-                         fmt::join(named->unknown, ", "), header_line),
-             std::nullopt});
+        warnings.push_back({"unknown_column",
+                            fmt::format("{} of the header (line {}) not read: not one of t, ax, ay, az, gx, "
+                                        "gy, gz, hax, hay, haz; name the columns with --columns if it is one of them",
+                                        fmt::join(named->unknown, ", "), header_line),
+                            std::nullopt});
       return named->spec;
     }
   origin = fmt::format("the first data row, line {}", first_row_line);
   ColumnSpec spec = default_column_spec(layout.n_columns, source, first_row_line);
   if (layout.n_columns > 7)
-    rec.warnings.push_back(
+    warnings.push_back(
         {"unknown_column",
          fmt::format("columns 8 to {} are not read: no header names the columns, so the first 7 are taken as "
                      "t,ax,ay,az,gx,gy,gz; name them in a header or with --columns (hax,hay,haz for a high-g "
@@ -140,14 +139,9 @@ Dialect sniff_dialect(std::string_view line) {
 
 }  // namespace
 
-ImuRecording parse_csv(std::string_view text, const std::string& source, const ReadSettings& settings) {
-  require_content(text, source);
-  ImuRecording rec;
-  rec.source = source;
-  rec.format = "csv";
-  Cursor c{text.data(), text.data() + text.size(), 1};
+TableLayout csv_layout(Cursor& c, const std::string& source, const ReadSettings& settings,
+                       std::vector<Warning>& warnings) {
   auto line_at = [&] { return std::string_view(c.p, static_cast<std::size_t>(line_end(c.p, c.end) - c.p)); };
-
   // Headers: the leading content lines that are not all numbers.
   std::size_t headers = 0, header_line = 0;
   std::string_view header;  // the last header line, just above the data
@@ -161,7 +155,6 @@ ImuRecording parse_csv(std::string_view text, const std::string& source, const R
     ++c.line;
   }
   if (c.p >= c.end) fail_at(source, c.line, "only header lines and no numeric data rows; rows of numbers expected");
-  const Cursor first_row = c;
 
   TableLayout layout;
   layout.dialect = sniff_dialect(line_at());
@@ -179,7 +172,7 @@ ImuRecording parse_csv(std::string_view text, const std::string& source, const R
                           settings.columns, spec.slot_of_column.size(), layout.n_columns, describe(layout.dialect)));
     layout.columns_origin = fmt::format("the first data row, line {}", c.line);
   } else {
-    spec = layout_without_columns(header, header_line, layout, source, c.line, rec, layout.columns_origin);
+    spec = layout_without_columns(header, header_line, layout, source, c.line, warnings, layout.columns_origin);
   }
   layout.slot_of_column = spec.slot_of_column;
   layout.has_time = spec.has_time;
@@ -189,7 +182,17 @@ ImuRecording parse_csv(std::string_view text, const std::string& source, const R
     throw InputError({source, {}, {}},
                      "the table has no time column (columns ax,ay,az,gx,gy,gz) and no --rate-hz was given; give "
                      "the sample rate with --rate-hz, or a 't' column with --columns");
+  return layout;
+}
 
+ImuRecording parse_csv(std::string_view text, const std::string& source, const ReadSettings& settings) {
+  require_content(text, source);
+  ImuRecording rec;
+  rec.source = source;
+  rec.format = "csv";
+  Cursor c{text.data(), text.data() + text.size(), 1};
+  const TableLayout layout = csv_layout(c, source, settings, rec.warnings);
+  const Cursor first_row = c;
   parse_table_rows(first_row, layout, rec);
   if (!layout.has_time) synthesize_times(rec, *settings.rate_hz);
   finish_times(rec, settings.rate_hz, settings.gap_warning_periods);
