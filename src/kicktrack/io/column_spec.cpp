@@ -1,5 +1,6 @@
 #include "kicktrack/io/column_spec.hpp"
 
+#include <cctype>
 #include <string_view>
 
 #include "kicktrack/core/error.hpp"
@@ -52,12 +53,23 @@ int slot_of_name(std::string_view name) {
   return kSkip;
 }
 
+/// "time" in any case: a header's other name for t.
+bool is_time(std::string_view name) {
+  constexpr std::string_view time = "time";
+  if (name.size() != time.size()) return false;
+  for (std::size_t i = 0; i < name.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(name[i])) != time[i]) return false;
+  return true;
+}
+
 std::optional<HeaderSpec> column_spec_from_header(const std::vector<std::string>& fields, std::size_t n_columns,
                                                   const std::string& source, std::size_t line) {
   HeaderSpec out;
   bool names_a_slot = false;
   for (std::size_t c = 0; c < fields.size(); ++c) {
-    const int slot = slot_of_name(trim(fields[c]));
+    const std::string_view name = trim(fields[c]);
+    int slot = slot_of_name(name);
+    if (slot == kSkip && is_time(name)) slot = kT;
     names_a_slot = names_a_slot || slot != kSkip;
     out.spec.slot_of_column.push_back(slot);
     if (slot == kSkip) out.unknown.push_back("column " + std::to_string(c + 1) + " '" + fields[c] + "'");

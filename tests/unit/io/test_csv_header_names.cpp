@@ -86,6 +86,7 @@ TEST(CsvHeaderNames, ColumnsInAnyOrderAnyCaseQuotedOrBlankSeparated) {
       parse_recording(table(names, ';', "\"T\";\"AX\";\"Ay\";\"az\";\"GX\";\"gy\";\"gZ\""), "quoted.csv", si()));
   expect_main_slots(parse_recording(table(names, '\t'), "tabs.tsv", si()));
   expect_main_slots(parse_recording(table(names, ' ', "t  ax ay   az gx gy gz"), "blanks.txt", si()));
+  expect_main_slots(parse_recording(table(names, ',', "Time,ax,ay,az,gx,gy,gz"), "time.csv", si()));
 }
 
 TEST(CsvHeaderNames, AnUnknownNameIsSkippedWithAWarning) {
