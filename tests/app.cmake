@@ -13,4 +13,4 @@ kicktrack_test(app_tests
     unit/app/test_report.cpp
     unit/app/test_trust.cpp
     unit/app/test_bad_corpus.cpp
-  DEPS kicktrack_test_support nlohmann_json::nlohmann_json)
+  DEPS nlohmann_json::nlohmann_json)

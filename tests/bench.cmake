@@ -4,8 +4,4 @@ kicktrack_test(bench_tests
   SOURCES
     unit/bench/accuracy/test_scoring.cpp
     unit/bench/accuracy/test_through_files.cpp
-    ${PROJECT_SOURCE_DIR}/bench/accuracy/scoring.cpp
-    ${PROJECT_SOURCE_DIR}/bench/accuracy/summary.cpp
-    ${PROJECT_SOURCE_DIR}/bench/accuracy/through_files.cpp
-  DEPS nlohmann_json::nlohmann_json fmt::fmt)
-target_include_directories(bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/accuracy)
+  DEPS kicktrack_bench_scoring)

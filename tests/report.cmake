@@ -4,8 +4,7 @@ kicktrack_test(report_tests
     unit/report/test_plots.cpp
     unit/report/test_figures.cpp
     unit/report/test_layout.cpp
-    unit/report/test_plain_words.cpp
-  DEPS kicktrack_test_support)
+    unit/report/test_plain_words.cpp)
 
 # The page in a real browser: a hand-built analysis + validation folder ->
 # `kicktrack report` -> headless Chromium (tests/browser/report_test.mjs).

@@ -1,6 +1,6 @@
-add_executable(bench_real bench_real.cpp ../common/smoothed_overrides.cpp)
+add_executable(bench_real bench_real.cpp)
 target_include_directories(bench_real PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(bench_real PRIVATE kicktrack::kicktrack nlohmann_json::nlohmann_json kicktrack_options)
+target_link_libraries(bench_real PRIVATE kicktrack_bench_common kicktrack::kicktrack nlohmann_json::nlohmann_json kicktrack_options)
 target_compile_definitions(bench_real PRIVATE KICKTRACK_SHARED_DATA="${PROJECT_SOURCE_DIR}/data/real")
 add_executable(bench_timing bench_timing.cpp)
 target_include_directories(bench_timing PRIVATE ${PROJECT_SOURCE_DIR}/tests)
