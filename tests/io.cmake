@@ -3,6 +3,7 @@
 kicktrack_test(io_tests
   SOURCES
     unit/io/test_hex_codec.cpp
+    unit/io/test_rest_gravity.cpp
     unit/io/test_read_real_files.cpp
     unit/io/test_bad_input.cpp
     unit/io/test_detect_and_settings.cpp

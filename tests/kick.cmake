@@ -2,5 +2,6 @@
 kicktrack_test(kick_tests
   SOURCES
     unit/kick/test_kick_metrics.cpp
+    unit/kick/test_next_motion_rule.cpp
     unit/kick/test_kick_frame.cpp
     unit/kick/test_plausibility.cpp)
