@@ -15,4 +15,4 @@ kicktrack_test(app_tests
     unit/app/test_bad_corpus.cpp
     unit/app/test_cli_limits.cpp
     unit/app/test_validate_views.cpp
-  DEPS kicktrack_test_support nlohmann_json::nlohmann_json)
+  DEPS nlohmann_json::nlohmann_json)

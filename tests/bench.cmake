@@ -5,8 +5,4 @@ kicktrack_test(bench_tests
     unit/bench/accuracy/test_scoring.cpp
     unit/bench/accuracy/test_through_files.cpp
     unit/bench/accuracy/test_kick_numbers.cpp
-    ${PROJECT_SOURCE_DIR}/bench/accuracy/scoring.cpp
-    ${PROJECT_SOURCE_DIR}/bench/accuracy/summary.cpp
-    ${PROJECT_SOURCE_DIR}/bench/accuracy/through_files.cpp
-  DEPS nlohmann_json::nlohmann_json fmt::fmt)
-target_include_directories(bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/accuracy)
+  DEPS kicktrack_bench_scoring)
