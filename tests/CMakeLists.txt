@@ -14,7 +14,10 @@ set(KICKTRACK_SHARED_DATA "${PROJECT_SOURCE_DIR}/data/real" CACHE PATH "The real
 # which every test executable reuses.
 add_library(kicktrack_test_options INTERFACE)
 target_include_directories(kicktrack_test_options INTERFACE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_options(kicktrack_test_options INTERFACE $<$<NOT:$<CONFIG:Debug>>:-O1>)
+# GCC 12 at -O1 reports false -Warray-bounds and -Wstringop-overflow on std::string and path
+# copies (GCC bug 105651).
+target_compile_options(kicktrack_test_options INTERFACE $<$<NOT:$<CONFIG:Debug>>:-O1>
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-stringop-overflow>)
 target_compile_definitions(kicktrack_test_options INTERFACE
   KICKTRACK_SHARED_DATA="${KICKTRACK_SHARED_DATA}"
   KICKTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -70,7 +70,7 @@ std::optional<HeaderSpec> column_spec_from_header(const std::vector<std::string>
     const std::string_view name = trim(fields[c]);
     int slot = slot_of_name(name);
     if (slot == kSkip && is_time(name)) slot = kT;
-    names_a_slot = names_a_slot || slot != kSkip;
+    names_a_slot = names_a_slot || (slot != kSkip && slot != kT);  // a time column alone names no layout
     out.spec.slot_of_column.push_back(slot);
     if (slot == kSkip) out.unknown.push_back("column " + std::to_string(c + 1) + " '" + fields[c] + "'");
   }
