@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "kicktrack/kick/metrics.hpp"
+#include "support/raised_cosine.hpp"
 
 namespace kt {
 namespace {
@@ -28,16 +29,8 @@ Reconstruction from_path(double rate_hz, double duration_s, const std::function<
   return r;
 }
 
-/// Smooth bump 0 -> 1 over [a, b] (raised cosine).
-double ramp(double t, double a, double b) {
-  if (t <= a) return 0.0;
-  if (t >= b) return 1.0;
-  return 0.5 - 0.5 * std::cos(kPi * (t - a) / (b - a));
-}
-double bump(double t, double a, double b) {
-  if (t <= a || t >= b) return 0.0;
-  return 0.5 - 0.5 * std::cos(2 * kPi * (t - a) / (b - a));
-}
+using test::bump;
+using test::ramp;
 
 // A kick in the +y direction: backswing 0.4 m back and 0.5 m up (1.0-1.5 s),
 // forward swing 1.2 m ahead (1.5-1.8 s), foot down at 2.0 s.

@@ -6,6 +6,7 @@
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/kick/metrics.hpp"
+#include "support/raised_cosine.hpp"
 
 namespace kt {
 namespace {
@@ -13,15 +14,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRateHz = 500.0;
 
-double ramp(double t, double a, double b) {
-  if (t <= a) return 0.0;
-  if (t >= b) return 1.0;
-  return 0.5 - 0.5 * std::cos(kPi * (t - a) / (b - a));
-}
-double bump(double t, double a, double b) {
-  if (t <= a || t >= b) return 0.0;
-  return 0.5 - 0.5 * std::cos(2 * kPi * (t - a) / (b - a));
-}
+using test::bump;
+using test::ramp;
 
 /// Two motions joined by a running stance (1.6-1.75 s, stationary = 2), at rest before
 /// and after. Each lifts the foot 0.3 m and moves it forward by reach_m within 0.18 s of

@@ -36,7 +36,7 @@
 // below a double's rounding (1.1e-16). No square root, division or sine: the
 // angle never appears, only a^2 = phi.phi (and no special case near a = 0).
 // Above 2 rad, quat_exp (sine and cosine) is used. Same values as quat_exp to a
-// few units in the last place (tests/unit/smoothed/test_attitude.cpp).
+// few units in the last place (tests/unit/motion/attitude/test_rotation_vector.cpp).
 //
 // integrate_attitude (batch) works in blocks of 128 samples, in two passes:
 // first the increments Exp(phi_k), Exp(phi_k/2) of the whole block, which do
