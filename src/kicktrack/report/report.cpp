@@ -146,7 +146,10 @@ SessionsFiles write_sessions_report(const std::vector<io::AnalysisDir>& sessions
     for (auto& [name, text] : r.files) files.push_back({names[i] + "/" + name, std::move(text)});
     if (progress) progress(i + 1, sessions.size());
   }
-  files.push_back({"report.html", sessions_html(sessions, names, settings)});
+  const std::vector<Figure> figures = sessions_figures(sessions, names, settings);
+  for (const Figure& f : figures)
+    files.push_back({f.file_stem + ".svg", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + f.svg});
+  files.push_back({"report.html", sessions_html(sessions, names, figures, settings)});
   io::AtomicOutputDir staging(out);
   for (const auto& [name, text] : files) write_text(staging.file(name), text);
   staging.commit();

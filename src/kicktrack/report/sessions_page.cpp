@@ -170,8 +170,18 @@ std::vector<std::string> session_names(const std::vector<io::AnalysisDir>& sessi
   return names;
 }
 
+std::vector<Figure> sessions_figures(const std::vector<io::AnalysisDir>& ss, const std::vector<std::string>& names,
+                                     const ReportSettings& s) {
+  std::vector<Figure> figures;
+  for (bool speed : {true, false}) {
+    figures.push_back(spread(ss, s, speed));
+    figures.push_back(over_time(ss, names, s, speed));
+  }
+  return figures;
+}
+
 std::string sessions_html(const std::vector<io::AnalysisDir>& ss, const std::vector<std::string>& names,
-                          const ReportSettings& s) {
+                          const std::vector<Figure>& figures, const ReportSettings& s) {
   std::string h =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
@@ -186,10 +196,9 @@ std::string sessions_html(const std::vector<io::AnalysisDir>& ss, const std::vec
   h += "<section id=\"sessions\"><h2>Sessions</h2>\n" + table(ss, names);
   h += "<p class=\"note\">Flagged kicks (implausible speed, sensor moved) are counted but left out of the medians "
        "and figures. Each session's name opens its own report.</p>\n<div class=\"figures\">\n";
-  for (bool speed : {true, false})
-    for (const Figure& f : {spread(ss, s, speed), over_time(ss, names, s, speed)})
-      h += fmt::format("<figure data-file=\"{}.svg\">\n{}<figcaption>{}</figcaption>\n</figure>\n", escape(f.file_stem),
-                       f.svg, escape(f.caption));
+  for (const Figure& f : figures)
+    h += fmt::format("<figure data-file=\"{}.svg\">\n{}<figcaption>{}</figcaption>\n</figure>\n", escape(f.file_stem),
+                     f.svg, escape(f.caption));
   h += "</div>\n</section>\n</main>\n";
   h +=
       "<script>\n(function () {\n  document.querySelectorAll('[data-units]').forEach(function (b) {\n"

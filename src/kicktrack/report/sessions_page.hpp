@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "kicktrack/io/read_results.hpp"
+#include "kicktrack/report/figure.hpp"
 #include "kicktrack/report/report.hpp"
 
 namespace kt::report {
@@ -23,9 +24,13 @@ struct SessionsFiles {
 /// Folder names for the sessions: each analysis folder's name, unique.
 std::vector<std::string> session_names(const std::vector<io::AnalysisDir>& sessions);
 
-/// The comparison page (self-contained; links to <name>/report.html).
+/// The comparison page's figures (peak speed and backswing height: their spread per session, and over time).
+std::vector<Figure> sessions_figures(const std::vector<io::AnalysisDir>& sessions,
+                                     const std::vector<std::string>& names, const ReportSettings& s);
+
+/// The comparison page (self-contained, with `figures` inline; links to <name>/report.html).
 std::string sessions_html(const std::vector<io::AnalysisDir>& sessions, const std::vector<std::string>& names,
-                          const ReportSettings& s);
+                          const std::vector<Figure>& figures, const ReportSettings& s);
 
 /// Renders every session's report and the comparison page, then writes them
 /// into `out` atomically. `progress` is called after each session. Throws

@@ -224,6 +224,13 @@ TEST(CliSession, ReportComparesSessionsSideBySide) {
     EXPECT_NE(page.find(s), std::string::npos) << s;
   EXPECT_TRUE(fs::exists(dir / "cmp" / "Ana" / "report.html"));
   EXPECT_TRUE(fs::exists(dir / "cmp" / "Ben" / "kicks_speed.svg"));
+  // every figure the page names is written beside it
+  for (std::size_t at = page.find("data-file=\""); at != std::string::npos; at = page.find("data-file=\"", at + 1)) {
+    const std::size_t from = at + 11;
+    const std::string file = page.substr(from, page.find('"', from) - from);
+    EXPECT_TRUE(fs::exists(dir / "cmp" / file)) << file;
+  }
+  EXPECT_NE(page.find("data-file=\""), std::string::npos);
   // --validation belongs to one session
   const auto bad = run_split("report --in " + (dir / "Ana").string() + " " + (dir / "Ben").string() + " --validation " +
                                  dir.string() + " --out " + (dir / "cmp2").string(),
