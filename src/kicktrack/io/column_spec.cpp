@@ -39,27 +39,20 @@ void finish_spec(ColumnSpec& out, const std::string& what, const std::string& so
   out.has_high_g = high_g == 3;
 }
 
+/// `name` equals the lower-case `lower`, ignoring the case of its letters.
+bool same_ignoring_case(std::string_view name, std::string_view lower) {
+  if (name.size() != lower.size()) return false;
+  for (std::size_t i = 0; i < name.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(name[i])) != lower[i]) return false;
+  return true;
+}
+
 }  // namespace
 
 int slot_of_name(std::string_view name) {
-  for (int s = 0; s < kSlotCount; ++s) {
-    const std::string_view known = kSlotNames[static_cast<std::size_t>(s)];
-    if (known.size() != name.size()) continue;
-    bool same = true;
-    for (std::size_t i = 0; i < name.size() && same; ++i)
-      same = (name[i] >= 'A' && name[i] <= 'Z' ? static_cast<char>(name[i] - 'A' + 'a') : name[i]) == known[i];
-    if (same) return s;
-  }
+  for (int s = 0; s < kSlotCount; ++s)
+    if (same_ignoring_case(name, kSlotNames[static_cast<std::size_t>(s)])) return s;
   return kSkip;
-}
-
-/// "time" in any case: a header's other name for t.
-bool is_time(std::string_view name) {
-  constexpr std::string_view time = "time";
-  if (name.size() != time.size()) return false;
-  for (std::size_t i = 0; i < name.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(name[i])) != time[i]) return false;
-  return true;
 }
 
 std::optional<HeaderSpec> column_spec_from_header(const std::vector<std::string>& fields, std::size_t n_columns,
@@ -69,8 +62,8 @@ std::optional<HeaderSpec> column_spec_from_header(const std::vector<std::string>
   for (std::size_t c = 0; c < fields.size(); ++c) {
     const std::string_view name = trim(fields[c]);
     int slot = slot_of_name(name);
-    if (slot == kSkip && is_time(name)) slot = kT;
-    names_a_slot = names_a_slot || (slot != kSkip && slot != kT);  // a time column alone names no layout
+    if (slot == kSkip && same_ignoring_case(name, "time")) slot = kT;  // a header's other name for t
+    names_a_slot = names_a_slot || (slot != kSkip && slot != kT);      // a time column alone names no layout
     out.spec.slot_of_column.push_back(slot);
     if (slot == kSkip) out.unknown.push_back("column " + std::to_string(c + 1) + " '" + fields[c] + "'");
   }
