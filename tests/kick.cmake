@@ -4,4 +4,5 @@ kicktrack_test(kick_tests
     unit/kick/test_kick_metrics.cpp
     unit/kick/test_next_motion_rule.cpp
     unit/kick/test_kick_frame.cpp
-    unit/kick/test_plausibility.cpp)
+    unit/kick/test_plausibility.cpp
+    unit/kick/test_rate_check.cpp)

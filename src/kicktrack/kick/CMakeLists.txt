@@ -3,5 +3,6 @@ kicktrack_module(kick
     metrics.cpp
     kick_frame.cpp
     plausibility.cpp
+    rate_check.cpp
     session_info.cpp
   DEPS kicktrack_core fmt::fmt)

@@ -50,12 +50,14 @@ void PlausibilitySettings::validate() const {
   require_positive(rest_window_s, what, "rest_window_s");
   require_positive(min_rest_s, what, "min_rest_s");
   require(min_rest_s <= rest_window_s, what, "min_rest_s must not exceed rest_window_s");
+  rate.validate();
 }
 
 PlausibilityResult check_plausibility(const ImuRecording& rec, const Reconstruction& recon,
                                       const std::vector<KickMetrics>& kicks, const PlausibilitySettings& s) {
   s.validate();
   PlausibilityResult out;
+  check_rate_against_rests(rec, recon.stationary, s.rate);
   const double rate_hz = rec.nominal_rate_hz > 0.0 ? rec.nominal_rate_hz : 100.0;
   const auto max_n = static_cast<std::size_t>(std::max(1.0, s.rest_window_s * rate_hz));
   const auto min_n = static_cast<std::size_t>(std::max(1.0, s.min_rest_s * rate_hz));

@@ -13,12 +13,15 @@
 //       angle = acos(g_a . g_b). A foot at rest on the ground has one tilt;
 //       its heading does not enter g_s. A jump means the strap slipped or the
 //       sensor was re-attached.
+// Before the kicks are judged, the motions between rests are integrated
+// again (rate_check.hpp): a wrong sample rate or gyroscope unit is refused.
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "kicktrack/core/types.hpp"
 #include "kicktrack/kick/metrics.hpp"
+#include "kicktrack/kick/rate_check.hpp"
 
 namespace kt {
 
@@ -27,6 +30,7 @@ struct PlausibilitySettings {
   double max_rest_tilt_change_deg = 25.0;  ///< resting tilt change that means the sensor moved, deg
   double rest_window_s = 0.5;              ///< still samples averaged next to a kick, s
   double min_rest_s = 0.1;                 ///< a still phase shorter than this gives no tilt, s
+  RateCheckSettings rate;                  ///< the sample rate and gyro unit against the rests (rate_check.hpp)
 
   void validate() const;  ///< throws kt::InputError naming the field
 };

@@ -57,6 +57,8 @@ put("time_backwards.xio.csv", xio_rows(lambda i, v: [v[0] - (0.5 if i == 200 els
 put("nan_field.xio.csv", xio.replace(rows[100], "1.00,nan,0,0,0,0,1", 1))
 put("rate_100ghz.xio.csv", xio_rows(lambda i, v: [v[0] * 1e-9] + v[1:]))
 put("binary.csv", bytes(rng.randrange(256) for _ in range(4096)), "wb")
+# the paper's logger without its time column: the rate comes from --rate-hz (default 100 Hz)
+put("hex_no_time.hex.txt", "".join(line.split(" ", 1)[1] + "\n" for line in hexlog.rstrip("\n").split("\n")))
 put("all_saturated.hex.txt", "".join(f"{i / 100:.9f} 7FFF 7FFF 7FFF 7FFF 7FFF 7FFF\n" for i in range(600)))
 put("long_field.xio.csv", header + "\n" + "1" * 200000 + ",0,0,0,0,0,1\n")
 
