@@ -231,6 +231,8 @@ void run(const AnalyzeOptions& o_in) {
     o.analyze.method.method = parse_method(o.method);
     // the paper method's attitude per sample is only needed for attitude.csv (and the report's sensor axes)
     o.analyze.method.paper.attitude_per_sample = o.attitude || o.report;
+    o.analyze.method.smoothed.attitude_per_sample = o.attitude || o.report;
+    o.analyze.method.smoothed.still_test_per_sample = o.signals || o.report;  // signals.csv's still_test, stance_test
     o.analyze.frame = o.frame == "kick" ? OutputFrame::Kick : OutputFrame::World;
     o.analyze.validate();
   });

@@ -9,7 +9,7 @@ void advance_trajectory(Trajectory& tr, double advance_s, std::vector<double>* s
   assert(advance_s >= 0.0 && "the true instant is never after the time stamp");
   const std::size_t n = tr.size();
   if (!(advance_s > 0.0) || n < 2) return;
-  const bool has_q = tr.q_world_sensor.size() == n;
+  const std::size_t n_q = tr.q_world_sensor.size();  // all samples, or the first few (their rows k < n_q)
   const bool has_s = speed_sigma && speed_sigma->size() == n;
   const bool has_p = p_sigma && p_sigma->size() == n;
   // Forward in place: row k's target t_k + advance_s lies in [t_j, t_{j+1}) with j >= k,
@@ -23,7 +23,7 @@ void advance_trajectory(Trajectory& tr, double advance_s, std::vector<double>* s
       const double dt = tau - tr.t_s[n - 1];
       tr.p_world_m[k] = tr.p_world_m[n - 1] + tr.v_world_mps[n - 1] * dt;
       tr.v_world_mps[k] = tr.v_world_mps[n - 1];
-      if (has_q) tr.q_world_sensor[k] = tr.q_world_sensor[n - 1];
+      if (n_q == n) tr.q_world_sensor[k] = tr.q_world_sensor[n - 1];
       if (has_s) (*speed_sigma)[k] = (*speed_sigma)[n - 1];
       if (has_p) (*p_sigma)[k] = (*p_sigma)[n - 1];
       continue;
@@ -35,7 +35,7 @@ void advance_trajectory(Trajectory& tr, double advance_s, std::vector<double>* s
     tr.p_world_m[k] =
         (2 * a3 - 3 * a2 + 1) * p0 + (a3 - 2 * a2 + a) * h * v0 + (-2 * a3 + 3 * a2) * p1 + (a3 - a2) * h * v1;
     tr.v_world_mps[k] = (1.0 - a) * v0 + a * v1;
-    if (has_q) tr.q_world_sensor[k] = tr.q_world_sensor[j].slerp(a, tr.q_world_sensor[j + 1]);
+    if (j + 1 < n_q) tr.q_world_sensor[k] = tr.q_world_sensor[j].slerp(a, tr.q_world_sensor[j + 1]);
     if (has_s) (*speed_sigma)[k] = (1.0 - a) * (*speed_sigma)[j] + a * (*speed_sigma)[j + 1];
     if (has_p) (*p_sigma)[k] = (1.0 - a) * (*p_sigma)[j] + a * (*p_sigma)[j + 1];
   }

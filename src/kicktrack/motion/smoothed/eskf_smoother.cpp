@@ -25,6 +25,17 @@ using eskf::MatN;
 using eskf::Node;
 using eskf::VecN;
 
+/// The samples whose attitude the output frame needs without attitude_per_sample: the
+/// first one after t_0 + sensor_delay_s and the one after it (advance_trajectory
+/// interpolates the first sample's attitude between them), at most all.
+std::size_t attitude_prefix(const ImuRecording& rec) {
+  if (rec.size() == 0) return 0;
+  const double tau_s = rec.t_s[0] + std::max(0.0, rec.sensor_delay_s);
+  const auto after =
+      static_cast<std::size_t>(std::upper_bound(rec.t_s.begin(), rec.t_s.end(), tau_s) - rec.t_s.begin());
+  return std::min(rec.size(), after + 2);
+}
+
 /// One run of the forward pass with its smoother windows.
 template <int NA, int NG>
 class EskfRun {
@@ -40,6 +51,7 @@ class EskfRun {
         alignment_(alignment),
         settings_(settings),
         n_(rec.size()),
+        attitude_samples_(settings.attitude_per_sample ? n_ : attitude_prefix(rec)),
         block_samples_(
             std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(settings.covariance_step_s * rate_hz)))),
         still_block_samples_(std::max<std::size_t>(
@@ -53,7 +65,7 @@ class EskfRun {
     tr.t_s = rec_.t_s;
     tr.p_world_m.assign(n_, Vec3::Zero());
     tr.v_world_mps.assign(n_, Vec3::Zero());
-    tr.q_world_sensor.assign(n_, alignment_.q_world_sensor);
+    tr.q_world_sensor.assign(attitude_samples_, alignment_.q_world_sensor);
     out_.speed_sigma_mps.assign(n_, 0.0);
     out_.p_sigma_m.assign(n_, Vec3::Zero());
     out_.stationary.assign(n_, 0);
@@ -121,7 +133,7 @@ class EskfRun {
     auto& tr = out_.trajectory;
     tr.p_world_m[k] = f_.x.p;
     tr.v_world_mps[k] = f_.x.v;
-    tr.q_world_sensor[k] = f_.x.q;
+    if (k < attitude_samples_) tr.q_world_sensor[k] = f_.x.q;
   }
 
   /// Node at sample k: the covariance propagated over the block, then the
@@ -205,6 +217,7 @@ class EskfRun {
   const InitialAlignment& alignment_;
   const SmoothedSettings& settings_;
   const std::size_t n_;
+  const std::size_t attitude_samples_;  ///< samples whose attitude is stored (SmoothedSettings::attitude_per_sample)
   const std::size_t block_samples_, still_block_samples_;
   const eskf::RestGravity gravity_;
   SmoothedTrack out_;

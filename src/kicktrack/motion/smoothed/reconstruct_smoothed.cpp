@@ -280,17 +280,21 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   const FullScale full_scale = full_scale_of(rec);
   const FilledMeasurements f = fill_clipped(rec, out.saturated, full_scale, settings);
   const ImuRecording& imu = f.imu(rec);  // what the filter sees
-  const ShoeResult shoe = detect_stationary(imu, rate_hz, out.saturated, settings.stationary);
+  ShoeResult shoe = detect_stationary(imu, rate_hz, out.saturated, settings.stationary);
   const auto min_still = static_cast<std::size_t>(std::lround(settings.min_initial_still_s * rate_hz));
   const auto fallback = static_cast<std::size_t>(std::lround(settings.fallback_initial_s * rate_hz));
-  // The first rest is a still phase, never a candidate stance.
-  std::vector<std::uint8_t> strict = shoe.stationary;
-  for (std::uint8_t& s : strict) s = s == kStill;
-  const InitialAlignment alignment =
-      initial_alignment(imu, strict, min_still, fallback, first_rest_consistency(settings, rate_hz));
+  InitialAlignment alignment;
+  {
+    // The first rest is a still phase, never a candidate stance.
+    std::vector<std::uint8_t> strict = shoe.stationary;
+    for (std::uint8_t& s : strict) s = s == kStill;
+    alignment = initial_alignment(imu, strict, min_still, fallback, first_rest_consistency(settings, rate_hz));
+  }
   const GravityCheckResult still = gravity_check(
       imu, shoe.stationary, alignment.q_world_sensor, alignment.gyro_bias_radps, alignment.gravity_mps2,
       shoe.accel_sigma_mps2, shoe.stance_accel_sigma_mps2, settings.stationary.false_alarm_z, settings.gravity_check);
+  if (settings.still_test_per_sample) store_still_tests(shoe, out);
+  shoe = ShoeResult{};  // its per-sample statistics are not needed further (peak memory)
   SmoothedTrack track = eskf_smooth(imu, still.stationary, f.noisy, full_scale, alignment, rate_hz, settings,
                                     bridged_noise(rec, f.bridge, f.high_g, full_scale, settings.noise));
   // The state at each sample's true instant (sample_timing.hpp): the integration ends each
@@ -298,12 +302,12 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   if (rec.sample_timing == SampleTiming::Instant) to_sample_instants(track.trajectory);
   advance_trajectory(track.trajectory, rec.sensor_delay_s, &track.speed_sigma_mps, &track.p_sigma_m);
   anchor_output_frame(track.trajectory);
+  if (!settings.attitude_per_sample) track.trajectory.q_world_sensor = {};  // kept only for the heading above
 
   out.trajectory = std::move(track.trajectory);
   out.speed_sigma_mps = std::move(track.speed_sigma_mps);
   out.p_sigma_m = std::move(track.p_sigma_m);
   out.stationary = std::move(track.stationary);
-  store_still_tests(shoe, out);
   add_warnings(rec, settings, alignment, still, track.velocity_noise_scale, f, out);
   return out;
 }

@@ -107,7 +107,8 @@ class Smoother {
                                                  alpha * e_prior.template head<9>());
         tr.p_world_m[i] += e.segment<3>(kP);
         tr.v_world_mps[i] += e.segment<3>(kV);
-        tr.q_world_sensor[i] = (quat_exp(e.segment<3>(kTh)) * tr.q_world_sensor[i]).normalized();
+        if (i < tr.q_world_sensor.size())  // the attitude may be kept for the first samples only
+          tr.q_world_sensor[i] = (quat_exp(e.segment<3>(kTh)) * tr.q_world_sensor[i]).normalized();
         write_sigmas(i, alpha, ps_[j - 1], ps_[j]);
       }
     }

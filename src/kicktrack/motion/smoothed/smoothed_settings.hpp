@@ -144,6 +144,13 @@ struct SmoothedSettings {
   /// warning is returned.
   double min_initial_still_s = 0.25;
   double fallback_initial_s = 0.25;
+  /// Fill trajectory.q_world_sensor, the attitude of every sample (32 B/sample); false: the
+  /// attitude is kept only for the first samples the output frame's heading needs, and the
+  /// result's q_world_sensor is empty (the smoother then skips the attitude correction).
+  bool attitude_per_sample = true;
+  /// Fill Reconstruction::still_test and stance_test, the detector's statistics per sample
+  /// (8 B/sample; signals.csv writes them); false: both empty.
+  bool still_test_per_sample = true;
 
   /// Throws kt::InputError explaining the first invalid field.
   void validate() const;

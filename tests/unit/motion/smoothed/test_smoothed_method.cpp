@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/method.hpp"
@@ -82,6 +83,38 @@ TEST(SmoothedMethod, AStatedSensorDelayPutsTheOutputsAtTheTrueInstants) {
     const Errors wrong = compare(m, reconstruct_smoothed(undelayed, SmoothedSettings{}));
     EXPECT_GT(wrong.v_max, 10.0 * e.v_max) << "centred " << centred;
   }
+}
+
+// Without the attitude and the detector's statistics per sample the rest is bit for bit the
+// same (the output frame's heading comes from the first samples' attitude, kept for it), with
+// and without a sensor delay (which interpolates that attitude), for both sample timings.
+TEST(SmoothedMethod, WithoutTheAttitudePerSampleTheRestIsUnchanged) {
+  for (const double delay_s : {0.0, 0.025})
+    for (const bool centred : {false, true}) {
+      AnalyticMotion m;
+      m.centred = centred;
+      m.delay_s = delay_s;
+      const ImuRecording rec = m.record();
+      SmoothedSettings without;
+      without.attitude_per_sample = false;
+      without.still_test_per_sample = false;
+      const Reconstruction a = reconstruct_smoothed(rec, SmoothedSettings{});
+      const Reconstruction b = reconstruct_smoothed(rec, without);
+      const std::string where = "delay " + std::to_string(delay_s) + " centred " + std::to_string(centred);
+      EXPECT_EQ(a.trajectory.q_world_sensor.size(), rec.size()) << where;
+      EXPECT_EQ(a.still_test.size(), rec.size()) << where;
+      EXPECT_TRUE(b.trajectory.q_world_sensor.empty()) << where;
+      EXPECT_TRUE(b.still_test.empty() && b.stance_test.empty()) << where;
+      EXPECT_EQ(a.trajectory.t_s, b.trajectory.t_s) << where;
+      EXPECT_EQ(a.trajectory.p_world_m, b.trajectory.p_world_m) << where;
+      EXPECT_EQ(a.trajectory.v_world_mps, b.trajectory.v_world_mps) << where;
+      EXPECT_EQ(a.speed_sigma_mps, b.speed_sigma_mps) << where;
+      EXPECT_EQ(a.p_sigma_m, b.p_sigma_m) << where;
+      EXPECT_EQ(a.stationary, b.stationary) << where;
+      EXPECT_EQ(a.saturated, b.saturated) << where;
+      EXPECT_GT(a.trajectory.p_world_m.back().norm() + a.trajectory.v_world_mps[rec.size() / 2].norm(), 0.1)
+          << where;  // it moved
+    }
 }
 
 TEST(SmoothedMethod, NoiseFreeAt1kHzIsReproducedToAMillimetre) {
