@@ -11,6 +11,7 @@ add_executable(kicktrack_cli
   cmd_replay.cpp
   cli_errors.cpp
   signals.cpp
-  terminal.cpp)
+  terminal.cpp
+  huge_pages.cpp)
 set_target_properties(kicktrack_cli PROPERTIES OUTPUT_NAME kicktrack)
 target_link_libraries(kicktrack_cli PRIVATE kicktrack::kicktrack CLI11::CLI11 fmt::fmt Threads::Threads kicktrack_options)
