@@ -2,12 +2,14 @@
 // and write the contract files (kicks.json, kicks.csv, trajectory.csv; attitude.csv with
 // --attitude or --report, signals.csv with --signals or --report) atomically.
 #include <fmt/format.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -253,6 +255,12 @@ void run(const AnalyzeOptions& o_in) {
     throw UsageError("standard input ('-') can be given once");
   // Several inputs: one output folder each (named after the input file), in parallel.
   const std::vector<fs::path> outs = batch_outputs(o.inputs, o.out_dir);
+  // Each worker's blocks stay in the process when freed and serve the next input (glibc: no
+  // mmap'd blocks, no trimming): its arrays reuse pages already faulted in and zeroed instead of
+  // fresh ones per file. (One input keeps the default: returning its input text to the system
+  // before the method allocates keeps its peak lower.)
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
   const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::vector<Outcome> outcomes(o.inputs.size());
   std::atomic<std::size_t> next{0};
