@@ -7,8 +7,11 @@
 // Prints a table and writes JSON. docs/speed.md has the results.
 //
 //   bench_speed_program [--quick] [--kicktrack PATH] [--work DIR] [--json FILE]
-//                       [--methods paper,smoothed] [--max-length-s S]
+//                       [--methods paper,smoothed] [--rates 100,1000] [--min-length-s S] [--max-length-s S]
+//                       [--no-readers] [--no-folder]
 // --quick: lengths up to 60 s and a small parallel run (a smoke test, ~10 s).
+// The folder of several inputs is analyzed with -j 1, with all cores, and as one
+// `kicktrack analyze` per file (the CPU time a batch saves over separate runs).
 // Recordings are generated once into --work (default: next to this program)
 // and reused; outputs are deleted after each run.
 #include <fmt/format.h>
@@ -40,7 +43,11 @@ struct Options {
   fs::path work;
   std::string json = "speed_program.json";
   std::vector<std::string> methods = {"paper", "smoothed"};
+  std::vector<double> rates_hz = {100.0, 1000.0};
+  double min_length_s = 0.0;
   double max_length_s = 3600.0;
+  bool readers = true;  ///< the other input formats' rows
+  bool folder = true;   ///< the several-inputs rows
 };
 
 struct RunResult {
@@ -151,6 +158,78 @@ std::vector<std::string> split(const std::string& s) {
 
 }  // namespace
 
+namespace {
+
+/// Several inputs: a folder of recordings with one job, with all cores, and as separate runs.
+bool several_inputs(const Options& o, nlohmann::ordered_json& j) {
+  const int copies = o.quick ? 2 : 4;
+  const double par_length = o.quick ? 60.0 : 600.0;
+  const fs::path dir = o.work / fmt::format("folder-{}x{:g}s", copies, par_length);
+  fs::create_directories(dir);
+  std::size_t n_one = 0;
+  const fs::path src = recording(o, 1000.0, par_length, n_one);
+  for (int c = 0; c < copies; ++c) {
+    const fs::path dst = dir / fmt::format("player-{}.csv", c + 1);
+    if (!fs::exists(dst)) fs::create_hard_link(src, dst);
+  }
+  fmt::print("\nseveral inputs: a folder of {} recordings of {:g} s at 1 kHz ({} samples in all), default method\n",
+             copies, par_length, copies * n_one);
+  fmt::print("{:>10} {:>8} {:>8} {:>11} {:>9}\n", "jobs", "wall", "cpu", "samples/s", "speed-up");
+  double wall_1 = 0.0, cpu_1 = 0.0;
+  j["parallel"] = nlohmann::json::array();
+  for (const std::string jobs : {"1", "0"}) {
+    const fs::path out = o.work / "out-folder";
+    fs::remove_all(out);
+    const RunResult r = run_child({o.kicktrack, "analyze", dir.string(), "--out", out.string(), "-j", jobs, "-q"});
+    fs::remove_all(out);
+    if (r.status != 0) {
+      fmt::print(stderr, "kicktrack analyze {} -j {} failed (status {})\n", dir.string(), jobs, r.status);
+      return false;
+    }
+    if (jobs == "1") {
+      wall_1 = r.wall_s;
+      cpu_1 = r.cpu_s;
+    }
+    const double sps = static_cast<double>(copies * n_one) / r.wall_s;
+    fmt::print("{:>10} {:>7.3f}s {:>7.3f}s {:>11.0f} {:>8.2f}x\n", jobs == "1" ? "1" : "all cores", r.wall_s, r.cpu_s,
+               sps, wall_1 / r.wall_s);
+    j["parallel"].push_back({{"jobs", jobs == "1" ? 1u : std::thread::hardware_concurrency()},
+                             {"inputs", copies},
+                             {"samples", copies * n_one},
+                             {"wall_s", r.wall_s},
+                             {"cpu_s", r.cpu_s},
+                             {"samples_per_s", sps},
+                             {"speedup", wall_1 / r.wall_s},
+                             {"peak_rss_bytes", 1024 * r.max_rss_kb}});
+  }
+  // The same recordings as separate runs, one `kicktrack analyze FILE` each: what the batch saves.
+  RunResult separate;
+  for (int c = 0; c < copies; ++c) {
+    const fs::path out = o.work / "out-folder";
+    fs::remove_all(out);
+    const RunResult r = run_child(
+        {o.kicktrack, "analyze", (dir / fmt::format("player-{}.csv", c + 1)).string(), "--out", out.string(), "-q"});
+    fs::remove_all(out);
+    if (r.status != 0) return false;
+    separate.wall_s += r.wall_s;
+    separate.cpu_s += r.cpu_s;
+    separate.max_rss_kb = std::max(separate.max_rss_kb, r.max_rss_kb);
+  }
+  const double sps = static_cast<double>(copies * n_one) / separate.wall_s;
+  fmt::print("{:>10} {:>7.3f}s {:>7.3f}s {:>11.0f} {:>8.2f}x   (-j 1 takes {:.0f} % less CPU)\n",
+             fmt::format("{} runs", copies), separate.wall_s, separate.cpu_s, sps, wall_1 / separate.wall_s,
+             100.0 * (1.0 - cpu_1 / separate.cpu_s));
+  j["separate_runs"] = {{"runs", copies},
+                        {"samples", copies * n_one},
+                        {"wall_s", separate.wall_s},
+                        {"cpu_s", separate.cpu_s},
+                        {"peak_rss_bytes", 1024 * separate.max_rss_kb},
+                        {"batch_j1_cpu_saving", 1.0 - cpu_1 / separate.cpu_s}};
+  return true;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   Options o;
   o.work = fs::path(argv[0]).parent_path() / "speed-data";
@@ -169,16 +248,23 @@ int main(int argc, char** argv) {
     else if (a == "--json") o.json = value();
     else if (a == "--methods") o.methods = split(value());
     else if (a == "--max-length-s") o.max_length_s = std::stod(value());
+    else if (a == "--min-length-s") o.min_length_s = std::stod(value());
+    else if (a == "--rates") {
+      o.rates_hz.clear();
+      for (const std::string& r : split(value())) o.rates_hz.push_back(std::stod(r));
+    } else if (a == "--no-readers") o.readers = false;
+    else if (a == "--no-folder") o.folder = false;
     else {
       fmt::print(stderr, "unknown option {}\n", a);
       return 2;
     }
   }
   fs::create_directories(o.work);
-  const std::vector<double> rates = {100.0, 1000.0};
+  const std::vector<double>& rates = o.rates_hz;
   std::vector<double> lengths =
       o.quick ? std::vector<double>{10.0, 60.0} : std::vector<double>{10.0, 60.0, 600.0, 3600.0};
-  lengths.erase(std::remove_if(lengths.begin(), lengths.end(), [&](double l) { return l > o.max_length_s; }),
+  lengths.erase(std::remove_if(lengths.begin(), lengths.end(),
+                               [&](double l) { return l > o.max_length_s || l < o.min_length_s; }),
                 lengths.end());
 
   nlohmann::ordered_json j;
@@ -241,7 +327,7 @@ int main(int argc, char** argv) {
 
   // Each reader: the longest 1 kHz recording in the other input formats (the x-io rows are above).
   const double reader_length = lengths.empty() ? 0.0 : lengths.back();
-  if (reader_length > 0.0) {
+  if (o.readers && reader_length > 0.0) {
     fmt::print("\neach reader: {:g} s at 1 kHz in each input format (x-io CSV above), least CPU of 2 runs\n",
                reader_length);
     fmt::print("{:>6} {:>9} {:>8} {:>9} {:>8} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9}\n", "format", "samples", "input",
@@ -279,44 +365,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  // Several inputs: a folder of recordings, one job vs all cores.
-  const int copies = o.quick ? 2 : 4;
-  const double par_length = o.quick ? 60.0 : 600.0;
-  const fs::path dir = o.work / fmt::format("folder-{}x{:g}s", copies, par_length);
-  fs::create_directories(dir);
-  std::size_t n_one = 0;
-  const fs::path src = recording(o, 1000.0, par_length, n_one);
-  for (int c = 0; c < copies; ++c) {
-    const fs::path dst = dir / fmt::format("player-{}.csv", c + 1);
-    if (!fs::exists(dst)) fs::create_hard_link(src, dst);
-  }
-  fmt::print("\nseveral inputs: a folder of {} recordings of {:g} s at 1 kHz ({} samples in all), default method\n",
-             copies, par_length, copies * n_one);
-  fmt::print("{:>10} {:>8} {:>8} {:>11} {:>9}\n", "jobs", "wall", "cpu", "samples/s", "speed-up");
-  double wall_1 = 0.0;
-  j["parallel"] = nlohmann::json::array();
-  for (const std::string jobs : {"1", "0"}) {
-    const fs::path out = o.work / "out-folder";
-    fs::remove_all(out);
-    const RunResult r = run_child({o.kicktrack, "analyze", dir.string(), "--out", out.string(), "-j", jobs, "-q"});
-    fs::remove_all(out);
-    if (r.status != 0) {
-      fmt::print(stderr, "kicktrack analyze {} -j {} failed (status {})\n", dir.string(), jobs, r.status);
-      return 1;
-    }
-    if (jobs == "1") wall_1 = r.wall_s;
-    const double sps = static_cast<double>(copies * n_one) / r.wall_s;
-    fmt::print("{:>10} {:>7.3f}s {:>7.3f}s {:>11.0f} {:>8.2f}x\n", jobs == "1" ? "1" : "all cores", r.wall_s, r.cpu_s,
-               sps, wall_1 / r.wall_s);
-    j["parallel"].push_back({{"jobs", jobs == "1" ? 1u : std::thread::hardware_concurrency()},
-                             {"inputs", copies},
-                             {"samples", copies * n_one},
-                             {"wall_s", r.wall_s},
-                             {"cpu_s", r.cpu_s},
-                             {"samples_per_s", sps},
-                             {"speedup", wall_1 / r.wall_s},
-                             {"peak_rss_bytes", 1024 * r.max_rss_kb}});
-  }
+  if (o.folder && !several_inputs(o, j)) return 1;
   std::ofstream(o.json) << j.dump(2) << "\n";
   fmt::print("\nwrote {}\n", o.json);
   return 0;
