@@ -69,6 +69,10 @@ std::string to_string(Interruption why) {
 LiveAnalyzer::LiveAnalyzer(const io::StreamFormat& format, const LiveSettings& settings, std::string source)
     : format_(format), settings_(settings) {
   settings_.validate();
+  // a kick report reads no per-sample attitude and no detector statistics: not built
+  settings_.analyze.method.paper.attitude_per_sample = false;
+  settings_.analyze.method.smoothed.attitude_per_sample = false;
+  settings_.analyze.method.smoothed.still_test_per_sample = false;
   window_.source = std::move(source);
   window_.format = io::to_string(format.format);
   window_.accel_full_scale_mps2 = format.accel_full_scale_mps2;
