@@ -179,8 +179,12 @@ bool several_inputs(const Options& o, nlohmann::ordered_json& j) {
   j["parallel"] = nlohmann::json::array();
   for (const std::string jobs : {"1", "0"}) {
     const fs::path out = o.work / "out-folder";
-    fs::remove_all(out);
-    const RunResult r = run_child({o.kicktrack, "analyze", dir.string(), "--out", out.string(), "-j", jobs, "-q"});
+    RunResult r;
+    for (int rep = 0; rep < 2; ++rep) {  // the run with the least CPU time of 2, as above
+      fs::remove_all(out);
+      const RunResult one = run_child({o.kicktrack, "analyze", dir.string(), "--out", out.string(), "-j", jobs, "-q"});
+      if (rep == 0 || one.status != 0 || (r.status == 0 && one.cpu_s < r.cpu_s)) r = one;
+    }
     fs::remove_all(out);
     if (r.status != 0) {
       fmt::print(stderr, "kicktrack analyze {} -j {} failed (status {})\n", dir.string(), jobs, r.status);
@@ -204,16 +208,20 @@ bool several_inputs(const Options& o, nlohmann::ordered_json& j) {
   }
   // The same recordings as separate runs, one `kicktrack analyze FILE` each: what the batch saves.
   RunResult separate;
-  for (int c = 0; c < copies; ++c) {
-    const fs::path out = o.work / "out-folder";
-    fs::remove_all(out);
-    const RunResult r = run_child(
-        {o.kicktrack, "analyze", (dir / fmt::format("player-{}.csv", c + 1)).string(), "--out", out.string(), "-q"});
-    fs::remove_all(out);
-    if (r.status != 0) return false;
-    separate.wall_s += r.wall_s;
-    separate.cpu_s += r.cpu_s;
-    separate.max_rss_kb = std::max(separate.max_rss_kb, r.max_rss_kb);
+  for (int rep = 0; rep < 2; ++rep) {  // the round with the least CPU time of 2
+    RunResult round;
+    for (int c = 0; c < copies; ++c) {
+      const fs::path out = o.work / "out-folder";
+      fs::remove_all(out);
+      const RunResult r = run_child(
+          {o.kicktrack, "analyze", (dir / fmt::format("player-{}.csv", c + 1)).string(), "--out", out.string(), "-q"});
+      fs::remove_all(out);
+      if (r.status != 0) return false;
+      round.wall_s += r.wall_s;
+      round.cpu_s += r.cpu_s;
+      round.max_rss_kb = std::max(round.max_rss_kb, r.max_rss_kb);
+    }
+    if (rep == 0 || round.cpu_s < separate.cpu_s) separate = round;
   }
   const double sps = static_cast<double>(copies * n_one) / separate.wall_s;
   fmt::print("{:>10} {:>7.3f}s {:>7.3f}s {:>11.0f} {:>8.2f}x   (-j 1 takes {:.0f} % less CPU)\n",
