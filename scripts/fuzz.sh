@@ -11,24 +11,36 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds="${1:-5}"
 cxx="${KICKTRACK_FUZZ_CXX:-clang++-14}"
 command -v "$cxx" >/dev/null || { echo "fuzz.sh: $cxx not found (apt-get install clang-14)" >&2; exit 1; }
-build="$root/build-fuzz"
+build="${KICKTRACK_FUZZ_BUILD:-$root/build-fuzz}"
 cmake -S "$root/fuzz" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER="$cxx" >/dev/null
 cmake --build "$build" -j"$(nproc)"
 mkdir -p "$build/findings"
 declare -A corpus=([fuzz_read_auto]=read [fuzz_read_hex]=read [fuzz_read_xio]=read [fuzz_read_csv]=read
-                   [fuzz_tracker]=tracker [fuzz_kicks_json]=kicks_json [fuzz_calibration_json]=calibration_json)
-for target in fuzz_read_auto fuzz_read_hex fuzz_read_xio fuzz_read_csv fuzz_tracker fuzz_kicks_json fuzz_calibration_json; do
+                   [fuzz_line_parser]=read [fuzz_tracker]=tracker [fuzz_kicks_json]=kicks_json
+                   [fuzz_calibration_json]=calibration_json)
+targets=(fuzz_read_auto fuzz_read_hex fuzz_read_xio fuzz_read_csv fuzz_line_parser fuzz_tracker fuzz_kicks_json
+         fuzz_calibration_json)
+for target in "${targets[@]}"; do
   seeds="$root/fuzz/corpus/${corpus[$target]}"
-  work="$build/corpus/$target"   # grows between runs; never written into the repo
-  mkdir -p "$work"
   "$build/$target" -runs=0 "$seeds" "$root/fuzz/regressions" >/dev/null 2>&1 ||
     { echo "fuzz.sh: $target fails on its seed corpus or a regression file" >&2; "$build/$target" -runs=0 "$seeds" "$root/fuzz/regressions"; exit 1; }
-  if [ "$seconds" -gt 0 ]; then
-    echo "fuzz.sh: $target for ${seconds} s"
-    "$build/$target" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=1024 \
-      -artifact_prefix="$build/findings/$target-" -print_final_stats=0 "$work" "$seeds" 2>"$build/$target.log" ||
-      { tail -40 "$build/$target.log" >&2; echo "fuzz.sh: $target found a bug: $build/findings/" >&2; exit 1; }
-    grep -E "^#[0-9]+.*DONE" "$build/$target.log" | tail -1 || true
-  fi
 done
+[ "$seconds" -gt 0 ] || { echo "fuzz.sh: corpus and regressions replayed, no finding"; exit 0; }
+# One target per core at a time; each for $seconds s on its seed corpus.
+fuzz_one() {
+  local target="$1" seeds="$root/fuzz/corpus/${corpus[$1]}" work="$build/corpus/$1"  # work grows between runs
+  mkdir -p "$work"
+  "$build/$target" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=1024 \
+    -artifact_prefix="$build/findings/$target-" -print_final_stats=0 "$work" "$seeds" 2>"$build/$target.log" ||
+    { tail -40 "$build/$target.log" >&2; echo "fuzz.sh: $target found a bug: $build/findings/" >&2; return 1; }
+  echo "fuzz.sh: $target ${seconds} s: $(grep -E "^#[0-9]+.*DONE" "$build/$target.log" | tail -1)"
+}
+parallel="$(nproc)"
+status=0
+for ((i = 0; i < ${#targets[@]}; i += parallel)); do
+  pids=()
+  for target in "${targets[@]:i:parallel}"; do fuzz_one "$target" & pids+=($!); done
+  for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+done
+[ "$status" -eq 0 ] || exit 1
 echo "fuzz.sh: no finding"
