@@ -7,11 +7,10 @@
 #include <utility>
 #include <vector>
 
+#include "kicktrack/report/svg_document.hpp"
 #include "kicktrack/report/ticks.hpp"
 
 namespace kt::report {
-
-enum class Marker { circle, triangle, square, diamond, cross };
 
 struct Series {
   std::string label;  ///< legend text; empty = not in the legend
@@ -120,16 +119,6 @@ class Plot2D {
   Range x_range_, y_range_;
   bool x_fixed_ = false, y_fixed_ = false;
 };
-
-/// Ticks for a time axis in seconds: steps of 1, 2, 5, 10, 15, 30 s, 1, 2, 5, 10, 15, 30 min, 1, 2 h.
-Ticks time_ticks(Range r_s, int target_count);
-
-/// "m:ss" (or "h:mm:ss") of seconds; "HH:MM" (or "HH:MM:SS" when `seconds`) of seconds after midnight.
-std::string elapsed_label(double t_s);
-std::string clock_label(double clock_s, bool seconds);
-
-/// Draws one marker shape centred at (x, y) px as an SVG element string.
-std::string marker_element(Marker m, double x_px, double y_px, double r_px, const std::string& colour, bool filled);
 
 /// Indices of the points to keep so that a time series of n points drawn over
 /// `columns` pixel columns keeps each column's min and max (in time order) and the

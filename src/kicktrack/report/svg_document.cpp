@@ -173,3 +173,30 @@ std::string Document::str() const {
 }
 
 }  // namespace kt::report::svg
+
+namespace kt::report {
+
+std::string marker_element(Marker m, double x, double y, double r, const std::string& colour, bool filled) {
+  const std::string fill = filled ? colour : "none";  // open markers let a marker under them show
+  const std::string st = fmt::format(R"(stroke="{}" stroke-width="1.6" fill="{}")", colour, fill);
+  using svg::num;
+  switch (m) {
+    case Marker::circle:
+      return fmt::format(R"(<circle cx="{}" cy="{}" r="{}" {}/>)", num(x), num(y), num(r), st);
+    case Marker::square:
+      return fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" {}/>)", num(x - r), num(y - r), num(2 * r),
+                         num(2 * r), st);
+    case Marker::triangle:
+      return fmt::format(R"(<polygon points="{},{} {},{} {},{}" {}/>)", num(x), num(y - 1.2 * r), num(x - 1.1 * r),
+                         num(y + 0.8 * r), num(x + 1.1 * r), num(y + 0.8 * r), st);
+    case Marker::diamond:
+      return fmt::format(R"(<polygon points="{},{} {},{} {},{} {},{}" {}/>)", num(x), num(y - 1.3 * r), num(x + r),
+                         num(y), num(x), num(y + 1.3 * r), num(x - r), num(y), st);
+    case Marker::cross:
+      return fmt::format(R"(<path d="M{} {}L{} {}M{} {}L{} {}" stroke="{}" stroke-width="2" fill="none"/>)", num(x - r),
+                         num(y - r), num(x + r), num(y + r), num(x - r), num(y + r), num(x + r), num(y - r), colour);
+  }
+  return {};
+}
+
+}  // namespace kt::report

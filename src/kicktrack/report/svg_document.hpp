@@ -4,6 +4,7 @@
 // plot3d.hpp). The output is a standalone SVG 1.1 document that browsers,
 // Inkscape and LaTeX (via svg/inkscape) read, and that can also be inlined
 // into HTML.
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,6 +50,13 @@ std::string escape(const std::string& text);
 /// Shortest fixed-point text of a coordinate (at most 2 decimals).
 std::string num(double value);
 
+/// Estimated width of a text in px: the average advance of DejaVu Sans is ~0.6 em (UTF-8 code points counted).
+inline double text_width_px(const std::string& text, double font_px) {
+  std::size_t n = 0;
+  for (unsigned char c : text) n += (c & 0xC0) != 0x80;
+  return 0.6 * font_px * static_cast<double>(n);
+}
+
 class Document {
  public:
   /// `id` must be unique among the figures inlined into one page (clip-path ids derive from it).
@@ -84,3 +92,12 @@ class Document {
 };
 
 }  // namespace kt::report::svg
+
+namespace kt::report {
+
+enum class Marker { circle, triangle, square, diamond, cross };
+
+/// Draws one marker shape centred at (x, y) px as an SVG element string (open markers let a marker under them show).
+std::string marker_element(Marker m, double x_px, double y_px, double r_px, const std::string& colour, bool filled);
+
+}  // namespace kt::report

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace kt::report {
 namespace {
@@ -58,6 +59,36 @@ std::string tick_label(double value, double step) {
   // a typographic minus reads better than a hyphen on an axis
   if (!s.empty() && s[0] == '-') s = "\u2212" + s.substr(1);
   return s;
+}
+
+Ticks time_ticks(Range r, int target_count) {
+  static const double steps[] = {1, 2, 5, 10, 15, 30, 60, 120, 300, 600, 900, 1800, 3600, 7200, 14400};
+  const Range u = usable_range(r);
+  double step = steps[sizeof steps / sizeof steps[0] - 1];
+  for (double s : steps)
+    if (u.span() / s <= std::max(target_count, 1)) {
+      step = s;
+      break;
+    }
+  Ticks t;
+  t.step = step;
+  for (double v = std::ceil(u.min / step - 1e-9) * step; v <= u.max + 1e-9 * step; v += step) t.values.push_back(v);
+  return t;
+}
+
+std::string elapsed_label(double t_s) {
+  const long s = std::lround(t_s);
+  const long a = std::labs(s);
+  const std::string sign = s < 0 ? "−" : "";
+  if (a >= 3600) return fmt::format("{}{}:{:02d}:{:02d}", sign, a / 3600, (a / 60) % 60, a % 60);
+  return fmt::format("{}{}:{:02d}", sign, a / 60, a % 60);
+}
+
+std::string clock_label(double clock_s, bool seconds) {
+  long s = std::lround(clock_s);
+  s = ((s % 86400) + 86400) % 86400;
+  return seconds ? fmt::format("{:02d}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60)
+                 : fmt::format("{:02d}:{:02d}", s / 3600, (s / 60) % 60);
 }
 
 }  // namespace kt::report

@@ -31,4 +31,11 @@ Range rounded_to_ticks(Range r, int target_count);
 /// Tick label with as many decimals as the step needs ("0.25", "-1", "10").
 std::string tick_label(double value, double step);
 
+/// Ticks for a time axis in seconds: steps of 1, 2, 5, 10, 15, 30 s, 1, 2, 5, 10, 15, 30 min, 1, 2 h.
+Ticks time_ticks(Range r_s, int target_count);
+
+/// "m:ss" (or "h:mm:ss") of seconds; "HH:MM" (or "HH:MM:SS" when `seconds`) of seconds after midnight.
+std::string elapsed_label(double t_s);
+std::string clock_label(double clock_s, bool seconds);
+
 }  // namespace kt::report
