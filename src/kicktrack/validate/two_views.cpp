@@ -56,6 +56,86 @@ void check_view(const TrackerTrack& v, const TwoViewSettings& s, const char* rol
                                                           std::to_string(s.max_gap_s) + " s is bridged)");
 }
 
+/// The front clock minus the side clock that best correlates the common axis as the two views see it
+/// (zs, zf, each on its own clock; low-passed first when the frame rates allow), into out.
+void sync_on_common_axis(const TrackerTrack& side, const TrackerTrack& front, const std::vector<double>& zs,
+                         const std::vector<double>& zf, double dt_side, double dt_front, const TwoViewSettings& s,
+                         VideoTrajectory& out) {
+  const double dur = std::min(side.t_s.back() - side.t_s.front(), front.t_s.back() - front.t_s.front());
+  OffsetSearch search;
+  search.tau_min_s = front.t_s.front() - side.t_s.back();
+  search.tau_max_s = front.t_s.back() - side.t_s.front();
+  search.step_s = 0.5 * std::min(dt_side, dt_front);
+  search.min_overlap = std::max(s.min_frames, static_cast<std::size_t>(0.5 * dur / dt_side));
+  const bool smooth = s.sync_cutoff_hz > 0.0 && std::min(1.0 / dt_side, 1.0 / dt_front) > 2.5 * s.sync_cutoff_hz;
+  const auto e = smooth ? estimate_offset(side.t_s, lowpass_zero_phase(zs, 1.0 / dt_side, s.sync_cutoff_hz), front.t_s,
+                                          lowpass_zero_phase(zf, 1.0 / dt_front, s.sync_cutoff_hz), search)
+                        : estimate_offset(side.t_s, zs, front.t_s, zf, search);
+  if (!e)
+    throw InputError({front.source, {}, {}},
+                     "cannot align the front view with the side view: they share too few "
+                     "frames, or the common axis does not move");
+  out.front_minus_side_s = e->offset_s;
+  out.common_axis_correlation = e->correlation;
+}
+
+/// A uniform grid on the side clock over the frames both views cover (front clock = side clock + tau).
+std::vector<double> common_grid(const TrackerTrack& side, const TrackerTrack& front, double tau, double dt_side,
+                                const TwoViewSettings& s) {
+  std::vector<double> t_s;
+  const double lo = std::max(side.t_s.front(), front.t_s.front() - tau);
+  const double hi = std::min(side.t_s.back(), front.t_s.back() - tau);
+  const double k0 = std::ceil((lo - side.t_s.front()) / dt_side - 1e-9);
+  for (double k = k0;; k += 1.0) {
+    const double t = side.t_s.front() + k * dt_side;
+    if (t > hi + 1e-9 * dt_side) break;
+    t_s.push_back(std::min(t, hi));
+  }
+  if (t_s.size() < s.min_frames)
+    throw InputError({front.source, {}, {}}, "the front and side views share only " + std::to_string(t_s.size()) +
+                                                 " frames after time alignment (front minus side " +
+                                                 std::to_string(tau) + " s); at least " + std::to_string(s.min_frames) +
+                                                 " are needed");
+  return t_s;
+}
+
+/// The position on out.t_s from both views: each axis from the view that sees it, the common axis `fc` as the
+/// mean of the two after removing their mean difference, which must stay within s.max_common_axis_rms_m.
+void fuse_views(const TrackerTrack& side, const TrackerTrack& front, int fc, const std::set<int>& side_axes,
+                const TwoViewSettings& s, VideoTrajectory& out) {
+  const double tau = out.front_minus_side_s;
+  const ViewSampler ss{side, s.side}, fs{front, s.front};
+  std::vector<Vec3> ps(out.t_s.size()), pf(out.t_s.size());
+  double mean_diff = 0.0;
+  for (std::size_t k = 0; k < out.t_s.size(); ++k) {
+    ps[k] = ss.at(out.t_s[k]);
+    pf[k] = fs.at(std::clamp(out.t_s[k] + tau, front.t_s.front(), front.t_s.back()));
+    mean_diff += pf[k][fc] - ps[k][fc];
+  }
+  mean_diff /= static_cast<double>(out.t_s.size());
+  double ss_diff = 0.0;
+  for (std::size_t k = 0; k < out.t_s.size(); ++k) {
+    const double d = pf[k][fc] - mean_diff - ps[k][fc];
+    ss_diff += d * d;
+  }
+  out.front_minus_side_common_m = mean_diff;
+  out.common_axis_rms_difference_m = std::sqrt(ss_diff / static_cast<double>(out.t_s.size()));
+  if (out.common_axis_rms_difference_m > s.max_common_axis_rms_m)
+    throw InputError({front.source, {}, {}},
+                     std::string("the front and side views disagree on the common axis (") + kAxisNames[fc] + ") by " +
+                         std::to_string(out.common_axis_rms_difference_m) + " m RMS after alignment (limit " +
+                         std::to_string(s.max_common_axis_rms_m) +
+                         " m): check the view mappings, the calibration and that both files track the same kick");
+  out.p_video_m.resize(out.t_s.size());
+  for (std::size_t k = 0; k < out.t_s.size(); ++k) {
+    Vec3 p = ps[k];
+    for (int a = 0; a < 3; ++a)
+      if (a != fc && side_axes.count(a) == 0) p[a] = pf[k][a];
+    p[fc] = 0.5 * (ps[k][fc] + pf[k][fc] - mean_diff);
+    out.p_video_m[k] = p;
+  }
+}
+
 }  // namespace
 
 ViewMapping parse_view_mapping(const std::string& text) {
@@ -113,72 +193,10 @@ VideoTrajectory merge_views(const TrackerTrack& side, const TrackerTrack& front,
   const double dt_side = frame_step_s(side.t_s), dt_front = frame_step_s(front.t_s);
   if (!(dt_side > 0.0) || !(dt_front > 0.0)) throw InputError({side.source, {}, {}}, "cannot find the frame rate");
   out.rate_hz = 1.0 / dt_side;
-  if (s.sync == ViewSync::common_axis) {
-    const double dur = std::min(side.t_s.back() - side.t_s.front(), front.t_s.back() - front.t_s.front());
-    OffsetSearch search;
-    search.tau_min_s = front.t_s.front() - side.t_s.back();
-    search.tau_max_s = front.t_s.back() - side.t_s.front();
-    search.step_s = 0.5 * std::min(dt_side, dt_front);
-    search.min_overlap = std::max(s.min_frames, static_cast<std::size_t>(0.5 * dur / dt_side));
-    const bool smooth = s.sync_cutoff_hz > 0.0 && std::min(1.0 / dt_side, 1.0 / dt_front) > 2.5 * s.sync_cutoff_hz;
-    const auto e = smooth ? estimate_offset(side.t_s, lowpass_zero_phase(zs, 1.0 / dt_side, s.sync_cutoff_hz),
-                                            front.t_s, lowpass_zero_phase(zf, 1.0 / dt_front, s.sync_cutoff_hz), search)
-                          : estimate_offset(side.t_s, zs, front.t_s, zf, search);
-    if (!e)
-      throw InputError({front.source, {}, {}},
-                       "cannot align the front view with the side view: they share too few "
-                       "frames, or the common axis does not move");
-    out.front_minus_side_s = e->offset_s;
-    out.common_axis_correlation = e->correlation;
-  } else {
-    out.front_minus_side_s = s.front_minus_side_s;
-  }
-  const double tau = out.front_minus_side_s;
-
-  // Uniform grid on the side clock over the frames both views cover.
-  const double lo = std::max(side.t_s.front(), front.t_s.front() - tau);
-  const double hi = std::min(side.t_s.back(), front.t_s.back() - tau);
-  const double k0 = std::ceil((lo - side.t_s.front()) / dt_side - 1e-9);
-  for (double k = k0;; k += 1.0) {
-    const double t = side.t_s.front() + k * dt_side;
-    if (t > hi + 1e-9 * dt_side) break;
-    out.t_s.push_back(std::min(t, hi));
-  }
-  if (out.t_s.size() < s.min_frames)
-    throw InputError({front.source, {}, {}}, "the front and side views share only " + std::to_string(out.t_s.size()) +
-                                                 " frames after time alignment (front minus side " +
-                                                 std::to_string(tau) + " s); at least " + std::to_string(s.min_frames) +
-                                                 " are needed");
-  const ViewSampler ss{side, s.side}, fs{front, s.front};
-  std::vector<Vec3> ps(out.t_s.size()), pf(out.t_s.size());
-  double mean_diff = 0.0;
-  for (std::size_t k = 0; k < out.t_s.size(); ++k) {
-    ps[k] = ss.at(out.t_s[k]);
-    pf[k] = fs.at(std::clamp(out.t_s[k] + tau, front.t_s.front(), front.t_s.back()));
-    mean_diff += pf[k][fc.axis] - ps[k][fc.axis];
-  }
-  mean_diff /= static_cast<double>(out.t_s.size());
-  double ss_diff = 0.0;
-  for (std::size_t k = 0; k < out.t_s.size(); ++k) {
-    const double d = pf[k][fc.axis] - mean_diff - ps[k][fc.axis];
-    ss_diff += d * d;
-  }
-  out.front_minus_side_common_m = mean_diff;
-  out.common_axis_rms_difference_m = std::sqrt(ss_diff / static_cast<double>(out.t_s.size()));
-  if (out.common_axis_rms_difference_m > s.max_common_axis_rms_m)
-    throw InputError({front.source, {}, {}},
-                     std::string("the front and side views disagree on the common axis (") + kAxisNames[fc.axis] +
-                         ") by " + std::to_string(out.common_axis_rms_difference_m) + " m RMS after alignment (limit " +
-                         std::to_string(s.max_common_axis_rms_m) +
-                         " m): check the view mappings, the calibration and that both files track the same kick");
-  out.p_video_m.resize(out.t_s.size());
-  for (std::size_t k = 0; k < out.t_s.size(); ++k) {
-    Vec3 p = ps[k];
-    for (int a = 0; a < 3; ++a)
-      if (a != fc.axis && side_axes.count(a) == 0) p[a] = pf[k][a];
-    p[fc.axis] = 0.5 * (ps[k][fc.axis] + pf[k][fc.axis] - mean_diff);
-    out.p_video_m[k] = p;
-  }
+  if (s.sync == ViewSync::common_axis) sync_on_common_axis(side, front, zs, zf, dt_side, dt_front, s, out);
+  else out.front_minus_side_s = s.front_minus_side_s;
+  out.t_s = common_grid(side, front, out.front_minus_side_s, dt_side, s);
+  fuse_views(side, front, fc.axis, side_axes, s, out);
   return out;
 }
 

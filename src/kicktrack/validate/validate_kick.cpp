@@ -194,21 +194,10 @@ void check_pairing(KickValidation& r, const ValidationSettings& s, const std::st
          r.kick_start_s});
 }
 
-}  // namespace
-
-KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& video, const ValidationSettings& s) {
-  s.validate();
-  const std::string imu_src = imu.dir.string();
-  if (imu.kicks.empty()) throw InputError({imu_src, {}, {}}, "the analysis found no kick to validate");
-  if (imu.trajectory.size() < 3) throw InputError({imu_src, {}, {}}, "the analysis has no trajectory");
-  if (s.kick_index && *s.kick_index >= imu.kicks.size())
-    throw InputError({imu_src, {}, {}}, "there is no kick " + std::to_string(*s.kick_index + 1) +
-                                            "; the analysis has " + std::to_string(imu.kicks.size()) +
-                                            " (numbered from 1)");
-  const VideoKinematics vk = video_kinematics(video, s.video_cutoff_hz);
-
-  // Which kick, and the clock offset: the requested kick, or the best-correlated one.
-  KickValidation r;
+/// The requested kick, or the one whose speed correlates best with the video's, and its clock offset
+/// (sets r.kick_index).
+TimeFit choose_kick(const io::AnalysisDir& imu, const VideoTrajectory& video, const VideoKinematics& vk,
+                    const ValidationSettings& s, KickValidation& r) {
   std::optional<TimeFit> best;
   std::optional<InputError> last_error;
   for (std::size_t k = 0; k < imu.kicks.size(); ++k) {
@@ -224,38 +213,14 @@ KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& 
     }
   }
   if (!best) throw *last_error;
-  const KickMetrics& kick = imu.kicks[r.kick_index];
-  if (s.time_alignment == TimeAlignment::speed_correlation && best->correlation < s.min_correlation)
-    throw InputError({video.side_source, {}, {}},
-                     "the video speed matches " + kick_name(r.kick_index, kick) + " only with correlation " +
-                         num(best->correlation) + " (at least " + num(s.min_correlation) +
-                         " expected): wrong files, wrong view mapping, or the views do not show this kick");
-  if (best->correlation < s.min_correlation)
-    r.warnings.push_back(
-        {"weak_speed_correlation",
-         "the IMU and video speed profiles correlate only with r = " + num(best->correlation) + " at the chosen offset",
-         kick.start_s});
-  const double fit_end = fit_end_s(imu.trajectory, kick, s);
-  check_coverage(video, r.kick_index, kick, fit_end, best->offset_s);
-  if (kick.end_s + best->offset_s > video.t_s.back() + 0.5 / video.rate_hz)
-    r.warnings.push_back({"video_ends_before_kick_end",
-                          "the video ends at IMU " + num(video.t_s.back() - best->offset_s) + " s, before the end of " +
-                              kick_name(r.kick_index, kick) + ": the comparison stops there",
-                          kick.end_s});
-  r.kick_start_s = kick.start_s;
-  r.kick_end_s = kick.end_s;
-  r.time_alignment = s.time_alignment;
-  r.time_offset_s = best->offset_s;
-  r.speed_correlation = best->correlation;
-  r.video_rate_hz = video.rate_hz;
-  r.front_minus_side_s = video.front_minus_side_s;
-  r.front_minus_side_common_m = video.front_minus_side_common_m;
-  r.common_axis_rms_difference_m = video.common_axis_rms_difference_m;
-  r.video_cutoff_hz = s.video_cutoff_hz;
+  return *best;
+}
 
-  // Common instants: IMU sample times, the video interpolated there.
-  const Trajectory& tr = imu.trajectory;
-  std::vector<std::uint8_t> rest, fit;
+/// The common instants: the IMU's sample times from the rest window before the kick to its end that the
+/// video covers, the video interpolated there; `rest` and `fit` mark the rest window and the fit window.
+void sample_common_instants(KickValidation& r, const Trajectory& tr, const KickMetrics& kick, const VideoKinematics& vk,
+                            const ValidationSettings& s, double fit_end, std::vector<std::uint8_t>& rest,
+                            std::vector<std::uint8_t>& fit) {
   for (std::size_t i = 0; i < tr.size(); ++i) {
     const double t = tr.t_s[i], tv = t + r.time_offset_s;
     if (t < kick.start_s - s.rest_window_s || t > kick.end_s) continue;
@@ -270,13 +235,13 @@ KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& 
     fit.push_back(t >= kick.start_s && t <= fit_end);
     r.samples_in_kick += r.in_kick.back();
   }
-  if (r.samples_in_kick < 3)
-    throw InputError({imu_src, {}, {}}, kick_name(r.kick_index, kick) + " has fewer than 3 samples the video covers");
+}
 
-  // Heading and origin; the frame's origin is the video's rest position.
-  r.space = align_space(r.p_imu_m, r.p_video_m, r.in_kick, fit, rest, s.origin);
-  r.fit_end_s = fit_end;
-  r.compared_until_s = r.t_s.back();
+/// Heading and origin: the IMU path turned into the video frame, both moved so that the frame's origin is
+/// the video's rest position.
+void align_frames(KickValidation& r, const std::vector<std::uint8_t>& fit, const std::vector<std::uint8_t>& rest,
+                  OriginAlignment origin_alignment, double kick_start_s) {
+  r.space = align_space(r.p_imu_m, r.p_video_m, r.in_kick, fit, rest, origin_alignment);
   Vec3 origin = r.space.origin == OriginAlignment::rest_before_kick ? r.space.video_anchor_m : Vec3(Vec3::Zero());
   if (r.space.origin == OriginAlignment::least_squares) {
     const SpatialAlignment rest_anchor =
@@ -294,16 +259,12 @@ KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& 
                           "a mirrored video frame fits the IMU path better (RMS " +
                               num(r.space.mirrored_rms_residual_m) + " m against " +
                               num(r.space.horizontal_rms_residual_m) + " m): check the sign of the view mappings",
-                          kick.start_s});
+                          kick_start_s});
+}
 
-  // The comparison over the kick.
-  r.imu = metrics_of(r.t_s, r.p_imu_m, r.v_imu_mps, r.in_kick, nullptr);
-  r.video = metrics_of(r.t_s, r.p_video_m, r.v_video_mps, r.in_kick, &r.kick_direction_video);
-  r.peak_speed_error_pct = pct(r.imu.peak_speed_mps, r.video.peak_speed_mps);
-  r.backswing_height_error_pct = pct(r.imu.backswing_height_m, r.video.backswing_height_m);
-  r.path_length_error_pct = pct(r.imu.path_length_m, r.video.path_length_m);
-  check_view_roles(r, s, video.side_source, kick_name(r.kick_index, kick));
-  check_pairing(r, s, video.side_source, kick_name(r.kick_index, kick));
+/// The errors over the kick: position and velocity RMSE (also along the kick direction and per axis), speed
+/// RMSE, and Bland-Altman limits of agreement per position axis.
+void compare_over_kick(KickValidation& r) {
   std::vector<double> dp, dv, dvk, dspeed;
   std::array<std::vector<double>, 3> dax, imu_ax, video_ax;
   for (std::size_t i = 0; i < r.t_s.size(); ++i) {
@@ -325,6 +286,68 @@ KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& 
   r.velocity_rmse_kick_direction_mps = rms(dvk);
   r.speed_rmse_mps = rms(dspeed);
   for (int a = 0; a < 3; ++a) r.bland_altman[a] = bland_altman(imu_ax[a], video_ax[a]);
+}
+
+}  // namespace
+
+KickValidation validate_kick(const io::AnalysisDir& imu, const VideoTrajectory& video, const ValidationSettings& s) {
+  s.validate();
+  const std::string imu_src = imu.dir.string();
+  if (imu.kicks.empty()) throw InputError({imu_src, {}, {}}, "the analysis found no kick to validate");
+  if (imu.trajectory.size() < 3) throw InputError({imu_src, {}, {}}, "the analysis has no trajectory");
+  if (s.kick_index && *s.kick_index >= imu.kicks.size())
+    throw InputError({imu_src, {}, {}}, "there is no kick " + std::to_string(*s.kick_index + 1) +
+                                            "; the analysis has " + std::to_string(imu.kicks.size()) +
+                                            " (numbered from 1)");
+  const VideoKinematics vk = video_kinematics(video, s.video_cutoff_hz);
+
+  KickValidation r;
+  const TimeFit best = choose_kick(imu, video, vk, s, r);
+  const KickMetrics& kick = imu.kicks[r.kick_index];
+  if (s.time_alignment == TimeAlignment::speed_correlation && best.correlation < s.min_correlation)
+    throw InputError({video.side_source, {}, {}},
+                     "the video speed matches " + kick_name(r.kick_index, kick) + " only with correlation " +
+                         num(best.correlation) + " (at least " + num(s.min_correlation) +
+                         " expected): wrong files, wrong view mapping, or the views do not show this kick");
+  if (best.correlation < s.min_correlation)
+    r.warnings.push_back(
+        {"weak_speed_correlation",
+         "the IMU and video speed profiles correlate only with r = " + num(best.correlation) + " at the chosen offset",
+         kick.start_s});
+  const double fit_end = fit_end_s(imu.trajectory, kick, s);
+  check_coverage(video, r.kick_index, kick, fit_end, best.offset_s);
+  if (kick.end_s + best.offset_s > video.t_s.back() + 0.5 / video.rate_hz)
+    r.warnings.push_back({"video_ends_before_kick_end",
+                          "the video ends at IMU " + num(video.t_s.back() - best.offset_s) + " s, before the end of " +
+                              kick_name(r.kick_index, kick) + ": the comparison stops there",
+                          kick.end_s});
+  r.kick_start_s = kick.start_s;
+  r.kick_end_s = kick.end_s;
+  r.time_alignment = s.time_alignment;
+  r.time_offset_s = best.offset_s;
+  r.speed_correlation = best.correlation;
+  r.video_rate_hz = video.rate_hz;
+  r.front_minus_side_s = video.front_minus_side_s;
+  r.front_minus_side_common_m = video.front_minus_side_common_m;
+  r.common_axis_rms_difference_m = video.common_axis_rms_difference_m;
+  r.video_cutoff_hz = s.video_cutoff_hz;
+
+  std::vector<std::uint8_t> rest, fit;
+  sample_common_instants(r, imu.trajectory, kick, vk, s, fit_end, rest, fit);
+  if (r.samples_in_kick < 3)
+    throw InputError({imu_src, {}, {}}, kick_name(r.kick_index, kick) + " has fewer than 3 samples the video covers");
+  align_frames(r, fit, rest, s.origin, kick.start_s);
+  r.fit_end_s = fit_end;
+  r.compared_until_s = r.t_s.back();
+
+  r.imu = metrics_of(r.t_s, r.p_imu_m, r.v_imu_mps, r.in_kick, nullptr);
+  r.video = metrics_of(r.t_s, r.p_video_m, r.v_video_mps, r.in_kick, &r.kick_direction_video);
+  r.peak_speed_error_pct = pct(r.imu.peak_speed_mps, r.video.peak_speed_mps);
+  r.backswing_height_error_pct = pct(r.imu.backswing_height_m, r.video.backswing_height_m);
+  r.path_length_error_pct = pct(r.imu.path_length_m, r.video.path_length_m);
+  check_view_roles(r, s, video.side_source, kick_name(r.kick_index, kick));
+  check_pairing(r, s, video.side_source, kick_name(r.kick_index, kick));
+  compare_over_kick(r);
   return r;
 }
 
