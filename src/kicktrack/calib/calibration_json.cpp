@@ -53,22 +53,8 @@ std::optional<T> get_opt(const json& j, const char* key) {
   return j.at(key).get<T>();
 }
 
-}  // namespace
-
-json to_json(const Calibration& c) {
+json accel_json(const Calibration& c) {
   const double g = c.gravity_mps2;
-  json j;
-  j["kicktrack_calibration"] = c.format_version;
-  j["model"] = c.model;
-  j["source"] = c.source;
-  j["format"] = c.format;
-  j["accel_range_g"] = opt(c.accel_range_g);
-  j["gyro_range_dps"] = opt(c.gyro_range_dps);
-  j["temperature_c"] = opt(c.temperature_c);
-  j["gravity_mps2"] = g;
-  j["correction"] =
-      "a_c = T K (a - bias), T = [[1,0,0],[t_yx,1,0],[t_zx,t_zy,1]], K = diag(scale); "
-      "w_c = gyro matrix (w - gyro bias)";
   json a;
   a["bias_mps2"] = vec(c.accel.bias_mps2);
   a["bias_sigma_mps2"] = vec(c.accel_bias_sigma_mps2);
@@ -86,7 +72,10 @@ json to_json(const Calibration& c) {
     a["paper_L"] = vec(L);
     a["paper_b_g"] = vec(c.accel.bias_mps2.cwiseQuotient(L) / g);
   }
-  j["accel"] = a;
+  return a;
+}
+
+json gyro_json(const Calibration& c) {
   json w;
   w["bias_radps"] = vec(c.gyro_bias_radps);
   w["bias_sigma_radps"] = vec(c.gyro_bias_sigma_radps);
@@ -98,7 +87,43 @@ json to_json(const Calibration& c) {
   w["turns_used"] = c.gyro_turns_used;
   w["turn_residual_rms_before_deg"] = c.gyro_residual_rms_before_rad * kRadToDeg;
   w["turn_residual_rms_after_deg"] = c.gyro_residual_rms_after_rad * kRadToDeg;
-  j["gyro"] = w;
+  return w;
+}
+
+json poses_json(const std::vector<PoseReport>& reports) {
+  json poses = json::array();
+  for (const PoseReport& r : reports) {
+    poses.push_back({{"start_s", r.pose.start_s},
+                     {"end_s", r.pose.end_s},
+                     {"samples", r.pose.count()},
+                     {"accel_mean_mps2", vec(r.pose.accel_mean_mps2)},
+                     {"gyro_mean_radps", vec(r.pose.gyro_mean_radps)},
+                     {"accel_std_mps2", vec(r.pose.accel_std_mps2)},
+                     {"used", r.used},
+                     {"rejected", r.rejected.empty() ? json(nullptr) : json(r.rejected)},
+                     {"residual_before_mps2", r.residual_before_mps2},
+                     {"residual_after_mps2", r.residual_after_mps2}});
+  }
+  return poses;
+}
+
+}  // namespace
+
+json to_json(const Calibration& c) {
+  json j;
+  j["kicktrack_calibration"] = c.format_version;
+  j["model"] = c.model;
+  j["source"] = c.source;
+  j["format"] = c.format;
+  j["accel_range_g"] = opt(c.accel_range_g);
+  j["gyro_range_dps"] = opt(c.gyro_range_dps);
+  j["temperature_c"] = opt(c.temperature_c);
+  j["gravity_mps2"] = c.gravity_mps2;
+  j["correction"] =
+      "a_c = T K (a - bias), T = [[1,0,0],[t_yx,1,0],[t_zx,t_zy,1]], K = diag(scale); "
+      "w_c = gyro matrix (w - gyro bias)";
+  j["accel"] = accel_json(c);
+  j["gyro"] = gyro_json(c);
   j["residual_rms_before_mps2"] = c.residual_rms_before_mps2;
   j["residual_rms_after_mps2"] = c.residual_rms_after_mps2;
   j["residual_noise_floor_mps2"] = c.residual_noise_floor_mps2;
@@ -119,23 +144,10 @@ json to_json(const Calibration& c) {
                           {"gyro_threshold_radps", c.detection.gyro_threshold_radps}};
   j["poses_found"] = c.poses_found;
   j["poses_used"] = c.poses_used;
-  json poses = json::array();
-  for (const PoseReport& r : c.poses) {
-    poses.push_back({{"start_s", r.pose.start_s},
-                     {"end_s", r.pose.end_s},
-                     {"samples", r.pose.count()},
-                     {"accel_mean_mps2", vec(r.pose.accel_mean_mps2)},
-                     {"gyro_mean_radps", vec(r.pose.gyro_mean_radps)},
-                     {"accel_std_mps2", vec(r.pose.accel_std_mps2)},
-                     {"used", r.used},
-                     {"rejected", r.rejected.empty() ? json(nullptr) : json(r.rejected)},
-                     {"residual_before_mps2", r.residual_before_mps2},
-                     {"residual_after_mps2", r.residual_after_mps2}});
-  }
-  j["poses"] = poses;
+  j["poses"] = poses_json(c.poses);
   json warns = json::array();
-  for (const Warning& w2 : c.warnings)
-    warns.push_back({{"code", w2.code}, {"message", w2.message}, {"time_s", opt(w2.time_s)}});
+  for (const Warning& w : c.warnings)
+    warns.push_back({{"code", w.code}, {"message", w.message}, {"time_s", opt(w.time_s)}});
   j["warnings"] = warns;
   return j;
 }

@@ -75,36 +75,39 @@ void CalibrationSimSettings::validate() const {
           what, "error bounds and noise densities must be >= 0");
 }
 
-SimulatedCalibration simulate_calibration(const CalibrationSimSettings& s) {
-  s.validate();
-  sim::Rng rng(s.seed);
-  sim::Rng err_rng(rng.child_seed()), pose_rng(rng.child_seed()), noise_rng(rng.child_seed());
-  SimulatedCalibration out;
-  if (s.errors) {
-    out.errors = *s.errors;
-  } else {
-    SensorErrorsTruth& e = out.errors;
-    e.accel_bias_mps2 = random_vec(err_rng, s.max_accel_bias_mps2);
-    e.accel_scale_error = random_vec(err_rng, s.max_accel_scale_error);
-    e.accel_misalignment_rad = random_misalignment(err_rng, s.max_accel_misalignment_rad);
-    e.gyro_bias_radps = random_vec(err_rng, s.max_gyro_bias_radps);
-    e.gyro_scale_error = random_vec(err_rng, s.max_gyro_scale_error);
-    e.gyro_misalignment_rad = random_misalignment(err_rng, s.max_gyro_misalignment_rad);
-  }
-  out.truth = equivalent_accel_model(out.errors);
+namespace {
 
-  // Pose orientations: rotated Fibonacci lattice of gravity directions, random roll.
+SensorErrorsTruth draw_errors(const CalibrationSimSettings& s, sim::Rng& err_rng) {
+  if (s.errors) return *s.errors;
+  SensorErrorsTruth e;
+  e.accel_bias_mps2 = random_vec(err_rng, s.max_accel_bias_mps2);
+  e.accel_scale_error = random_vec(err_rng, s.max_accel_scale_error);
+  e.accel_misalignment_rad = random_misalignment(err_rng, s.max_accel_misalignment_rad);
+  e.gyro_bias_radps = random_vec(err_rng, s.max_gyro_bias_radps);
+  e.gyro_scale_error = random_vec(err_rng, s.max_gyro_scale_error);
+  e.gyro_misalignment_rad = random_misalignment(err_rng, s.max_gyro_misalignment_rad);
+  return e;
+}
+
+/// Pose orientations: the given gravity directions, or a rotated Fibonacci lattice of them; random roll.
+std::vector<Quat> pose_orientations(const CalibrationSimSettings& s, sim::Rng& pose_rng) {
   const Quat spin = Quat(pose_rng.normal(), pose_rng.normal(), pose_rng.normal(), pose_rng.normal()).normalized();
   std::vector<Vec3> ups = s.up_sensor;
   if (ups.empty())
     for (const Vec3& d : fibonacci_sphere(s.poses)) ups.push_back(spin * d);
+  std::vector<Quat> q_world_sensor;
   for (const Vec3& d : ups) {
     const Vec3 up_sensor = d.normalized();  // world up seen in the sensor frame
     const Quat tilt = Quat::FromTwoVectors(up_sensor, Vec3::UnitZ());
     const Quat yaw(Eigen::AngleAxisd(pose_rng.uniform(-std::numbers::pi, std::numbers::pi), Vec3::UnitZ()));
-    out.q_world_sensor_pose.push_back((yaw * tilt).normalized());
+    q_world_sensor.push_back((yaw * tilt).normalized());
   }
+  return q_world_sensor;
+}
 
+/// The recording: each pose held still, then a minimum-jerk turn to the next; the sensor's errors,
+/// white noise and (with s.quantise) the range's LSB and full scale applied.
+void record_poses(SimulatedCalibration& out, const CalibrationSimSettings& s, sim::Rng& noise_rng) {
   const double dt = 1.0 / s.rate_hz;
   const double g = kStandardGravity_mps2;
   const double sigma_a = s.accel_noise_density_mps2_per_rthz * std::sqrt(0.5 * s.rate_hz);
@@ -154,6 +157,19 @@ SimulatedCalibration simulate_calibration(const CalibrationSimSettings& s) {
       emit(q0 * quat_exp(sv * phi), sdot * phi);
     }
   }
+}
+
+}  // namespace
+
+SimulatedCalibration simulate_calibration(const CalibrationSimSettings& s) {
+  s.validate();
+  sim::Rng rng(s.seed);
+  sim::Rng err_rng(rng.child_seed()), pose_rng(rng.child_seed()), noise_rng(rng.child_seed());
+  SimulatedCalibration out;
+  out.errors = draw_errors(s, err_rng);
+  out.truth = equivalent_accel_model(out.errors);
+  out.q_world_sensor_pose = pose_orientations(s, pose_rng);
+  record_poses(out, s, noise_rng);
   return out;
 }
 
