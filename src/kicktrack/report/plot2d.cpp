@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "kicktrack/report/colours.hpp"
 #include "kicktrack/report/svg_document.hpp"
@@ -36,30 +37,39 @@ struct LegendItem {
   const Band* band_ = nullptr;
 };
 
-/// The ticks of one labelling of an axis: data values and their labels.
-struct AxisTicks {
-  std::vector<double> data;
-  std::vector<std::string> labels;
-};
-
-AxisTicks axis_ticks(const AxisUnits& u, Range data_range, int count) {
-  const Range shown{u.scale * data_range.min + u.offset, u.scale * data_range.max + u.offset};
-  const Ticks t = u.format == AxisUnits::Format::number ? nice_ticks(shown, count) : time_ticks(shown, count);
-  AxisTicks out;
-  for (double v : t.values) {
-    out.data.push_back((v - u.offset) / u.scale);
-    out.labels.push_back(u.format == AxisUnits::Format::number    ? tick_label(v, t.step)
-                         : u.format == AxisUnits::Format::elapsed ? elapsed_label(v)
-                                                                  : clock_label(v, t.step < 60.0));
-  }
-  return out;
-}
-
 std::vector<AxisUnits> variants(const std::vector<AxisUnits>& units, const std::string& label) {
   if (!units.empty()) return units;
   AxisUnits u;
   u.label = label;
   return {u};
+}
+
+/// The x and y ranges of everything drawn (series, spans, reference lines, bands, annotations), padded.
+std::pair<Range, Range> data_ranges(const std::vector<Series>& series, const std::vector<Span>& spans,
+                                    const std::vector<RefLine>& ref_lines, const std::vector<Band>& bands,
+                                    const std::vector<Annotation>& annotations, bool y_include_zero) {
+  Extent ex, ey;
+  for (const auto& s : series) {
+    for (double v : s.x) ex.add(v);
+    for (double v : s.y) ey.add(v);
+  }
+  for (const auto& sp : spans) {
+    ex.add(sp.x0);
+    ex.add(sp.x1);
+  }
+  for (const auto& r : ref_lines) ey.add(r.y);
+  for (const auto& b : bands) {
+    for (double v : b.x) ex.add(v);
+    for (double v : b.lo) ey.add(v);
+    for (double v : b.hi) ey.add(v);
+  }
+  for (const auto& a : annotations) {
+    ex.add(a.x);
+    ey.add(a.y);
+  }
+  if (y_include_zero) ey.add(0.0);
+  return {padded(ex.empty() ? Range{0, 1} : Range{ex.lo, ex.hi}, 0.03),
+          padded(ey.empty() ? Range{0, 1} : Range{ey.lo, ey.hi}, 0.06)};
 }
 
 /// The plot area in px and the data ranges it shows.
@@ -323,31 +333,9 @@ std::string Plot2D::svg() const {
   if (!S.title.empty()) doc.title(S.title);
   const std::vector<LegendItem> items = legend_items(spans_, bands_, series_);  // they decide the top margin
 
-  // --- data extents
-  Extent ex, ey;
-  for (const auto& s : series_) {
-    for (double v : s.x) ex.add(v);
-    for (double v : s.y) ey.add(v);
-  }
-  for (const auto& sp : spans_) {
-    ex.add(sp.x0);
-    ex.add(sp.x1);
-  }
-  for (const auto& r : ref_lines_) ey.add(r.y);
-  for (const auto& b : bands_) {
-    for (double v : b.x) ex.add(v);
-    for (double v : b.lo) ey.add(v);
-    for (double v : b.hi) ey.add(v);
-  }
-  for (const auto& a : annotations_) {
-    ex.add(a.x);
-    ey.add(a.y);
-  }
-  if (S.y_include_zero) ey.add(0.0);
-  Range xr = x_fixed_ ? x_range_ : padded(ex.empty() ? Range{0, 1} : Range{ex.lo, ex.hi}, 0.03);
-  Range yr = y_fixed_ ? y_range_ : padded(ey.empty() ? Range{0, 1} : Range{ey.lo, ey.hi}, 0.06);
-  xr = usable_range(xr);
-  yr = usable_range(yr);
+  const auto [x_data, y_data] = data_ranges(series_, spans_, ref_lines_, bands_, annotations_, S.y_include_zero);
+  Range xr = usable_range(x_fixed_ ? x_range_ : x_data);
+  Range yr = usable_range(y_fixed_ ? y_range_ : y_data);
 
   // --- layout
   const std::vector<AxisUnits> x_variants = variants(S.x_units, S.x_label);

@@ -59,18 +59,6 @@ struct Band {
   std::string css_class;
 };
 
-/// One way of labelling an axis (m/s or km/h; elapsed or clock time), drawn in
-/// its own <g class="css_class"> with its own ticks: the page shows one of them
-/// (its CSS switches them; a standalone SVG shows the first).
-struct AxisUnits {
-  enum class Format { number, elapsed, clock };
-  std::string css_class;  ///< e.g. "u-mps", "u-kmh", "t-elapsed", "t-clock"
-  std::string label;      ///< the axis label with its unit
-  double scale = 1.0;     ///< shown value = scale * data value + offset (scale > 0)
-  double offset = 0.0;
-  Format format = Format::number;  ///< elapsed: m:ss from seconds; clock: HH:MM from seconds after midnight
-};
-
 struct Plot2DSettings {
   std::string id;  ///< unique among the figures of one page
   double width_px = 640.0;

@@ -91,4 +91,17 @@ std::string clock_label(double clock_s, bool seconds) {
                  : fmt::format("{:02d}:{:02d}", s / 3600, (s / 60) % 60);
 }
 
+AxisTicks axis_ticks(const AxisUnits& u, Range data_range, int count) {
+  const Range shown{u.scale * data_range.min + u.offset, u.scale * data_range.max + u.offset};
+  const Ticks t = u.format == AxisUnits::Format::number ? nice_ticks(shown, count) : time_ticks(shown, count);
+  AxisTicks out;
+  for (double v : t.values) {
+    out.data.push_back((v - u.offset) / u.scale);
+    out.labels.push_back(u.format == AxisUnits::Format::number    ? tick_label(v, t.step)
+                         : u.format == AxisUnits::Format::elapsed ? elapsed_label(v)
+                                                                  : clock_label(v, t.step < 60.0));
+  }
+  return out;
+}
+
 }  // namespace kt::report

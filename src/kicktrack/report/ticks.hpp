@@ -1,6 +1,6 @@
 #pragma once
-// "Nice" axis ticks: steps of 1, 2 or 5 times a power of ten (Heckbert, "Nice
-// numbers for graph labels", Graphics Gems, 1990), and their labels.
+// Axis ticks and their labels: "nice" steps of 1, 2 or 5 times a power of ten (Heckbert, "Nice
+// numbers for graph labels", Graphics Gems, 1990), time steps, and an axis's labellings in other units.
 #include <string>
 #include <vector>
 
@@ -37,5 +37,26 @@ Ticks time_ticks(Range r_s, int target_count);
 /// "m:ss" (or "h:mm:ss") of seconds; "HH:MM" (or "HH:MM:SS" when `seconds`) of seconds after midnight.
 std::string elapsed_label(double t_s);
 std::string clock_label(double clock_s, bool seconds);
+
+/// One way of labelling an axis (m/s or km/h; elapsed or clock time), drawn in
+/// its own <g class="css_class"> with its own ticks: the page shows one of them
+/// (its CSS switches them; a standalone SVG shows the first).
+struct AxisUnits {
+  enum class Format { number, elapsed, clock };
+  std::string css_class;  ///< e.g. "u-mps", "u-kmh", "t-elapsed", "t-clock"
+  std::string label;      ///< the axis label with its unit
+  double scale = 1.0;     ///< shown value = scale * data value + offset (scale > 0)
+  double offset = 0.0;
+  Format format = Format::number;  ///< elapsed: m:ss from seconds; clock: HH:MM from seconds after midnight
+};
+
+/// The ticks of one labelling of an axis: data values and their labels.
+struct AxisTicks {
+  std::vector<double> data;
+  std::vector<std::string> labels;
+};
+
+/// About `count` ticks of the labelling `u` over the data range.
+AxisTicks axis_ticks(const AxisUnits& u, Range data_range, int count);
 
 }  // namespace kt::report
