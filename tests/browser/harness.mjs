@@ -90,6 +90,14 @@ export async function openBrowser({ consoleTypes = 'error', viewport = { width: 
   };
 }
 
+/// The checks every page test ends with, however it ended: no console message, no network
+/// request (the page is self-contained); then the browser is closed.
+export async function closeChecked(browser, check) {
+  check(browser.console.length === 0, 'no console message', browser.console.slice(0, 5).join(' | '));
+  check(browser.requests.length === 0, 'no network requests (self-contained page)', browser.requests.join(' '));
+  await browser.close();
+}
+
 /// Opens a local page and waits for its script to set window.ktReady.
 export async function openReport(page, path, timeoutMs = 10000) {
   await page.goto(pathToFileURL(path).href, { waitUntil: 'load' });

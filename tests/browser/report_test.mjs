@@ -9,14 +9,14 @@
 import { mkdirSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 
-import { makeChecker, openBrowser, openReport, parseArguments } from './harness.mjs';
+import { closeChecked, makeChecker, openBrowser, openReport, parseArguments } from './harness.mjs';
 
 const { report, shots: shotsArg, flags } =
   parseArguments('node report_test.mjs REPORT_HTML SCREENSHOT_DIR [--expect-video]');
 const expectVideo = flags.includes('--expect-video');
 const { check, finish } = makeChecker();
 const browser = await openBrowser({ consoleTypes: 'error' });
-const { page, console: consoleErrors, requests } = browser;
+const { page } = browser;
 try {
   await openReport(page, report);
 
@@ -123,9 +123,7 @@ try {
 } catch (e) {
   check(false, 'the page could be driven', String(e && e.stack || e));
 } finally {
-  check(consoleErrors.length === 0, 'no console errors', consoleErrors.join(' | '));
-  check(requests.length === 0, 'no network requests (self-contained page)', requests.join(' '));
-  await browser.close();
+  await closeChecked(browser, check);
 }
 console.log(`screenshots in ${resolve(shotsArg)}`);
 finish('browser');

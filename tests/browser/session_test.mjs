@@ -13,13 +13,13 @@
 import { statSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 
-import { checkNarrowScreens, makeChecker, openBrowser, openReport, parseArguments, textProblems } from './harness.mjs';
+import { checkNarrowScreens, closeChecked, makeChecker, openBrowser, openReport, parseArguments, textProblems } from './harness.mjs';
 
 const { report, shots: shotsArg, value } = parseArguments('node session_test.mjs REPORT_HTML SCREENSHOT_DIR [--min-kicks N]');
 const minKicks = parseInt(value('--min-kicks', '100'), 10);
 const { check, finish } = makeChecker();
 const browser = await openBrowser({ consoleTypes: 'all' });
-const { page, console: messages, requests, loaded } = browser;
+const { page, loaded } = browser;
 const measured = { page_bytes: statSync(report).size };
 try {
   await openReport(page, report, 60000);
@@ -142,9 +142,7 @@ try {
 } catch (e) {
   check(false, 'the page could be driven', String(e && e.stack || e));
 } finally {
-  check(messages.length === 0, 'no console message', messages.slice(0, 5).join(' | '));
-  check(requests.length === 0, 'no network requests', requests.join(' '));
-  await browser.close();
+  await closeChecked(browser, check);
 }
 writeFileSync(join(shotsArg, 'measured.json'), JSON.stringify(measured, null, 2) + '\n');
 finish('browser (session)');

@@ -9,7 +9,7 @@
 // horizontally at 768 px and 390 px.
 import { join } from 'node:path';
 
-import { checkNarrowScreens, makeChecker, openBrowser, openReport, parseArguments, textProblems } from './harness.mjs';
+import { checkNarrowScreens, closeChecked, makeChecker, openBrowser, openReport, parseArguments, textProblems } from './harness.mjs';
 
 const { report, shots, value } =
   parseArguments('node sessions_test.mjs REPORT_HTML SCREENSHOT_DIR --sessions N [--players "A|B|..."]');
@@ -17,7 +17,7 @@ const sessions = parseInt(value('--sessions', '0'), 10);
 const players = value('--players', '').split('|').filter((p) => p);
 const { check, finish } = makeChecker();
 const browser = await openBrowser({ consoleTypes: 'all' });
-const { page, console: messages, requests } = browser;
+const { page } = browser;
 try {
   await openReport(page, report);
   const info = await page.evaluate(() => {
@@ -105,8 +105,6 @@ try {
 } catch (e) {
   check(false, 'the page could be driven', String(e && e.stack || e));
 } finally {
-  check(messages.length === 0, 'no console message', messages.slice(0, 5).join(' | '));
-  check(requests.length === 0, 'no network requests', requests.join(' '));
-  await browser.close();
+  await closeChecked(browser, check);
 }
 finish('browser (sessions)');

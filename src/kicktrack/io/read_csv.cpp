@@ -202,13 +202,8 @@ ImuRecording parse_csv(std::string_view text, const std::string& source, const R
                                         "rather than a time in {}? (see --columns, --time-unit, --rate-hz)",
                                         rec.nominal_rate_hz, to_string(settings.time_unit)),
                             std::nullopt});
-  const AccelUnit accel =
-      resolve_accel_unit(rec, settings.accel_unit, "--accel-unit " + to_string(settings.accel_unit));
-  const GyroUnit gyro = resolve_gyro_unit(rec, settings.gyro_unit, accel);
-  scale_to_si_and_check(rec, accel, gyro, first_row);
-  if (layout.has_high_g)
-    scale_high_g_to_si(rec, settings.high_g_unit == AccelUnit::Auto ? accel : settings.high_g_unit, first_row);
-  set_full_scales(rec, settings);
+  finish_table_values(rec, settings, settings.accel_unit, "--accel-unit " + to_string(settings.accel_unit),
+                      settings.gyro_unit, layout.has_high_g, first_row);
   return rec;
 }
 

@@ -71,6 +71,13 @@ void parse_hex_row(const char* p, const char* e, bool last_line, const HexRowFor
 /// the line for a bad field, a wrong number of fields, or time going backwards.
 void parse_table_rows(Cursor first, const TableLayout& layout, ImuRecording& rec);
 
+/// The last steps of a table reader, after finish_times: the units resolved (declared, or inferred from
+/// the values; `accel_where` names the accelerometer unit's origin for messages), the values scaled to SI
+/// and checked (the high-g channel too, in settings.high_g_unit or else the accelerometer's, when the table
+/// has one), and the full scales of --accel-range-g / --gyro-range-dps.
+void finish_table_values(ImuRecording& rec, const ReadSettings& settings, AccelUnit accel_declared,
+                         const std::string& accel_where, GyroUnit gyro_declared, bool has_high_g, Cursor first_row);
+
 /// "time 1.5 s on this line is before 1.6 s on the previous sample": the
 /// backward-time error, shared by all readers.
 [[noreturn]] void fail_time_backwards(const std::string& source, std::size_t line, double t_s, double prev_s);

@@ -4,6 +4,7 @@
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/io/column_spec.hpp"
+#include "kicktrack/io/recording_checks.hpp"
 
 namespace kt::io::detail {
 
@@ -68,6 +69,16 @@ void parse_table_rows(Cursor c, const TableLayout& layout, ImuRecording& rec) {
     if (layout.has_high_g) rec.high_g_accel_mps2.emplace_back(v[kHax], v[kHay], v[kHaz]);
     ++c.line;
   }
+}
+
+void finish_table_values(ImuRecording& rec, const ReadSettings& settings, AccelUnit accel_declared,
+                         const std::string& accel_where, GyroUnit gyro_declared, bool has_high_g, Cursor first_row) {
+  const AccelUnit accel = resolve_accel_unit(rec, accel_declared, accel_where);
+  const GyroUnit gyro = resolve_gyro_unit(rec, gyro_declared, accel);
+  scale_to_si_and_check(rec, accel, gyro, first_row);
+  if (has_high_g)
+    scale_high_g_to_si(rec, settings.high_g_unit == AccelUnit::Auto ? accel : settings.high_g_unit, first_row);
+  set_full_scales(rec, settings);
 }
 
 }  // namespace kt::io::detail

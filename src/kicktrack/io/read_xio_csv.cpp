@@ -91,9 +91,8 @@ ImuRecording parse_xio_csv(std::string_view text, const std::string& source, con
     fail_at(source, c.line, "x-io header but no data rows; at least one sample expected");
   parse_table_rows(first_row, layout, rec);
   finish_times(rec, settings.rate_hz, settings.gap_warning_periods);
-  resolve_accel_unit(rec, AccelUnit::G, "x-io header 'Accelerometer X (g)'");
-  scale_to_si_and_check(rec, AccelUnit::G, GyroUnit::Dps, first_row);
-  set_full_scales(rec, settings);
+  finish_table_values(rec, settings, AccelUnit::G, "x-io header 'Accelerometer X (g)'", GyroUnit::Dps, false,
+                      first_row);
   return rec;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <regex>
 
 #include "kicktrack/kick/session_info.hpp"
@@ -32,6 +33,28 @@ const char* flag_text(const std::string& flag) {
   if (flag == "foot_speed_above_human_limit") return "speed beyond a human foot";
   if (flag == "sensor_moved") return "sensor moved on the foot";
   return nullptr;
+}
+
+/// The opening of a sortable table of kicks: its class and header cells.
+std::string sortable_table_open(const char* css_class, const std::string& header_cells) {
+  return fmt::format("<div class=\"kt-table-wrap\"><table class=\"{} kt-sortable\"><thead><tr>{}</tr></thead><tbody>\n",
+                     css_class, header_cells);
+}
+
+/// A cell of a table of kicks: its sort value (data-v; none: the cell has no data-v) and its HTML.
+struct Cell {
+  std::optional<std::string> sort;
+  std::string html;
+};
+
+/// A row of a table of kicks: the kick's number (a link that opens it), then the cells.
+std::string kick_row(std::size_t number, bool flagged, const std::vector<Cell>& cells) {
+  std::string h = fmt::format(
+      "<tr data-kick=\"{0}\"{1}><td data-v=\"{0}\"><a href=\"#kick{0}\" class=\"kt-open\" data-kick=\"{0}\">{0}</a></td>",
+      number, flagged ? " class=\"flagged\"" : "");
+  for (const Cell& c : cells)
+    h += c.sort ? "<td data-v=\"" + *c.sort + "\">" + c.html + "</td>" : "<td>" + c.html + "</td>";
+  return h + "</tr>\n";
 }
 
 }  // namespace
@@ -71,13 +94,12 @@ std::string session_header_html(const io::AnalysisDir& a, const ReportSettings& 
 }
 
 std::string kick_table_html(const io::AnalysisDir& a) {
-  std::string h =
-      "<div class=\"kt-table-wrap\"><table class=\"kt-summary kt-sortable\"><thead><tr>"
+  std::string h = sortable_table_open(
+      "kt-summary",
       "<th data-sort=\"num\" aria-sort=\"ascending\">kick</th><th data-sort=\"num\">time</th>"
       "<th data-sort=\"num\">peak speed (<span class=\"u-kmh\">km/h</span><span class=\"u-mps\">m/s</span>)</th>"
       "<th data-sort=\"num\">± (1σ)</th><th data-sort=\"num\">backswing height (m)</th>"
-      "<th data-sort=\"num\">path (m)</th><th data-sort=\"num\">saturated samples</th><th data-sort=\"text\">check</th>"
-      "</tr></thead><tbody>\n";
+      "<th data-sort=\"num\">path (m)</th><th data-sort=\"num\">saturated samples</th><th data-sort=\"text\">check</th>");
   for (std::size_t k = 0; k < a.kicks.size(); ++k) {
     const KickMetrics& m = a.kicks[k];
     std::string flags;
@@ -87,15 +109,15 @@ std::string kick_table_html(const io::AnalysisDir& a) {
         flags += fmt::format("<span class=\"kt-flag\" title=\"{}\">{}</span>", escape(f), escape(t ? t : f.c_str()));
       }
     const double sigma = m.peak_speed_sigma_mps ? *m.peak_speed_sigma_mps : std::nan("");
-    h += fmt::format(
-        "<tr data-kick=\"{0}\"{1}><td data-v=\"{0}\"><a href=\"#kick{0}\" class=\"kt-open\" data-kick=\"{0}\">{0}</a></td>"
-        "<td data-v=\"{2}\">{3}</td><td data-v=\"{4}\">{5}</td><td data-v=\"{6}\">{7}</td><td data-v=\"{8}\">{9}</td>"
-        "<td data-v=\"{10}\">{11}</td><td data-v=\"{12}\">{12}</td><td data-v=\"{13}\">{13}</td></tr>\n",
-        k + 1, flags.empty() ? "" : " class=\"flagged\"", sort_key(m.start_s), time_html(a, m.start_s),
-        sort_key(m.peak_speed_mps), speed_html(m.peak_speed_mps), sort_key(sigma),
-        std::isfinite(sigma) ? speed_html(sigma) : std::string("–"), sort_key(m.backswing_height_m),
-        fixed(m.backswing_height_m, 3), sort_key(m.path_length_m), fixed(m.path_length_m, 2), m.saturated_samples,
-        flags.empty() ? std::string() : flags);
+    const std::string saturated = std::to_string(m.saturated_samples);
+    h += kick_row(k + 1, !flags.empty(),
+                  {{sort_key(m.start_s), time_html(a, m.start_s)},
+                   {sort_key(m.peak_speed_mps), speed_html(m.peak_speed_mps)},
+                   {sort_key(sigma), std::isfinite(sigma) ? speed_html(sigma) : std::string("–")},
+                   {sort_key(m.backswing_height_m), fixed(m.backswing_height_m, 3)},
+                   {sort_key(m.path_length_m), fixed(m.path_length_m, 2)},
+                   {saturated, saturated},
+                   {flags, flags}});
   }
   h += "</tbody>";
   if (a.kicks.size() >= 2) {
@@ -162,12 +184,11 @@ std::string warnings_html(const io::AnalysisDir& a) {
 
 std::string validation_kicks_html(const io::AnalysisDir& a, const ValidationData& v) {
   if (v.per_kick.empty()) return {};
-  std::string h =
-      "<div class=\"kt-table-wrap\"><table class=\"kt-validation-kicks kt-sortable\"><thead><tr>"
+  std::string h = sortable_table_open(
+      "kt-validation-kicks",
       "<th data-sort=\"num\">kick</th><th data-sort=\"num\">peak speed IMU</th><th data-sort=\"num\">video</th>"
       "<th data-sort=\"num\">error (%)</th><th data-sort=\"num\">backswing IMU (m)</th><th data-sort=\"num\">video (m)</th>"
-      "<th data-sort=\"num\">error (%)</th><th data-sort=\"num\">clock offset (s)</th><th data-sort=\"text\">check</th>"
-      "</tr></thead><tbody>\n";
+      "<th data-sort=\"num\">error (%)</th><th data-sort=\"num\">clock offset (s)</th><th data-sort=\"text\">check</th>");
   for (std::size_t i = 0; i < v.per_kick.size(); ++i) {
     const ValidationMetrics& m = v.per_kick[i];
     const std::size_t k = i < v.per_kick_index.size() ? v.per_kick_index[i] : i;
@@ -179,17 +200,15 @@ std::string validation_kicks_html(const io::AnalysisDir& a, const ValidationData
     if (k >= a.kicks.size()) checks.push_back("the analysis has no such kick");
     std::string check;
     for (const auto& c : checks) check += "<span class=\"kt-flag\">" + escape(c) + "</span> ";
-    h += fmt::format(
-        "<tr data-kick=\"{0}\"{1}><td data-v=\"{0}\"><a href=\"#kick{0}\" class=\"kt-open\" data-kick=\"{0}\">{0}</a></td>"
-        "<td data-v=\"{2}\">{3}</td><td data-v=\"{4}\">{5}</td><td data-v=\"{6}\">{7}</td>"
-        "<td data-v=\"{8}\">{9}</td><td data-v=\"{10}\">{11}</td><td data-v=\"{12}\">{13}</td>"
-        "<td data-v=\"{14}\">{15}</td><td>{16}</td></tr>\n",
-        k + 1, checks.empty() ? "" : " class=\"flagged\"", sort_key(num("peak_speed_imu_mps")),
-        speed_html(num("peak_speed_imu_mps")), sort_key(num("peak_speed_video_mps")),
-        speed_html(num("peak_speed_video_mps")), sort_key(ps_err), fixed(ps_err, 1),
-        sort_key(num("backswing_height_imu_m")), fixed(num("backswing_height_imu_m"), 3),
-        sort_key(num("backswing_height_video_m")), fixed(num("backswing_height_video_m"), 3), sort_key(bh_err),
-        fixed(bh_err, 1), sort_key(num("time_offset_s")), fixed(num("time_offset_s"), 3), check);
+    h += kick_row(k + 1, !checks.empty(),
+                  {{sort_key(num("peak_speed_imu_mps")), speed_html(num("peak_speed_imu_mps"))},
+                   {sort_key(num("peak_speed_video_mps")), speed_html(num("peak_speed_video_mps"))},
+                   {sort_key(ps_err), fixed(ps_err, 1)},
+                   {sort_key(num("backswing_height_imu_m")), fixed(num("backswing_height_imu_m"), 3)},
+                   {sort_key(num("backswing_height_video_m")), fixed(num("backswing_height_video_m"), 3)},
+                   {sort_key(bh_err), fixed(bh_err, 1)},
+                   {sort_key(num("time_offset_s")), fixed(num("time_offset_s"), 3)},
+                   {std::nullopt, check}});
   }
   return h + "</tbody></table></div>\n";
 }

@@ -1,20 +1,17 @@
 #pragma once
 // Helpers of the stream tests: simulated recordings, feeding an analyzer,
-// matching live kicks with batch kicks, running the CLI, temporary folders.
-#include <sys/wait.h>
-#include <unistd.h>
-
+// matching live kicks with batch kicks; running the CLI and temporary folders
+// from support/run_cli.hpp.
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kicktrack/pipeline/analyze.hpp"
 #include "kicktrack/sim/simulate.hpp"
 #include "kicktrack/stream/live_analyzer.hpp"
+#include "support/run_cli.hpp"
 
 namespace kt::test {
 
@@ -67,40 +64,6 @@ inline double worst_relative_difference(const KickMetrics& live, const KickMetri
   return w;
 }
 
-struct CliResult {
-  int status = -1;
-  std::string out;
-};
-
-/// Runs a shell command line, stdout and stderr captured together.
-inline CliResult run_shell(const std::string& command_line) {
-  CliResult r;
-  FILE* p = popen((command_line + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
 inline std::string cli() { return KICKTRACK_CLI; }
-
-inline std::string slurp(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-/// A fresh folder for one test of this process.
-inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto d =
-      std::filesystem::temp_directory_path() / ("kicktrack-stream-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
 
 }  // namespace kt::test
