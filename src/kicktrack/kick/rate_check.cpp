@@ -106,10 +106,11 @@ std::vector<Motion> motions_between_rests(const ImuRecording& rec, const std::ve
   const auto min_rest = static_cast<std::size_t>(std::max(2.0, s.min_rest_s * rate_hz));
   const auto window = static_cast<std::size_t>(std::max(2.0, s.rest_window_s * rate_hz));
   std::vector<std::pair<std::size_t, std::size_t>> rests;
-  for_each_run(0, n, [&](std::size_t i) { return still[i] == 1; },
-               [&](std::size_t b, std::size_t e) {
-                 if (e - b >= min_rest) rests.emplace_back(b, e);
-               });
+  for_each_run(
+      0, n, [&](std::size_t i) { return still[i] == 1; },
+      [&](std::size_t b, std::size_t e) {
+        if (e - b >= min_rest) rests.emplace_back(b, e);
+      });
   std::vector<Motion> out;
   for (std::size_t r = 0; r + 1 < rests.size(); ++r) {
     const auto [a_begin, a_end] = rests[r];
@@ -128,11 +129,10 @@ std::vector<Motion> motions_between_rests(const ImuRecording& rec, const std::ve
 
 /// The median stride closure over the motions; nullopt without a stride.
 std::optional<double> median_closure_share(const ImuRecording& rec, const std::vector<std::uint8_t>& still,
-                                           const std::vector<Motion>& motions, double time_factor,
-                                           double gyro_factor, const RateCheckSettings& s) {
+                                           const std::vector<Motion>& motions, double time_factor, double gyro_factor,
+                                           const RateCheckSettings& s) {
   std::vector<double> shares;
-  for (const Motion& m : motions)
-    stride_closures(rec, still, m, time_factor, gyro_factor, s.min_stride_s, shares);
+  for (const Motion& m : motions) stride_closures(rec, still, m, time_factor, gyro_factor, s.min_stride_s, shares);
   if (shares.empty()) return std::nullopt;
   return median(std::move(shares));
 }

@@ -33,15 +33,15 @@
 namespace kt {
 
 struct RateCheckSettings {
-  double min_rest_s = 0.25;         ///< a rest that gives the gyro bias lasts at least this, s
-  double rest_window_s = 0.5;       ///< still samples averaged at the end of that rest, s
-  double max_motion_s = 30.0;       ///< longer spans between rests are not compared, s
-  double min_stride_s = 0.2;        ///< a motion between still samples shorter than this (as read) is left out, s
-  std::size_t min_strides = 1;      ///< motions needed before the rate is judged
-  double max_closure_share = 0.5;   ///< median |v_end| / max |v| as read above which the rate is suspect
-  double max_fit_share = 0.15;      ///< a slip explains the data when its median is under this ...
-  double fit_ratio = 0.25;          ///< ... and under this fraction of the median as read
-  void validate() const;            ///< throws kt::InputError naming the field
+  double min_rest_s = 0.25;        ///< a rest that gives the gyro bias lasts at least this, s
+  double rest_window_s = 0.5;      ///< still samples averaged at the end of that rest, s
+  double max_motion_s = 30.0;      ///< longer spans between rests are not compared, s
+  double min_stride_s = 0.2;       ///< a motion between still samples shorter than this (as read) is left out, s
+  std::size_t min_strides = 1;     ///< motions needed before the rate is judged
+  double max_closure_share = 0.5;  ///< median |v_end| / max |v| as read above which the rate is suspect
+  double max_fit_share = 0.15;     ///< a slip explains the data when its median is under this ...
+  double fit_ratio = 0.25;         ///< ... and under this fraction of the median as read
+  void validate() const;           ///< throws kt::InputError naming the field
 };
 
 struct RateCheckResult {
