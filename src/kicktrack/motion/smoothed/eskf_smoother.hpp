@@ -88,6 +88,16 @@ struct BridgedNoise {
   double sigma = 0.0;
 };
 
+/// The reported speed sigma of every motion (the samples between still phases, `stationary` 0) with
+/// clipped accelerometer samples: sigma = hypot(sigma, fraction x A), A = sum over the motion's
+/// samples with an accelerometer axis clipped (`saturated`) and not filled from the high-g channel
+/// of the largest full scale among those axes x dt_s (m/s: the clipped area, the rail's level times
+/// the time spent on it; SmoothedNoise::saturation_clip_speed_sigma_fraction). Nothing changes in a
+/// motion without such samples.
+void widen_speed_sigma_for_clips(const std::vector<SaturationMask>& saturated, const HighGFill& high_g,
+                                 const std::vector<std::uint8_t>& stationary, const Vec3& accel_full_scale_mps2,
+                                 double fraction, double dt_s, std::vector<double>& speed_sigma_mps);
+
 /// `stationary`: StillKind per sample (stationary/shoe_detector.hpp);
 /// `bridged`: sorted by sample (may be empty).
 SmoothedTrack eskf_smooth(const ImuRecording& rec, const std::vector<std::uint8_t>& stationary,

@@ -53,6 +53,7 @@ void SmoothedNoise::validate() const {
   require_non_negative(saturation_bridged_excess_fraction, kSettingsName, "saturation_bridged_excess_fraction");
   require_non_negative(saturation_bridged_relative, kSettingsName, "saturation_bridged_relative");
   require_non_negative(saturation_bridged_sigma_scale, kSettingsName, "saturation_bridged_sigma_scale");
+  require_non_negative(saturation_clip_speed_sigma_fraction, kSettingsName, "saturation_clip_speed_sigma_fraction");
   require_non_negative(level_ground_sigma_m, kSettingsName, "level_ground_sigma_m");
   require(velocity_noise_batch >= 0, kSettingsName, "velocity_noise_batch must be >= 0");
   require(velocity_noise_min_scale > 0.0 && velocity_noise_max_scale >= velocity_noise_min_scale &&
@@ -121,6 +122,36 @@ std::vector<BridgedNoise> bridged_noise(const ImuRecording& rec, const Saturatio
                    [](const BridgedNoise& a, const BridgedNoise& b) { return a.sample < b.sample; });
   return out;
 }
+
+}  // namespace
+
+void widen_speed_sigma_for_clips(const std::vector<SaturationMask>& saturated, const HighGFill& high_g,
+                                 const std::vector<std::uint8_t>& stationary, const Vec3& accel_full_scale_mps2,
+                                 double fraction, double dt_s, std::vector<double>& speed_sigma_mps) {
+  const std::size_t n = speed_sigma_mps.size();
+  if (fraction <= 0.0 || saturated.size() != n || stationary.size() != n) return;
+  for (std::size_t i = 0; i < n;) {
+    if (stationary[i] != 0) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    double area_mps = 0.0;  // the motion's clipped area
+    for (; end < n && stationary[end] == 0; ++end) {
+      SaturationMask clipped = saturated[end] & kAccelSaturationBits;
+      if (end < high_g.filled.size()) clipped &= static_cast<SaturationMask>(~high_g.filled[end]);
+      double level_mps2 = 0.0;
+      for (int a = 0; a < 3; ++a)
+        if (clipped & saturation_bit(a)) level_mps2 = std::max(level_mps2, accel_full_scale_mps2[a]);
+      area_mps += level_mps2 * dt_s;
+    }
+    if (area_mps > 0.0)
+      for (std::size_t k = i; k < end; ++k) speed_sigma_mps[k] = std::hypot(speed_sigma_mps[k], fraction * area_mps);
+    i = end;
+  }
+}
+
+namespace {
 
 Warning saturation_warning(const ImuRecording& rec, const std::vector<SaturationMask>& saturated,
                            const SaturationBridgeResult& bridge, const HighGFill& high_g) {
@@ -297,6 +328,9 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
   shoe = ShoeResult{};  // its per-sample statistics are not needed further (peak memory)
   SmoothedTrack track = eskf_smooth(imu, still.stationary, f.noisy, full_scale, alignment, rate_hz, settings,
                                     bridged_noise(rec, f.bridge, f.high_g, full_scale, settings.noise));
+  widen_speed_sigma_for_clips(out.saturated, f.high_g, track.stationary, full_scale.accel_mps2,
+                              settings.noise.saturation_clip_speed_sigma_fraction, 1.0 / rate_hz,
+                              track.speed_sigma_mps);
   // The state at each sample's true instant (sample_timing.hpp): the integration ends each
   // interval at its time stamp, the centre of an instant sample's interval is half a sample earlier.
   if (rec.sample_timing == SampleTiming::Instant) to_sample_instants(track.trajectory);

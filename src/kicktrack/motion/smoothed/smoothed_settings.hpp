@@ -75,6 +75,15 @@ struct SmoothedNoise {
   /// carried to the run, saturation_bridge.hpp); the filter uses
   /// hypot(this x that sigma, saturation_bridged_relative x |bridged - recorded|).
   double saturation_bridged_sigma_scale = 1.0;
+  /// 1-sigma of the speed a clip leaves unknown after the bridge, per m/s of
+  /// clipped area (dimensionless): in every motion (the samples between two still
+  /// phases) with clipped accelerometer samples not filled from a high-g channel,
+  /// the reported speed sigma becomes hypot(the smoother's, this x A), A = sum over
+  /// those samples of the clip level (full scale) x dt, m/s. The smoother's own sigma
+  /// treats a bridged sample's error as white noise that the zero velocity after the
+  /// kick largely cancels; the bridge's error is one error per run
+  /// (docs/clipping-and-timing.md). Only the reported sigmas change; 0 = off.
+  double saturation_clip_speed_sigma_fraction = 0.08;
   /// Level ground, m: at the first block of every still phase after a motion
   /// the sensor's height is measured to be the first rest's, with this 1-sigma
   /// (0 turns it off: stairs, slopes).

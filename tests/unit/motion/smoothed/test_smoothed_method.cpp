@@ -197,6 +197,47 @@ TEST(SmoothedMethod, SaturationIsReportedAndBridged) {
   EXPECT_LT(eb.peak_speed_rel, 0.5 * ep.peak_speed_rel);
 }
 
+// The reported peak-speed sigma of a clipped kick grows with its clipped area: it is
+// hypot(the smoother's, saturation_clip_speed_sigma_fraction x A), A = the clipped samples'
+// full scale x dt (one motion here); harder kicks on the same sensor clip longer. An
+// unclipped kick keeps the smoother's sigma, and the speeds stay as they are.
+TEST(SmoothedMethod, ClippedKickSigmaGrowsWithTheClippedArea) {
+  const SmoothedSettings settings;
+  SmoothedSettings off;
+  off.noise.saturation_clip_speed_sigma_fraction = 0.0;
+  const double fraction = settings.noise.saturation_clip_speed_sigma_fraction;
+  double previous_sigma = 0.0, previous_area = 0.0;
+  for (const double displacement_m : {0.0, 2.0, 3.0, 4.5}) {
+    AnalyticMotion m;
+    m.displacement_m = Vec3(displacement_m == 0.0 ? 3.0 : displacement_m, 0.5, 0.0);
+    m.rotation_rad = 0.5;
+    ImuRecording rec = m.record();
+    const double fs = displacement_m == 0.0 ? 1000.0 : 30.0;  // 0: a range no sample reaches
+    rec.accel_full_scale_mps2 = fs;
+    for (auto& a : rec.accel_mps2) a = a.cwiseMax(-fs).cwiseMin(fs);
+    const Reconstruction on = reconstruct_smoothed(rec, settings), plain = reconstruct_smoothed(rec, off);
+    ASSERT_EQ(on.trajectory.v_world_mps, plain.trajectory.v_world_mps);
+    std::size_t peak = 0;
+    for (std::size_t k = 0; k < on.trajectory.size(); ++k)
+      if (on.trajectory.v_world_mps[k].norm() > on.trajectory.v_world_mps[peak].norm()) peak = k;
+    double area_mps = 0.0;
+    for (const SaturationMask s : on.saturated)
+      area_mps += (s & kAccelSaturationBits) ? fs * (rec.t_s[1] - rec.t_s[0]) : 0.0;
+    const double expected = std::hypot(plain.speed_sigma_mps[peak], fraction * area_mps);
+    EXPECT_NEAR(on.speed_sigma_mps[peak], expected, 1e-9 * expected) << "displacement " << displacement_m;
+    if (displacement_m == 0.0) {
+      EXPECT_EQ(area_mps, 0.0);
+      EXPECT_EQ(on.speed_sigma_mps, plain.speed_sigma_mps);
+    } else {
+      EXPECT_GT(area_mps, previous_area) << "displacement " << displacement_m;
+      EXPECT_GT(on.speed_sigma_mps[peak], previous_sigma + 0.5 * fraction * (area_mps - previous_area))
+          << "displacement " << displacement_m;
+    }
+    previous_sigma = on.speed_sigma_mps[peak];
+    previous_area = area_mps;
+  }
+}
+
 TEST(SmoothedMethod, RepeatedTimestampsAndGapsAreHandled) {
   AnalyticMotion m;
   m.rate_hz = 400.0;
