@@ -298,6 +298,79 @@ void run(const AnalyzeOptions& o_in) {
   throw InputError({}, msg);
 }
 
+/// The paper method's settings (--paper-*), in their help group.
+void add_paper_options(CLI::App* cmd, PaperSettings& p) {
+  const std::map<std::string, ThresholdMode> modes{{"per-axis", ThresholdMode::PerAxis}, {"norm", ThresholdMode::Norm}};
+  const std::map<std::string, VelocityThresholdUse> uses{{"position", VelocityThresholdUse::PositionInput},
+                                                         {"velocity", VelocityThresholdUse::VelocityState},
+                                                         {"off", VelocityThresholdUse::Off}};
+  const std::map<std::string, LevellingFormula> lev{{"exact", LevellingFormula::Exact},
+                                                    {"paper", LevellingFormula::PaperEq8}};
+  const char* g = "Paper method (--method paper)";
+  cmd->add_option("--paper-gravity-window-s", p.gravity_window_s,
+                  "gravity = mean of the first seconds (500 samples at 100 Hz)")
+      ->capture_default_str()
+      ->group(g);
+  cmd->add_option("--paper-accel-deadband-mps2", p.accel_deadband_mps2, "acceleration dead-band")
+      ->capture_default_str()
+      ->group(g);
+  cmd->add_option("--paper-deadband-mode", p.deadband_mode, "dead-band and velocity threshold per axis or on the norm")
+      ->transform(CLI::CheckedTransformer(modes))
+      ->group(g);
+  cmd->add_option("--paper-reset-samples", p.reset_after_zero_samples,
+                  "zero-acceleration samples (at 100 Hz) before the velocity reset")
+      ->capture_default_str()
+      ->group(g);
+  cmd->add_option("--paper-velocity-threshold-mps", p.velocity_threshold_mps, "velocity threshold")
+      ->capture_default_str()
+      ->group(g);
+  cmd->add_option(
+         "--paper-velocity-threshold-use", p.velocity_threshold_use,
+         "what the velocity threshold acts on: position (input of the position integral), velocity (state), off")
+      ->transform(CLI::CheckedTransformer(uses))
+      ->group(g);
+  cmd->add_option("--paper-levelling", p.levelling, "eq. (8) as printed (paper) or four-quadrant (exact)")
+      ->transform(CLI::CheckedTransformer(lev))
+      ->group(g);
+}
+
+/// The default method's settings (--smoothed-*), in their help group.
+void add_smoothed_options(CLI::App* cmd, SmoothedSettings& sm) {
+  const char* sg = "Default method (--method smoothed, docs/method-smoothed.md)";
+  cmd->add_option("--smoothed-level-ground-sigma-m", sm.noise.level_ground_sigma_m,
+                  "1-sigma of the level-ground prior (the sensor is back at the first rest's height in every still "
+                  "phase); 0 turns it off: stairs, slopes, a raised surface")
+      ->capture_default_str()
+      ->group(sg);
+}
+
+/// The kick detection rules (--kick-*), in their help group.
+void add_kick_options(CLI::App* cmd, KickSettings& k) {
+  const char* kg = "Kick detection";
+  cmd->add_option("--kick-min-peak-speed-mps", k.min_peak_speed_mps,
+                  "a motion is a kick when its peak speed reaches this")
+      ->capture_default_str()
+      ->group(kg);
+  cmd->add_option("--kick-min-backswing-height-m", k.min_backswing_height_m,
+                  "... and its backswing lifts the foot this high above the rest height")
+      ->capture_default_str()
+      ->group(kg);
+  cmd->add_option("--kick-min-peak-to-mean-speed", k.min_peak_to_mean_speed,
+                  "... and its peak speed is this many times the foot's mean horizontal speed over it (a running "
+                  "stride: 2-3.4)")
+      ->capture_default_str()
+      ->group(kg);
+  cmd->add_option("--kick-min-peak-over-next-motion", k.min_peak_over_next_motion,
+                  "... and, when it runs on through a running stance, its peak speed is this many times the next "
+                  "motion's (0: not required)")
+      ->capture_default_str()
+      ->group(kg);
+  cmd->add_option("--kick-min-backswing-m", k.min_backswing_retreat_m,
+                  "... and the foot first moves back by this (0: not required)")
+      ->capture_default_str()
+      ->group(kg);
+}
+
 }  // namespace
 
 void add_analyze_command(CLI::App& app) {
@@ -341,72 +414,9 @@ void add_analyze_command(CLI::App& app) {
       ->check(CLI::Range(0u, 1024u));
   add_reader_options(cmd, o->read);
 
-  PaperSettings& p = o->analyze.method.paper;
-  const std::map<std::string, ThresholdMode> modes{{"per-axis", ThresholdMode::PerAxis}, {"norm", ThresholdMode::Norm}};
-  const std::map<std::string, VelocityThresholdUse> uses{{"position", VelocityThresholdUse::PositionInput},
-                                                         {"velocity", VelocityThresholdUse::VelocityState},
-                                                         {"off", VelocityThresholdUse::Off}};
-  const std::map<std::string, LevellingFormula> lev{{"exact", LevellingFormula::Exact},
-                                                    {"paper", LevellingFormula::PaperEq8}};
-  const char* g = "Paper method (--method paper)";
-  cmd->add_option("--paper-gravity-window-s", p.gravity_window_s,
-                  "gravity = mean of the first seconds (500 samples at 100 Hz)")
-      ->capture_default_str()
-      ->group(g);
-  cmd->add_option("--paper-accel-deadband-mps2", p.accel_deadband_mps2, "acceleration dead-band")
-      ->capture_default_str()
-      ->group(g);
-  cmd->add_option("--paper-deadband-mode", p.deadband_mode, "dead-band and velocity threshold per axis or on the norm")
-      ->transform(CLI::CheckedTransformer(modes))
-      ->group(g);
-  cmd->add_option("--paper-reset-samples", p.reset_after_zero_samples,
-                  "zero-acceleration samples (at 100 Hz) before the velocity reset")
-      ->capture_default_str()
-      ->group(g);
-  cmd->add_option("--paper-velocity-threshold-mps", p.velocity_threshold_mps, "velocity threshold")
-      ->capture_default_str()
-      ->group(g);
-  cmd->add_option(
-         "--paper-velocity-threshold-use", p.velocity_threshold_use,
-         "what the velocity threshold acts on: position (input of the position integral), velocity (state), off")
-      ->transform(CLI::CheckedTransformer(uses))
-      ->group(g);
-  cmd->add_option("--paper-levelling", p.levelling, "eq. (8) as printed (paper) or four-quadrant (exact)")
-      ->transform(CLI::CheckedTransformer(lev))
-      ->group(g);
-
-  SmoothedSettings& sm = o->analyze.method.smoothed;
-  const char* sg = "Default method (--method smoothed, docs/method-smoothed.md)";
-  cmd->add_option("--smoothed-level-ground-sigma-m", sm.noise.level_ground_sigma_m,
-                  "1-sigma of the level-ground prior (the sensor is back at the first rest's height in every still "
-                  "phase); 0 turns it off: stairs, slopes, a raised surface")
-      ->capture_default_str()
-      ->group(sg);
-
-  KickSettings& k = o->analyze.kicks;
-  const char* kg = "Kick detection";
-  cmd->add_option("--kick-min-peak-speed-mps", k.min_peak_speed_mps,
-                  "a motion is a kick when its peak speed reaches this")
-      ->capture_default_str()
-      ->group(kg);
-  cmd->add_option("--kick-min-backswing-height-m", k.min_backswing_height_m,
-                  "... and its backswing lifts the foot this high above the rest height")
-      ->capture_default_str()
-      ->group(kg);
-  cmd->add_option("--kick-min-peak-to-mean-speed", k.min_peak_to_mean_speed,
-                  "... and its peak speed is this many times the foot's mean horizontal speed over it (a running "
-                  "stride: 2-3.4)")
-      ->capture_default_str()
-      ->group(kg);
-  cmd->add_option("--kick-min-peak-over-next-motion", k.min_peak_over_next_motion,
-                  "... and, when it runs on through a running stance, its peak speed is this many times the next "
-                  "motion's (0: not required)")
-      ->capture_default_str()
-      ->group(kg);
-  cmd->add_option("--kick-min-backswing-m", k.min_backswing_retreat_m,
-                  "... and the foot first moves back by this (0: not required)")
-      ->capture_default_str()
-      ->group(kg);
+  add_paper_options(cmd, o->analyze.method.paper);
+  add_smoothed_options(cmd, o->analyze.method.smoothed);
+  add_kick_options(cmd, o->analyze.kicks);
   cmd->callback([o] { run(*o); });
 }
 
