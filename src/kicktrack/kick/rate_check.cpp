@@ -65,31 +65,32 @@ void stride_closures(const ImuRecording& rec, const std::vector<std::uint8_t>& s
     v.setZero();
     peak_mps = stride_s = 0.0;
   };
+  Vec3 f_world = q * rec.accel_mps2[m.rest_a_end];  // the specific force at sample i in the world frame
   for (std::size_t i = m.rest_a_end; i < m.rest_b_begin; ++i) {
     const double dt_read = rec.t_s[i + 1] - rec.t_s[i];
     const double dt = time_factor * dt_read;
-    const Vec3 w = rec.gyro_radps[i] - m.bias_radps;
-    const Vec3 phi = gyro_factor * w * dt;
+    const Vec3 phi = gyro_factor * (rec.gyro_radps[i] - m.bias_radps) * dt;
     const double angle = phi.norm();
-    Eigen::Quaterniond q_next =
-        angle > 0.0 ? (q * Eigen::Quaterniond(Eigen::AngleAxisd(angle, phi / angle))).normalized() : q;
+    const Eigen::Quaterniond step =
+        angle > 0.0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, phi / angle)) : Eigen::Quaterniond::Identity();
     if (still[i] == 1) {
       close_stride();
       stance_sum += rec.accel_mps2[i];
       ++stance_n;
-    } else {
-      if (stance_n > 0) {  // re-level on the stance just left: each stride starts level
-        q = Eigen::Quaterniond::FromTwoVectors(stance_sum / static_cast<double>(stance_n), Vec3::UnitZ());
-        q_next = angle > 0.0 ? (q * Eigen::Quaterniond(Eigen::AngleAxisd(angle, phi / angle))).normalized() : q;
-        stance_sum.setZero();
-        stance_n = 0;
-      }
-      const Vec3 f_world = 0.5 * (q * rec.accel_mps2[i] + q_next * rec.accel_mps2[i + 1]);
-      v += (f_world - g * Vec3::UnitZ()) * dt;
+    } else if (stance_n > 0) {  // re-level on the stance just left: each stride starts level
+      q = Eigen::Quaterniond::FromTwoVectors(stance_sum / static_cast<double>(stance_n), Vec3::UnitZ());
+      f_world = q * rec.accel_mps2[i];
+      stance_sum.setZero();
+      stance_n = 0;
+    }
+    q = (q * step).normalized();
+    const Vec3 f_world_next = q * rec.accel_mps2[i + 1];
+    if (still[i] != 1) {
+      v += (0.5 * (f_world + f_world_next) - g * Vec3::UnitZ()) * dt;
       peak_mps = std::max(peak_mps, v.norm());
       stride_s += std::max(dt_read, 0.0);
     }
-    q = q_next;
+    f_world = f_world_next;
   }
   close_stride();
 }
@@ -127,14 +128,13 @@ std::vector<Motion> motions_between_rests(const ImuRecording& rec, const std::ve
   return out;
 }
 
-/// The median stride closure over the motions; nullopt without a stride.
-std::optional<double> median_closure_share(const ImuRecording& rec, const std::vector<std::uint8_t>& still,
-                                           const std::vector<Motion>& motions, double time_factor, double gyro_factor,
-                                           const RateCheckSettings& s) {
+/// The stride closures of every motion (see stride_closures).
+std::vector<double> closure_shares(const ImuRecording& rec, const std::vector<std::uint8_t>& still,
+                                   const std::vector<Motion>& motions, double time_factor, double gyro_factor,
+                                   const RateCheckSettings& s) {
   std::vector<double> shares;
   for (const Motion& m : motions) stride_closures(rec, still, m, time_factor, gyro_factor, s.min_stride_s, shares);
-  if (shares.empty()) return std::nullopt;
-  return median(std::move(shares));
+  return shares;
 }
 
 }  // namespace
@@ -157,8 +157,7 @@ RateCheckResult check_rate_against_rests(const ImuRecording& rec, const std::vec
   s.validate();
   RateCheckResult out;
   const std::vector<Motion> motions = motions_between_rests(rec, still, s);
-  std::vector<double> as_read;
-  for (const Motion& m : motions) stride_closures(rec, still, m, 1.0, 1.0, s.min_stride_s, as_read);
+  std::vector<double> as_read = closure_shares(rec, still, motions, 1.0, 1.0, s);
   out.strides = as_read.size();
   if (as_read.empty()) return out;
   out.median_closure_share = median(std::move(as_read));
@@ -166,7 +165,8 @@ RateCheckResult check_rate_against_rests(const ImuRecording& rec, const std::vec
   double best = *out.median_closure_share;
   const Slip* best_slip = nullptr;
   for (const Slip& slip : kSlips) {
-    const double med = median_closure_share(rec, still, motions, slip.time_factor, slip.gyro_factor, s).value_or(1.0);
+    std::vector<double> shares = closure_shares(rec, still, motions, slip.time_factor, slip.gyro_factor, s);
+    const double med = shares.empty() ? 1.0 : median(std::move(shares));
     if (med < best) {
       best = med;
       best_slip = &slip;
