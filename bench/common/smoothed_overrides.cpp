@@ -67,6 +67,7 @@ const Field kFields[] = {
     KT_NOISE_FIELD(gyro_bias_sigma_floor_radps),
     KT_NOISE_FIELD(zupt_sigma_mps),
     KT_NOISE_FIELD(zupt_lever_arm_m),
+    KT_NOISE_FIELD(zupt_contact_height_m),
     KT_NOISE_FIELD(zaru_sigma_radps),
     KT_NOISE_FIELD(zaru_min_still_s),
     KT_NOISE_FIELD(zaru_gate_chi2),

@@ -116,6 +116,17 @@ VecN<N> update_block(MatN<N>& P, int idx, const Vec3& y, double sigma) {
   return dx;
 }
 
+/// Kalman update with a 3-vector measurement y = H dx (1-sigma `sigma` on each axis).
+template <int N>
+VecN<N> update_rows(MatN<N>& P, const Eigen::Matrix<double, 3, N>& H, const Vec3& y, double sigma) {
+  const Eigen::Matrix<double, N, 3> PHt = P * H.transpose();
+  const Mat3 S = H * PHt + sigma * sigma * Mat3::Identity();
+  const Eigen::Matrix<double, N, 3> K = PHt * S.inverse();
+  P.noalias() -= K.lazyProduct(PHt.transpose());
+  P = 0.5 * (P + P.transpose()).eval();
+  return K * y;
+}
+
 /// Kalman update with a scalar measurement y = h^T dx (1-sigma `sigma`).
 template <int N>
 VecN<N> update_linear(MatN<N>& P, const VecN<N>& h, double y, double sigma) {

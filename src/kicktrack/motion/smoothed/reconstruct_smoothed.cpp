@@ -46,6 +46,7 @@ void SmoothedNoise::validate() const {
   require_positive(gyro_bias_sigma_floor_radps, kSettingsName, "gyro_bias_sigma_floor_radps");
   require_positive(zupt_sigma_mps, kSettingsName, "zupt_sigma_mps");
   require_non_negative(zupt_lever_arm_m, kSettingsName, "zupt_lever_arm_m");
+  require_non_negative(zupt_contact_height_m, kSettingsName, "zupt_contact_height_m");
   require_positive(zaru_sigma_radps, kSettingsName, "zaru_sigma_radps");
   require_non_negative(zaru_min_still_s, kSettingsName, "zaru_min_still_s");
   require_non_negative(zaru_gate_chi2, kSettingsName, "zaru_gate_chi2");

@@ -53,6 +53,12 @@ struct SmoothedNoise {
   /// ... plus |w| * this lever arm, m: a planted foot rolling about its ground
   /// contact at rate w moves the sensor at |w x r|.
   double zupt_lever_arm_m = 0.1;
+  /// Height of the sensor above the ground contact of the foot, m: a foot on the
+  /// ground that rolls at rate w (world frame) about its contact point moves the
+  /// sensor at w x (0, 0, h), which the zero-velocity update measures (the
+  /// contact's unknown place along the sole stays in zupt_lever_arm_m). 0: the
+  /// update measures zero velocity.
+  double zupt_contact_height_m = 0.1;
   /// Zero-angular-rate update 1-sigma per update (block mean of the gyro), rad/s.
   double zaru_sigma_radps = 5.0e-3;
   /// Zero-angular-rate updates only in still phases at least this long, s.

@@ -1,6 +1,14 @@
 #pragma once
 // The updates of the filter of eskf_smoother.hpp at the end of a still block:
-//   ZUPT  y = -v_nom,                H on dv,   R = zupt_sigma^2 I
+//   ZUPT  y = w_world x h e_z - v_nom,   H = [I on dv, -h [e_z]x R(q_nom) on db_g],
+//         R = zupt_sigma^2 I
+//         (w_world = R(q_nom) (I - Mg)(mean gyro - b_g): a foot on the ground rolls
+//         about its contact point, h = zupt_contact_height_m below the sensor; the
+//         instantaneous centre of a rolling body is its contact point, so the sensor
+//         moves at w x (p_sensor - p_contact); the contact's place along the sole,
+//         heel to toe, is unknown and zero on average, it widens the sigma:
+//         zupt_sigma = hypot(zupt_sigma_mps, zupt_lever_arm_m |w|). A gyro bias error
+//         db_g reads as a roll, hence its column in H.)
 //   ZARU  y = mean(gyro) - b_g,nom,  H on db_g, R = zaru_sigma^2 I
 //         (rests of at least zaru_min_still_s, when y passes the chi-square gate)
 //   level ground  y = -p_nom,z,      H on dp_z, R = level_ground_sigma^2
@@ -81,13 +89,26 @@ StillCorrection<state_size(NA, NG)> still_update(Nominal& x, MatN<state_size(NA,
   constexpr int N = state_size(NA, NG), kG = gyro_index(NA);
   StillCorrection<N> c;
   const double per_step = 1.0 / std::sqrt(std::max(1.0, b.length_samples / b.block_samples));
-  const double zupt_sigma =
-      per_step * std::hypot(nz.zupt_sigma_mps, nz.zupt_lever_arm_m * (b.gyro_mean_radps - x.bg).norm());
+  Vec3 rate_radps = b.gyro_mean_radps - x.bg;
+  if constexpr (NG == kBiasAndMatrix) rate_radps -= x.Mg * rate_radps;
+  const double zupt_sigma = per_step * std::hypot(nz.zupt_sigma_mps, nz.zupt_lever_arm_m * rate_radps.norm());
+  // The rolling foot's sensor velocity, w_world x (0, 0, h).
+  const Vec3 v_roll_mps = (x.q * rate_radps).cross(Vec3(0.0, 0.0, nz.zupt_contact_height_m));
+  const Vec3 y_zupt = v_roll_mps - x.v;
   if (nz.velocity_noise_batch > 0 && b.first_of_still && b.after_motion && !b.candidate_stance) {
     const Mat3 S = P.template block<3, 3>(kV, kV) + zupt_sigma * zupt_sigma * Mat3::Identity();
-    adaptation.add(x.v.dot(S.ldlt().solve(x.v)) / 3.0, nz);
+    adaptation.add(y_zupt.dot(S.ldlt().solve(y_zupt)) / 3.0, nz);
   }
-  c.dx = update_block<N>(P, kV, -x.v, zupt_sigma);
+  if (nz.zupt_contact_height_m > 0.0) {
+    Eigen::Matrix<double, 3, N> H = Eigen::Matrix<double, 3, N>::Zero();
+    H.template middleCols<3>(kV).setIdentity();
+    Mat3 ez_cross;
+    ez_cross << 0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+    H.template middleCols<3>(kG) = -nz.zupt_contact_height_m * ez_cross * x.q.toRotationMatrix();
+    c.dx = update_rows<N>(P, H, y_zupt, zupt_sigma);
+  } else {
+    c.dx = update_block<N>(P, kV, y_zupt, zupt_sigma);
+  }
   inject<NA, NG>(x, c.dx);
   const Vec3 y_zaru = b.gyro_mean_radps - x.bg;
   const double s_zaru = per_step * nz.zaru_sigma_radps;

@@ -67,7 +67,9 @@ TEST(SmoothedReal, GaitmapStrideLengthMatchesMocap) {
     real::compare_strides(r.trajectory, mocap, strides, left, e);
   }
   ASSERT_GE(e.length_error_m.size(), 50u);
-  EXPECT_LT(std::abs(real::mean(e.length_error_m)), 0.05);
+  // -0.006 m measured; zero-velocity updates that ignore the foot's roll about its
+  // contact shorten every stride (-0.016 m).
+  EXPECT_LT(std::abs(real::mean(e.length_error_m)), 0.012);
   EXPECT_LT(real::stddev(e.length_error_m), 0.05);
   EXPECT_LT(std::abs(real::mean(e.clearance_error_m)), 0.05);
 }
@@ -84,11 +86,11 @@ namespace {
 // Bounds at the measured error plus ~40 % (bench_real prints the table); the
 // runs need the running-stance detection (without it 2.0-9.1 m).
 TEST(SmoothedReal, PyshoeViconWalksAndRunsFollowVicon) {
-  const std::map<std::string, double> bound_m = {{"2017-12-15-17-59-19", 0.08}, {"2017-12-15-17-59-50", 0.19},
-                                                 {"2017-12-15-18-00-13", 0.07}, {"2017-12-15-18-00-40", 0.18},
-                                                 {"2017-12-15-18-01-18", 0.15}, {"2017-12-15-18-01-51", 0.18},
-                                                 {"2017-12-15-18-02-28", 0.17}, {"2017-12-15-18-03-05", 0.2},
-                                                 {"2018-02-09-11-29-43", 0.11}, {"2018-02-09-11-32-01", 0.1}};
+  const std::map<std::string, double> bound_m = {{"2017-12-15-17-59-19", 0.08}, {"2017-12-15-17-59-50", 0.17},
+                                                 {"2017-12-15-18-00-13", 0.05}, {"2017-12-15-18-00-40", 0.17},
+                                                 {"2017-12-15-18-01-18", 0.10}, {"2017-12-15-18-01-51", 0.16},
+                                                 {"2017-12-15-18-02-28", 0.17}, {"2017-12-15-18-03-05", 0.14},
+                                                 {"2018-02-09-11-29-43", 0.11}, {"2018-02-09-11-32-01", 0.045}};
   double sum = 0.0;
   for (const real::PyshoeTrial& t : real::pyshoe_trials()) {
     const Reconstruction r = reconstruct_smoothed(real::read_pyshoe(kRoot, t.name), SmoothedSettings{});
@@ -97,7 +99,9 @@ TEST(SmoothedReal, PyshoeViconWalksAndRunsFollowVicon) {
     EXPECT_LT(err, bound_m.at(t.name)) << t.name << " (" << t.motion << ")";
     sum += err;
   }
-  EXPECT_LT(sum / static_cast<double>(real::pyshoe_trials().size()), 0.12);
+  // The target: at most 0.09 m over the trials (0.083 m measured; zero-velocity
+  // updates that ignore the rolling of the foot about its contact: 0.099 m).
+  EXPECT_LT(sum / static_cast<double>(real::pyshoe_trials().size()), 0.09);
 }
 
 }  // namespace

@@ -7,7 +7,10 @@
 
 #include "kicktrack/core/error.hpp"
 #include "kicktrack/motion/method.hpp"
+#include "kicktrack/motion/smoothed/eskf_smoother.hpp"
+#include "kicktrack/motion/smoothed/initial_alignment.hpp"
 #include "kicktrack/motion/smoothed/output_frame.hpp"
+#include "kicktrack/motion/stationary/shoe_detector.hpp"
 #include "support/analytic_motion.hpp"
 
 namespace kt {
@@ -282,6 +285,67 @@ TEST(SmoothedSettings, ValidateRejectsNonsense) {
   SmoothedSettings x;
   x.smoothing_rest_s = -1.0;
   EXPECT_THROW(x.validate(), InputError);
+}
+
+/// A foot on the ground that rolls: the sensor at the hub of a wheel of radius
+/// h whose contact point is straight below it, rolling without slipping about
+/// the sensor's y axis at w(t) = w_max sin^2(pi u) over `roll_s` between two
+/// rests of `rest_s`. The hub moves at w(t) h along x (a = w'(t) h), the
+/// attitude turns by the integral of w about y. Instant samples at `rate_hz`.
+struct RollingFoot {
+  double h_m = 0.1, w_max_radps = 0.6, roll_s = 2.0, rest_s = 1.0, rate_hz = 100.0;
+  double u(double t) const { return std::clamp((t - rest_s) / roll_s, 0.0, 1.0); }
+  double w(double t) const { return w_max_radps * std::pow(std::sin(M_PI * u(t)), 2); }
+  double dw(double t) const {
+    const double x = u(t);
+    return x <= 0.0 || x >= 1.0 ? 0.0 : w_max_radps * M_PI / roll_s * std::sin(2.0 * M_PI * x);
+  }
+  double theta(double t) const {
+    const double x = u(t);
+    return w_max_radps * roll_s * (0.5 * x - std::sin(2.0 * M_PI * x) / (4.0 * M_PI));
+  }
+  double distance_m() const { return h_m * theta(2.0 * rest_s + roll_s); }
+  ImuRecording record() const {
+    ImuRecording rec;
+    rec.source = "rolling foot";
+    rec.format = "simulated";
+    rec.nominal_rate_hz = rate_hz;
+    rec.accel_full_scale_mps2 = 1000.0;
+    rec.gyro_full_scale_radps = 100.0;
+    const auto n = static_cast<std::size_t>(std::lround((2.0 * rest_s + roll_s) * rate_hz)) + 1;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double t = static_cast<double>(k) / rate_hz;
+      const Mat3 R = Eigen::AngleAxisd(theta(t), Vec3::UnitY()).toRotationMatrix();  // world <- sensor
+      rec.t_s.push_back(t);
+      rec.accel_mps2.push_back(R.transpose() * Vec3(dw(t) * h_m, 0.0, 9.80665));
+      rec.gyro_radps.push_back(Vec3(0.0, w(t), 0.0));
+    }
+    return rec;
+  }
+};
+
+// Known answer: a foot that rolls on the ground while the detector calls it
+// still (every sample still here) moves the sensor at w x (0, 0, h). With the
+// sensor h = zupt_contact_height_m above the contact, the zero-velocity update
+// measures that roll and the track follows it (6 cm); measuring zero velocity
+// holds the sensor back (the strides of a run come out short).
+TEST(SmoothedMethod, ZeroVelocityUpdateFollowsAFootRollingOnTheGround) {
+  RollingFoot foot;
+  foot.h_m = SmoothedNoise{}.zupt_contact_height_m;
+  const ImuRecording rec = foot.record();
+  InitialAlignment al;
+  al.from_still_period = true;
+  al.gyro_bias_sigma_radps = 1e-4;
+  const std::vector<std::uint8_t> still(rec.size(), kStill);
+  auto distance = [&](double h_m) {
+    SmoothedSettings s;
+    s.noise.zupt_contact_height_m = h_m;
+    const SmoothedTrack t = eskf_smooth(rec, still, {}, FullScale{}, al, foot.rate_hz, s);
+    return t.trajectory.p_world_m.back().x();
+  };
+  ASSERT_GT(foot.distance_m(), 0.05);
+  EXPECT_NEAR(distance(foot.h_m), foot.distance_m(), 0.1 * foot.distance_m());
+  EXPECT_LT(distance(0.0), 0.5 * foot.distance_m());
 }
 
 // Known answer: the integration gives the state at the end of each sample's
