@@ -20,6 +20,8 @@ void KickSettings::validate() const {
     throw InputError({}, "kick detection: min_peak_to_mean_speed must be >= 0");
   if (!(min_peak_over_next_motion >= 0.0) || !std::isfinite(min_peak_over_next_motion))
     throw InputError({}, "kick detection: min_peak_over_next_motion must be >= 0");
+  if (!(kick_lift_over_next_motion >= 0.0) || !std::isfinite(kick_lift_over_next_motion))
+    throw InputError({}, "kick detection: kick_lift_over_next_motion must be >= 0");
 }
 
 namespace {
@@ -57,17 +59,19 @@ std::vector<Segment> motion_segments(const Reconstruction& rec, const KickSettin
   return segs;
 }
 
-/// The peak speed of segs[i + 1] when segs[i] runs straight into it through a running
+/// The peak speed and the backswing height of segs[i + 1] when segs[i] runs straight into it through a running
 /// stance (every sample between them is a stance sample, Reconstruction::stationary = 2).
-std::optional<double> next_motion_peak_mps(const Reconstruction& rec, const std::vector<Segment>& segs, std::size_t i) {
+struct NextMotion {
+  double peak_mps = 0.0, backswing_height_m = 0.0;
+};
+std::optional<NextMotion> next_motion(const Reconstruction& rec, const std::vector<Segment>& segs, std::size_t i) {
   const std::vector<std::uint8_t>& st = rec.stationary;
-  const std::vector<Vec3>& v = rec.trajectory.v_world_mps;
-  if (i + 1 >= segs.size() || st.size() != v.size() || segs[i + 1].start < segs[i].end) return std::nullopt;
+  if (i + 1 >= segs.size() || st.size() != rec.trajectory.size() || segs[i + 1].start < segs[i].end)
+    return std::nullopt;
   for (std::size_t k = segs[i].end; k <= segs[i + 1].start; ++k)
     if (st[k] != 2) return std::nullopt;
-  double peak_sq = 0.0;
-  for (std::size_t k = segs[i + 1].start; k <= segs[i + 1].end; ++k) peak_sq = std::max(peak_sq, v[k].squaredNorm());
-  return std::sqrt(peak_sq);
+  const KickMetrics m = kick_metrics(rec, segs[i + 1].start, segs[i + 1].end);
+  return NextMotion{m.peak_speed_mps, m.backswing_height_m};
 }
 
 /// Motions that were not kicks, by the rule that rejected them.
@@ -184,9 +188,12 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
     }
     // The first stride of a run from rest has a low mean speed, but the strides
     // after it are faster; a kick is faster than the motion it runs into.
+    // A shot followed straight by running lifts the foot far above the strides after it.
     if (s.min_peak_over_next_motion > 0.0)
-      if (const auto next = next_motion_peak_mps(rec, segs, i);
-          next && m.peak_speed_mps < s.min_peak_over_next_motion * *next) {
+      if (const auto next = next_motion(rec, segs, i);
+          next && m.peak_speed_mps < s.min_peak_over_next_motion * next->peak_mps &&
+          !(s.kick_lift_over_next_motion > 0.0 &&
+            m.backswing_height_m >= s.kick_lift_over_next_motion * next->backswing_height_m)) {
         ++stride;
         continue;
       }

@@ -50,6 +50,10 @@ struct KickSettings {
   /// motion's: the first stride of a run from rest is slower than the strides
   /// after it, a shot is the fastest motion of its run. 0 turns the rule off.
   double min_peak_over_next_motion = 1.0;
+  /// ... unless its backswing height is at least this many times the next
+  /// motion's: a kick lifts the foot far above the strides it runs off into, the
+  /// first stride of a run from rest about as high as the strides after it. 0: no exemption.
+  double kick_lift_over_next_motion = 1.25;
   /// Still phases shorter than this do not split a motion segment (a running
   /// stance, Reconstruction::stationary = 2, always does). 0: every still phase
   /// splits, as each is a moment the method took the foot's velocity as zero.

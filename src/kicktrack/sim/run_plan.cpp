@@ -100,7 +100,7 @@ void runup_kick(PlanBuilder& b, const MotionSettings& s, Rng& rng) {
   b.run_into_kick(std::move(run), draw_kick(s.runup_kick, b.leg(), rng));
 }
 
-enum class Block { Rest, Walk, Jog, Sprint, KickAfterRest, KickAfterWalk, KickFromRun, Count };
+enum class Block { Rest, Walk, Jog, Sprint, KickAfterRest, KickAfterWalk, KickFromRun, KickThenRun, Count };
 
 void block(PlanBuilder& b, Block k, const MotionSettings& s, Rng& rng) {
   switch (k) {
@@ -126,6 +126,11 @@ void block(PlanBuilder& b, Block k, const MotionSettings& s, Rng& rng) {
       break;
     case Block::KickFromRun:
       runup_kick(b, s, rng);
+      break;
+    case Block::KickThenRun:  // a shot, then straight off on a jog or a sprint from the landing foot
+      b.rest(s.rest_s.draw(rng));
+      b.kick(draw_kick(s.kick, b.leg(), rng), Approach::Rest);
+      bout(b, s, rng.uniform(0.0, 1.0) < 0.5 ? s.jog_speed_mps : s.sprint_speed_mps, rng);
       break;
     case Block::Count:
       break;

@@ -210,12 +210,18 @@ TEST(TrainingScenario, ContainsEveryMotionType) {
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     const Simulation sim = simulate(seed, s);
     EXPECT_GE(sim.plan.duration_s, 120.0);
-    int steps = 0, jogs = 0, sprints = 0, kick_segments = 0;
+    int steps = 0, jogs = 0, sprints = 0, kick_segments = 0, run_offs = 0;
     std::set<Approach> approaches;
     double longest_rest = 0.0, prev_end = 0.0;
+    const Segment* prev = nullptr;
     for (const Segment& seg : sim.plan.segments) {
       longest_rest = std::max(longest_rest, seg.t0_s - prev_end);
       prev_end = seg.end_s();
+      // A kick followed straight by a run, no rest between them.
+      if (prev != nullptr && prev->kind == SegmentKind::Kick && seg.kind == SegmentKind::Run &&
+          std::abs(seg.t0_s - prev->end_s()) < 1e-9)
+        ++run_offs;
+      prev = &seg;
       if (seg.kind == SegmentKind::Step) ++steps;
       if (seg.kind == SegmentKind::Kick) ++kick_segments;
       if (seg.kind != SegmentKind::Run) continue;
@@ -230,6 +236,7 @@ TEST(TrainingScenario, ContainsEveryMotionType) {
     EXPECT_GE(sprints, 1) << seed;
     EXPECT_GE(longest_rest, 2.0) << seed;
     EXPECT_EQ(approaches.size(), 3u) << seed;
+    EXPECT_GE(run_offs, 1) << seed;
     // Every kick segment is a true kick with its metrics; the strides are not.
     EXPECT_EQ(static_cast<int>(sim.kicks.size()), kick_segments);
     for (const TrueKick& k : sim.kicks) {
