@@ -145,22 +145,30 @@ void extremes(const std::vector<Vec3>& x, Vec3& hi, Vec3& lo) {
   }
 }
 
-/// Rule 2 of the header: rail touches. `candidates`: the plausible full scales (SI);
-/// `digital_limit`: fraction * the known full scale (channels that reach it are left to rule 1), or +inf.
-void mark_rail_touches(const std::vector<Vec3>& x, const Vec3& hi, const Vec3& lo,
-                       const std::vector<double>& candidates, double digital_limit, const SaturationSettings& s,
-                       int first_channel, std::vector<SaturationMask>& mask) {
-  // One range for all axes: a rail is never below what another axis (or sign) reached.
+/// A span of plausible full scale in SI units.
+struct RailSpan {
+  double low, high;
+};
+
+/// Rule 2 of the header: rail touches. `spans`: the plausible full scales (SI);
+/// `digital_limit`: fraction * the known full scale (a channel that reaches it takes the narrower band), or +inf.
+void mark_rail_touches(const std::vector<Vec3>& x, const Vec3& hi, const Vec3& lo, const std::vector<RailSpan>& spans,
+                       double digital_limit, const SaturationSettings& s, int first_channel,
+                       std::vector<SaturationMask>& mask) {
+  const double tol = s.rail_tolerance_fraction;
+  // One range for all axes: a rail is never below what another axis (or sign) reached, by more than
+  // the span's width (each axis saturates where its own front end does) and the tolerance.
   const double sensor_max = std::max(hi.cwiseAbs().maxCoeff(), lo.cwiseAbs().maxCoeff());
   for (int axis = 0; axis < 3; ++axis) {
     for (const double sign : {1.0, -1.0}) {
       const double e = sign > 0.0 ? hi[axis] : -lo[axis];  // |E| when E has this sign
-      if (!(e > 0.0) || e >= digital_limit || e < sensor_max * (1.0 - s.rail_tolerance_fraction)) continue;
-      const bool rail = std::any_of(candidates.begin(), candidates.end(), [&](double f) {
-        return e >= f * (1.0 - s.rail_tolerance_fraction) && e <= f * (1.0 + s.rail_tolerance_fraction);
+      if (!(e > 0.0)) continue;
+      const bool rail = std::any_of(spans.begin(), spans.end(), [&](const RailSpan& f) {
+        return e >= f.low * (1.0 - tol) && e <= f.high * (1.0 + tol) && sensor_max <= f.high * (1.0 + tol) &&
+               e >= (sensor_max - (f.high - f.low)) * (1.0 - tol);
       });
       if (!rail) continue;
-      const double level = e * (1.0 - s.rail_band_fraction);
+      const double level = e * (1.0 - (e >= digital_limit ? s.digital_rail_band_fraction : s.rail_band_fraction));
       const SaturationMask bit = saturation_bit(first_channel + axis);
       for (std::size_t k = 0; k < x.size(); ++k)
         if (sign * x[k][axis] >= level) mask[k] |= bit;
@@ -169,22 +177,27 @@ void mark_rail_touches(const std::vector<Vec3>& x, const Vec3& hi, const Vec3& l
 }
 
 /// The plausible full scales of rule 2 (SI): with a known full scale F, F and the
-/// standard ranges in [0.9 F, F]; else every standard range.
-std::vector<double> rail_candidates(const std::optional<double>& full_scale, const std::vector<double>& standard,
-                                    double si_per_unit) {
-  std::vector<double> out;
-  if (full_scale) out.push_back(*full_scale);
-  for (const double r : standard) {
-    const double f = r * si_per_unit;
-    if (!full_scale || (f >= 0.9 * *full_scale && f <= *full_scale)) out.push_back(f);
+/// standard spans that reach into [0.9 F, F], cut at F; else every standard span.
+std::vector<RailSpan> rail_spans(const std::optional<double>& full_scale, const std::vector<FullScaleSpan>& standard,
+                                 double si_per_unit) {
+  std::vector<RailSpan> out;
+  if (full_scale) out.push_back({*full_scale, *full_scale});
+  for (const FullScaleSpan& r : standard) {
+    RailSpan f{r.low * si_per_unit, r.high * si_per_unit};
+    if (full_scale) {
+      if (f.high < 0.9 * *full_scale || f.low > *full_scale) continue;
+      f.low = std::max(f.low, 0.9 * *full_scale);
+      f.high = std::min(f.high, *full_scale);
+    }
+    out.push_back(f);
   }
   return out;
 }
 
 /// All three rules for one sensor (accelerometer: first_channel 0, gyroscope: 3).
 void detect_sensor(const std::vector<Vec3>& x, const std::optional<double>& full_scale,
-                   const std::vector<double>& standard, double si_per_unit, double min_plateau, int first_channel,
-                   const SaturationSettings& s, std::vector<SaturationMask>& mask) {
+                   const std::vector<FullScaleSpan>& standard, double si_per_unit, double min_plateau,
+                   int first_channel, const SaturationSettings& s, std::vector<SaturationMask>& mask) {
   if (x.empty()) return;
   Vec3 hi, lo;
   double digital_limit = HUGE_VAL;
@@ -196,8 +209,7 @@ void detect_sensor(const std::vector<Vec3>& x, const std::optional<double>& full
   } else {
     mark_plateaus(x, s, min_plateau, saturation_bit(first_channel), mask, hi, lo);
   }
-  mark_rail_touches(x, hi, lo, rail_candidates(full_scale, standard, si_per_unit), digital_limit, s, first_channel,
-                    mask);
+  mark_rail_touches(x, hi, lo, rail_spans(full_scale, standard, si_per_unit), digital_limit, s, first_channel, mask);
 }
 
 }  // namespace

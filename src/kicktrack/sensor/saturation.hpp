@@ -5,19 +5,26 @@
 //  1. Full scale known (hex input: its range setting's 32767 LSB; CSV: the range
 //     given with --accel-range-g / --gyro-range-dps): |x| >= full_scale_fraction * F.
 //  2. Rail touch. A sensor's output filter (or its analogue front end) lets a
-//     fast peak touch the rail for a single sample, a little below it. For each
-//     axis and sign the recording's extreme E is a rail when it lies within
-//     rail_tolerance_fraction of a plausible full scale F_c,
-//       |E| in [F_c (1 - tol), F_c (1 + tol)],
-//     and |E| is within tol of the largest |value| on any axis of that sensor
-//     (the axes share one range: a level another axis exceeds is no rail),
-//     and then every sample of that axis and sign within rail_band_fraction of E,
-//     s x >= |E| (1 - band), is saturated. The plausible full scales F_c: with a
-//     known full scale F, F itself and the standard ranges in [0.9 F, F] (a part
-//     whose digital full scale exceeds its analogue range: the ICM-20649 at
-//     +-30 g reads 1024 LSB/g, digital full scale 32 g); without one, the
-//     standard ranges of MEMS parts (below). A channel that reaches
-//     full_scale_fraction * F is clipped digitally and left to rule 1.
+//     fast peak touch the rail for a single sample, a little below it. The
+//     plausible rails are spans [L, H] of full scale: a standard range (L = H),
+//     or a part whose analogue chain saturates anywhere between its specified
+//     range L and its digital full scale H (the ICM-20649 at +-30 g reads
+//     1024 LSB/g: codes reach 32 g, and per axis its rail lies where its front
+//     end saturates). For each axis and sign the recording's extreme E is a rail
+//     when, for one span and tol = rail_tolerance_fraction,
+//       |E| in [L (1 - tol), H (1 + tol)],
+//       M <= H (1 + tol)   and   |E| >= (M - (H - L)) (1 - tol),
+//     M the largest |value| on any axis of that sensor (the axes share one
+//     range: a level another axis exceeds is no rail, unless by no more than
+//     the span's width, where each axis saturates at its own level); then every sample of that
+//     axis and sign within rail_band_fraction of E, s x >= |E| (1 - band), is
+//     saturated. The spans: with a known full scale F, F itself and the
+//     standard spans that reach into [0.9 F, F] (cut at F); without one, every
+//     standard span (below). A channel clipped digitally (rule 1) on some samples
+//     may be clipped in its analogue chain on others, a little below F (a scale
+//     trim or cross-axis term applied after the clip): the rule applies to it too,
+//     with the band digital_rail_band_fraction (the samples rising into a digital
+//     clip, a few % below F, are genuine values).
 //  3. Full scale unknown: a plateau, runs of >= min_run samples at the axis's
 //     recording-wide extreme (a clipped ADC repeats its rail value).
 //  4. Partly clipped intervals (partly_clipped, separate from the mask): a decimating
@@ -48,6 +55,13 @@
 
 namespace kt {
 
+/// A span of full scale [low, high] in a sensor's unit (g or deg/s): a standard range
+/// (low = high) or a specified range below its digital full scale.
+struct FullScaleSpan {
+  double low = 0.0;
+  double high = 0.0;
+};
+
 struct SaturationSettings {
   /// Rule 1: a sample is saturated on an axis when |value| >= fraction * full scale
   /// (full scale known); the last LSB step of a 16-bit ADC is 0.99997.
@@ -57,14 +71,22 @@ struct SaturationSettings {
   double rail_tolerance_fraction = 0.03;
   /// ... and the samples within this fraction of that extreme are saturated.
   double rail_band_fraction = 0.05;
-  /// Standard full-scale ranges of MEMS accelerometers (g) and gyroscopes (deg/s):
-  /// +-2/4/8/16 g (MPU-6050, BMI160, LSM6DSO, ICM-42688), 30 g and its digital 32 g
-  /// (ICM-20649), 32/64 g (KX134, LSM6DSO32), 100/200/400 g (H3LIS331, ADXL375);
-  /// 125/250/500/1000/2000/4000 deg/s. Rarer ranges (BMI088's 3/6/12/24 g, 245 or
-  /// 300 deg/s) are left out: every level added is a band where a genuine peak of a
-  /// walk is taken for a clip; give such a sensor's range with --accel-range-g.
-  std::vector<double> standard_accel_ranges_g = {2, 4, 8, 16, 30, 32, 64, 100, 200, 400};
-  std::vector<double> standard_gyro_ranges_dps = {125, 250, 500, 1000, 2000, 4000};
+  /// ... and this fraction on a channel that also reaches the known digital full scale
+  /// (its analogue clips sit within the errors after the clip, cross-axis +-2 % of
+  /// the other axes' share, of F).
+  double digital_rail_band_fraction = 0.02;
+  /// Standard full-scale spans of MEMS accelerometers (g) and gyroscopes (deg/s),
+  /// [specified range, digital full scale]: +-2/4/8/16 g (MPU-6050, BMI160, LSM6DSO,
+  /// ICM-42688); 30-32 g, the ICM-20649's specified +-30 g up to its 16-bit 32 g,
+  /// which also holds the +-32 g parts (KX134, LSM6DSO32); 64 g (KX134);
+  /// 100/200/400 g (H3LIS331, ADXL375); 125/250/500/1000/2000/4000 deg/s. Rarer
+  /// ranges (BMI088's 3/6/12/24 g, 245 or 300 deg/s) are left out: every level added
+  /// is a band where a genuine peak of a walk is taken for a clip; give such a
+  /// sensor's range with --accel-range-g.
+  std::vector<FullScaleSpan> standard_accel_ranges_g = {{2, 2},   {4, 4},     {8, 8},     {16, 16},  {30, 32},
+                                                        {64, 64}, {100, 100}, {200, 200}, {400, 400}};
+  std::vector<FullScaleSpan> standard_gyro_ranges_dps = {{125, 125},   {250, 250},   {500, 500},
+                                                         {1000, 1000}, {2000, 2000}, {4000, 4000}};
   /// Rule 3: without a known full scale, an axis is saturated where it sits at
   /// its recording-wide extreme value (within this relative tolerance) for at
   /// least `min_run` consecutive samples.

@@ -285,6 +285,48 @@ TEST(Saturation, AKnownRangeGivesTheRailItsOwnLevel) {
   EXPECT_EQ(marked_x(kt::detect_saturation(rec, {})), 0u);
 }
 
+TEST(Saturation, ARailBetweenTheSpecifiedRangeAndTheDigitalFullScaleIsFoundOnEachAxis) {
+  constexpr double g = 9.80665;
+  // An ICM-20649 at +-30 g whose x front end saturates at 31.0 g (its codes reach 32 g):
+  // one sample touches the rail, more than 3 % from 30 g and from 32 g.
+  ImuRecording rec = pulse(36.0, 31.0, true);
+  double top = 0.0;
+  std::size_t at_top = 0;
+  for (std::size_t k = 0; k < rec.size(); ++k)
+    if (rec.accel_mps2[k].x() > top) top = rec.accel_mps2[k].x(), at_top = k;
+  ASSERT_GT(top, 1.03 * 30.0 * g);
+  ASSERT_LT(top, 0.97 * 32.0 * g);
+  const auto mask = kt::detect_saturation(rec, {});
+  EXPECT_NE(mask[at_top] & 1u, 0) << "the touch at " << top / g << " g";
+  // Another axis clipped at the 16-bit 32 g: each axis saturates at its own level, x is still a rail ...
+  for (std::size_t k = 60; k < 63; ++k) rec.accel_mps2[k].y() = -32.0 * g;
+  const auto both = kt::detect_saturation(rec, {});
+  EXPECT_NE(both[at_top] & 1u, 0);
+  EXPECT_NE(both[61] & 2u, 0);
+  // ... and the same with the range known from the format (hex: digital full scale 32 g).
+  rec.accel_full_scale_mps2 = 32767.0 / 1024.0 * g;
+  EXPECT_NE(kt::detect_saturation(rec, {})[at_top] & 1u, 0);
+  // A standard range is one level: a peak near 8 g is no 8 g rail once another axis reached 8.3 g.
+  ImuRecording eight = pulse(8.1, 1e9, false);
+  EXPECT_GE(marked_x(kt::detect_saturation(eight, {})), 1u);
+  eight.accel_mps2[150].z() = -8.3 * g;
+  EXPECT_EQ(marked_x(kt::detect_saturation(eight, {})), 0u);
+}
+
+TEST(Saturation, AChannelAtTheDigitalFullScaleKeepsItsAnalogueClipsBelowIt) {
+  constexpr double g = 9.80665;
+  // Hex at +-30 g: x clipped in its analogue chain at ~31.8 g (a scale trim after the clip moves it a
+  // little per sample), and once at the 16-bit limit. All five clipped samples are saturated.
+  ImuRecording rec = recording_of(20);
+  rec.accel_full_scale_mps2 = 32767.0 / 1024.0 * g;
+  const double x_g[] = {-27.0, -31.80, -31.84, -31.87, -31.999, -31.83, -25.0};
+  for (std::size_t i = 0; i < 7; ++i) rec.accel_mps2[5 + i].x() = x_g[i] * g;
+  const auto mask = kt::detect_saturation(rec, {});
+  for (std::size_t k = 6; k < 11; ++k) EXPECT_NE(mask[k] & 1u, 0) << "sample " << k;
+  EXPECT_EQ(mask[5] & 1u, 0);
+  EXPECT_EQ(mask[11] & 1u, 0);
+}
+
 }  // namespace
 
 namespace {

@@ -83,7 +83,7 @@ struct SmoothedNoise {
   /// treats a bridged sample's error as white noise that the zero velocity after the
   /// kick largely cancels; the bridge's error is one error per run
   /// (docs/clipping-and-timing.md). Only the reported sigmas change; 0 = off.
-  double saturation_clip_speed_sigma_fraction = 0.08;
+  double saturation_clip_speed_sigma_fraction = 0.04;
   /// Level ground, m: at the first block of every still phase after a motion
   /// the sensor's height is measured to be the first rest's, with this 1-sigma
   /// (0 turns it off: stairs, slopes).
