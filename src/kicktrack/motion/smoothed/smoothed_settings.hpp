@@ -63,9 +63,10 @@ struct SmoothedNoise {
   /// that give the initial gyro bias and level (initial_alignment.hpp).
   double zaru_gate_chi2 = 16.27;
   /// 1-sigma of the unmeasured part of a saturated sample that was not
-  /// bridged, in full scales of its axis: extra process noise along the
-  /// clipped axis's direction, so the smoother can place the missing change there.
-  double saturation_excess_fraction = 2.0;
+  /// bridged (or of a partly clipped interval kept as recorded), in full scales
+  /// of its axis: extra process noise along the clipped axis's direction, so the
+  /// smoother can place the missing change there.
+  double saturation_excess_fraction = 0.5;
   /// The same for a sample bridged by saturation_bridge.hpp: 1-sigma =
   /// hypot(this x full scale, saturation_bridged_relative x |bridged - recorded|).
   double saturation_bridged_excess_fraction = 0.5;
@@ -83,7 +84,7 @@ struct SmoothedNoise {
   /// treats a bridged sample's error as white noise that the zero velocity after the
   /// kick largely cancels; the bridge's error is one error per run
   /// (docs/clipping-and-timing.md). Only the reported sigmas change; 0 = off.
-  double saturation_clip_speed_sigma_fraction = 0.04;
+  double saturation_clip_speed_sigma_fraction = 0.06;
   /// Level ground, m: at the first block of every still phase after a motion
   /// the sensor's height is measured to be the first rest's, with this 1-sigma
   /// (0 turns it off: stairs, slopes).
