@@ -2,6 +2,10 @@
 # Builds the libFuzzer targets of fuzz/ with clang (only the reader sources, with
 # ASan+UBSan) and runs each for a bounded time on its seed corpus in the repo.
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 5; 0 only builds and replays the corpus)
+#   scripts/fuzz.sh --runs N               (N inputs per target from a fixed seed and a fresh
+#                                           work corpus: the same search on every machine, as CI runs it)
+# The time-bounded mode explores (a random seed, the work corpus kept between runs in
+# build-fuzz/corpus/); the --runs mode is a reproducible gate: what passes here passes in CI.
 # A finding (crash, sanitizer report, a non-InputError exception) stops the run
 # with status 1 and leaves crash-* in build-fuzz/findings/; copy it to
 # fuzz/regressions/ and it becomes a regression test (FuzzRegressions.* replays
@@ -9,6 +13,11 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds="${1:-5}"
+runs=""
+if [ "${1:-}" = "--runs" ]; then
+  runs="${2:?fuzz.sh: --runs needs a count}"
+  seconds=1
+fi
 cxx="${KICKTRACK_FUZZ_CXX:-clang++-14}"
 command -v "$cxx" >/dev/null || { echo "fuzz.sh: $cxx not found (apt-get install clang-14)" >&2; exit 1; }
 build="${KICKTRACK_FUZZ_BUILD:-$root/build-fuzz}"
@@ -29,11 +38,18 @@ done
 # One target per core at a time; each for $seconds s on its seed corpus.
 fuzz_one() {
   local target="$1" seeds="$root/fuzz/corpus/${corpus[$1]}" work="$build/corpus/$1"  # work grows between runs
+  local bound=(-max_total_time="$seconds") label="${seconds} s"
+  if [ -n "$runs" ]; then
+    work="$build/corpus-runs/$1"
+    rm -rf "$work"
+    bound=(-runs="$runs" -seed=1)
+    label="$runs runs, seed 1"
+  fi
   mkdir -p "$work"
-  "$build/$target" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=1024 \
+  "$build/$target" "${bound[@]}" -max_len=4096 -timeout=10 -rss_limit_mb=1024 \
     -artifact_prefix="$build/findings/$target-" -print_final_stats=0 "$work" "$seeds" 2>"$build/$target.log" ||
     { tail -40 "$build/$target.log" >&2; echo "fuzz.sh: $target found a bug: $build/findings/" >&2; return 1; }
-  echo "fuzz.sh: $target ${seconds} s: $(grep -E "^#[0-9]+.*DONE" "$build/$target.log" | tail -1)"
+  echo "fuzz.sh: $target $label: $(grep -E "^#[0-9]+.*DONE" "$build/$target.log" | tail -1)"
 }
 parallel="$(nproc)"
 status=0

@@ -15,9 +15,9 @@ namespace kt::validate {
 namespace {
 
 std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+  const auto b = s.find_first_not_of(" \t\r\n\v\f\xEF\xBB\xBF");
   if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r\n");
+  const auto e = s.find_last_not_of(" \t\r\n\v\f");
   return s.substr(b, e - b + 1);
 }
 
@@ -215,7 +215,8 @@ void read_frames(TrackerTrack& track, const std::vector<Line>& lines, const Head
     const Line& ln = lines[n];
     if (is_blank(ln.text)) continue;
     const std::vector<std::string> cells = split_cells(ln.text, h.delim);
-    if (cells.front().empty()) throw InputError(where(ln.number), "expected a time in the first column");
+    if (cells.empty() || cells.front().empty())
+      throw InputError(where(ln.number), "expected a time in the first column");
     const double t = number(cells.front(), "t", ln.number);
     const std::string sx = cx < cells.size() ? cells[cx] : std::string();
     const std::string sy = cy < cells.size() ? cells[cy] : std::string();
