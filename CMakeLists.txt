@@ -50,9 +50,12 @@ if(KICKTRACK_WERROR)
   target_compile_options(kicktrack_options INTERFACE -Werror)
 endif()
 if(KICKTRACK_SANITIZE)
-  # every UBSan finding stops the program (a failed test), as an ASan one does
+  # every UBSan finding stops the program (a failed test), as an ASan one does; g++ 12's
+  # -Wmaybe-uninitialized under ASan reports values inside libstdc++'s <regex> and Eigen's fixed-size
+  # transposes that are always set (the instrumentation hides the stores from the analysis)
   target_compile_options(kicktrack_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
-                                                     -fno-omit-frame-pointer)
+                                                     -fno-omit-frame-pointer
+                                                     $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(kicktrack_options INTERFACE -fsanitize=address,undefined)
 endif()
 target_compile_definitions(kicktrack_options INTERFACE $<$<CONFIG:Debug>:EIGEN_INITIALIZE_MATRICES_BY_NAN>)

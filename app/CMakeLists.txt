@@ -1,6 +1,7 @@
 add_executable(kicktrack_cli
   main.cpp
   cmd_analyze.cpp
+  analyze_inputs.cpp
   reader_options.cpp
   cmd_simulate.cpp
   cmd_calibrate.cpp

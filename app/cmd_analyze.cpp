@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "analyze_inputs.hpp"
 #include "cli_errors.hpp"
 #include "commands.hpp"
 #include "kicktrack/calib/calibration.hpp"
@@ -138,47 +139,6 @@ OneResult run_one(const std::string& input, const fs::path& out, const AnalyzeOp
   if (progress && !stages) progress->advance(1.0, name);
   return {summary(input, a) + written(out, r, o.report), a.warnings, a.kicks,
           a.recording.size() ? a.recording.t_s.front() : 0.0};
-}
-
-/// True for a file in an input folder that may be a recording: a visible
-/// regular file named *.csv, *.txt, *.tsv, *.dat, *.hex or *.log (any case).
-bool looks_like_recording(const fs::directory_entry& e) {
-  std::error_code ec;  // a dangling link or a link loop is not a recording
-  if (!e.is_regular_file(ec)) return false;
-  const std::string name = e.path().filename().string();
-  if (name.empty() || name[0] == '.') return false;
-  std::string ext = e.path().extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".csv" || ext == ".txt" || ext == ".tsv" || ext == ".dat" || ext == ".hex" || ext == ".log";
-}
-
-/// Each input folder becomes the recordings directly inside it, sorted by name.
-/// Returns true when any input was a folder (the output is then one folder per recording).
-bool expand_folders(std::vector<std::string>& inputs) {
-  std::vector<std::string> out;
-  bool any_folder = false;
-  for (const std::string& in : inputs) {
-    std::error_code ec;
-    if (in == io::kStdinName || !fs::is_directory(in, ec)) {
-      out.push_back(in);
-      continue;
-    }
-    any_folder = true;
-    std::vector<std::string> files;
-    fs::directory_iterator it(in, ec);
-    for (const fs::directory_iterator end; !ec && it != end; it.increment(ec))
-      if (looks_like_recording(*it)) files.push_back(it->path().string());
-    if (ec) throw InputError({in, {}, {}}, "cannot list the folder (" + ec.message() + ")");
-    if (files.empty())
-      throw InputError({in, {}, {}},
-                       "is a folder without recordings; *.csv, *.txt, *.tsv, *.dat, *.hex or *.log "
-                       "files expected in it");
-    std::sort(files.begin(), files.end());
-    out.insert(out.end(), files.begin(), files.end());
-  }
-  inputs = std::move(out);
-  return any_folder;
 }
 
 /// The output folder of each input of a batch: DIR/<file name without extension>
