@@ -1,6 +1,7 @@
 // bench_stream [--seeds N] [--long-min M] [--latency-s S] [--json FILE]: the live pipeline measured.
 //  1. agreement: simulated sessions (`session` scenario at 100 Hz, `fast-rate` at 400 Hz and
-//     1 kHz) written as x-io CSV, read back by the batch reader (analyze) and line by line
+//     1 kHz) written as x-io CSV (no range) and, for `session`, as ICM-20649 hex (range from the
+//     format), read back by the batch reader (analyze) and line by line
 //     (live, io/line_parser.hpp); per metric the largest relative difference of live vs batch.
 //  2. a long stream: sessions back to back for M minutes at 100 Hz and at 1 kHz through the
 //     live analyzer: samples per CPU second, the largest window, the process's peak RSS.
@@ -77,19 +78,22 @@ std::vector<stream::LiveEvent> live_events(const std::string& text, const std::s
 }
 
 struct Agreement {
-  std::string scenario;
+  std::string scenario, input;  ///< input: "x-io" (CSV, no range given) or "hex" (ICM-20649, range from the format)
   double rate_hz = 0;
   std::size_t recordings = 0, batch_kicks = 0, live_kicks = 0, matched = 0;
   double worst_speed = 0, worst_height = 0, worst_path = 0, worst_time_s = 0;
 };
 
-Agreement agreement(const std::string& scenario, double rate_hz, int seeds, const fs::path& dir) {
-  Agreement a{scenario, rate_hz};
+Agreement agreement(const std::string& scenario, const std::string& input, double rate_hz, int seeds,
+                    const fs::path& dir) {
+  Agreement a{scenario, input, rate_hz};
   for (int seed = 1; seed <= seeds; ++seed) {
     const ImuRecording sim_rec =
         sim::simulate(static_cast<std::uint64_t>(seed), settings_for(scenario, rate_hz)).recording;
-    const fs::path file = dir / fmt::format("{}-{}-{}.xio.csv", scenario, rate_hz, seed);
-    io::write_xio_csv(sim_rec, file.string());
+    const bool hex = input == "hex";
+    const fs::path file = dir / fmt::format("{}-{}-{}.{}", scenario, rate_hz, seed, hex ? "hex.txt" : "xio.csv");
+    if (hex) io::write_icm20649_hex(sim_rec, file.string());
+    else io::write_xio_csv(sim_rec, file.string());
     const Analysis batch = analyze(io::read_recording(file.string(), {}), AnalyzeSettings{});
     std::vector<KickMetrics> live;
     for (const auto& e : live_events(slurp(file), file.string()))
@@ -217,15 +221,22 @@ int main(int argc, char** argv) {
                                   {"peak_window_samples", r.peak_window},
                                   {"peak_rss_mb", r.peak_rss_mb}});
   }
-  std::printf("\nlive vs batch (x-io CSV through the readers)\n%10s %7s %5s %6s %6s %7s %9s %9s %9s %9s\n", "scenario",
-              "rate_Hz", "recs", "batch", "live", "matched", "speed_%", "height_%", "path_%", "times_s");
-  for (const auto& [scenario, rate] :
-       {std::pair{"session", 100.0}, std::pair{"fast-rate", 400.0}, std::pair{"fast-rate", 1000.0}}) {
-    const Agreement a = agreement(scenario, rate, rate > 500.0 ? std::max(1, seeds / 3) : seeds, dir);
-    std::printf("%10s %7.0f %5zu %6zu %6zu %7zu %9.3f %9.3f %9.3f %9.3f\n", a.scenario.c_str(), a.rate_hz, a.recordings,
-                a.batch_kicks, a.live_kicks, a.matched, 100 * a.worst_speed, 100 * a.worst_height, 100 * a.worst_path,
-                a.worst_time_s);
+  std::printf("\nlive vs batch (files through the readers)\n%10s %6s %7s %5s %6s %6s %7s %9s %9s %9s %9s\n", "scenario",
+              "input", "rate_Hz", "recs", "batch", "live", "matched", "speed_%", "height_%", "path_%", "times_s");
+  struct Row {
+    const char* scenario;
+    const char* input;
+    double rate_hz;
+  };
+  for (const Row& row : {Row{"session", "x-io", 100.0}, Row{"session", "hex", 100.0}, Row{"fast-rate", "x-io", 400.0},
+                         Row{"fast-rate", "x-io", 1000.0}}) {
+    const Agreement a =
+        agreement(row.scenario, row.input, row.rate_hz, row.rate_hz > 500.0 ? std::max(1, seeds / 3) : seeds, dir);
+    std::printf("%10s %6s %7.0f %5zu %6zu %6zu %7zu %9.3f %9.3f %9.3f %9.3f\n", a.scenario.c_str(), a.input.c_str(),
+                a.rate_hz, a.recordings, a.batch_kicks, a.live_kicks, a.matched, 100 * a.worst_speed,
+                100 * a.worst_height, 100 * a.worst_path, a.worst_time_s);
     out["agreement"].push_back({{"scenario", a.scenario},
+                                {"input", a.input},
                                 {"rate_hz", a.rate_hz},
                                 {"recordings", a.recordings},
                                 {"batch_kicks", a.batch_kicks},
