@@ -1,6 +1,6 @@
 // Whole-program speed of `kicktrack analyze`: wall time, CPU time and peak
 // memory (the child's ru_maxrss from wait4) on synthetic x-io CSV recordings
-// (synthetic.hpp: a simulated session tiled to length) of 10 s to 1 hour at
+// (synthetic.hpp: a simulated session tiled to length) of 10 s to 10 hours at
 // 100 Hz and 1 kHz, for each method; then the same 1 h at 1 kHz in each input
 // format (x-io CSV, ICM-20649 hex, generic CSV: each reader), both methods;
 // then several inputs in parallel.
@@ -9,6 +9,8 @@
 //   bench_speed_program [--quick] [--kicktrack PATH] [--work DIR] [--json FILE]
 //                       [--methods paper,smoothed] [--rates 100,1000] [--min-length-s S] [--max-length-s S]
 //                       [--no-readers] [--no-folder]
+// Lengths 10 s, 1 min, 10 min, 1 h and 10 h within [--min-length-s, --max-length-s] (default max 1 h:
+// the 10 h recording at 1 kHz is a 2.5 GB file and needs about 6 GB of memory).
 // --quick: lengths up to 60 s and a small parallel run (a smoke test, ~10 s).
 // The folder of several inputs is analyzed with -j 1, with all cores, and as one
 // `kicktrack analyze` per file (the CPU time a batch saves over separate runs).
@@ -270,7 +272,7 @@ int main(int argc, char** argv) {
   fs::create_directories(o.work);
   const std::vector<double>& rates = o.rates_hz;
   std::vector<double> lengths =
-      o.quick ? std::vector<double>{10.0, 60.0} : std::vector<double>{10.0, 60.0, 600.0, 3600.0};
+      o.quick ? std::vector<double>{10.0, 60.0} : std::vector<double>{10.0, 60.0, 600.0, 3600.0, 36000.0};
   lengths.erase(std::remove_if(lengths.begin(), lengths.end(),
                                [&](double l) { return l > o.max_length_s || l < o.min_length_s; }),
                 lengths.end());
