@@ -302,6 +302,13 @@ void add_smoothed_options(CLI::App* cmd, SmoothedSettings& sm) {
                   "phase); 0 turns it off: stairs, slopes, a raised surface")
       ->capture_default_str()
       ->group(sg);
+  cmd->add_option("--smoothed-contact-height-m", sm.noise.zupt_contact_height_m,
+                  "height of the sensor above the foot's ground contact: a planted foot rolling at rate w moves the "
+                  "sensor at w x (0, 0, h), which the zero-velocity update measures (instep 0.1; a heel or in-sole "
+                  "sensor less; 0: zero velocity)")
+      ->check(non_negative_finite())
+      ->capture_default_str()
+      ->group(sg);
 }
 
 /// The kick detection rules (--kick-*), in their help group.
@@ -323,6 +330,11 @@ void add_kick_options(CLI::App* cmd, KickSettings& k) {
   cmd->add_option("--kick-min-peak-over-next-motion", k.min_peak_over_next_motion,
                   "... and, when it runs on through a running stance, its peak speed is this many times the next "
                   "motion's (0: not required)")
+      ->capture_default_str()
+      ->group(kg);
+  cmd->add_option("--kick-lift-over-next-motion", k.kick_lift_over_next_motion,
+                  "... unless its backswing lifts the foot this many times as high as the next motion's (a shot "
+                  "that runs straight off into a sprint; 0: no exemption)")
       ->capture_default_str()
       ->group(kg);
   cmd->add_option("--kick-min-backswing-m", k.min_backswing_retreat_m,

@@ -264,8 +264,13 @@ void add_live_command(CLI::App& app) {
   cmd->add_option("--kick-min-peak-to-mean-speed", k.min_peak_to_mean_speed, "as `analyze`")->capture_default_str();
   cmd->add_option("--kick-min-peak-over-next-motion", k.min_peak_over_next_motion, "as `analyze`")
       ->capture_default_str();
+  cmd->add_option("--kick-lift-over-next-motion", k.kick_lift_over_next_motion, "as `analyze`")->capture_default_str();
   cmd->add_option("--smoothed-level-ground-sigma-m", o->live.analyze.method.smoothed.noise.level_ground_sigma_m,
                   "as `analyze`")
+      ->capture_default_str();
+  cmd->add_option("--smoothed-contact-height-m", o->live.analyze.method.smoothed.noise.zupt_contact_height_m,
+                  "as `analyze`")
+      ->check(non_negative_finite())
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", o->quiet, "no kick lines on standard output (the session file is still written)");
   add_reader_options(cmd, o->read);

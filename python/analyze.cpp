@@ -112,8 +112,10 @@ calibration (a `kicktrack calibrate` file or a kicktrack.Calibration),
 paper_gravity_window_s, paper_accel_deadband_mps2, paper_deadband_mode
 ('per-axis', 'norm'), paper_reset_samples, paper_velocity_threshold_mps,
 paper_velocity_threshold_use ('position', 'velocity', 'off'), paper_levelling
-('exact', 'paper'), smoothed_level_ground_sigma_m, kick_min_peak_speed_mps,
-kick_min_backswing_height_m, kick_min_backswing_m, kick_min_peak_to_mean_speed, kick_min_peak_over_next_motion; player, foot
+('exact', 'paper'), smoothed_level_ground_sigma_m, smoothed_contact_height_m,
+kick_min_peak_speed_mps, kick_min_backswing_height_m, kick_min_backswing_m,
+kick_min_peak_to_mean_speed, kick_min_peak_over_next_motion,
+kick_lift_over_next_motion; player, foot
 ('left', 'right'), session_date ('YYYY-MM-DD' or 'YYYY-MM-DDTHH:MM[:SS]'), stored in kicks.json.
 
 A bad value raises kicktrack.InputError (a ValueError) with the command line's

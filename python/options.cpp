@@ -178,6 +178,7 @@ AnalyzeSettings take_analyze_settings(Keywords& kw, const std::string& method) {
                std::array{std::pair{"exact", LevellingFormula::Exact}, std::pair{"paper", LevellingFormula::PaperEq8}});
 
   if (auto v = kw.number("smoothed_level_ground_sigma_m")) s.method.smoothed.noise.level_ground_sigma_m = *v;
+  if (auto v = kw.number("smoothed_contact_height_m")) s.method.smoothed.noise.zupt_contact_height_m = *v;
 
   KickSettings& k = s.kicks;
   if (auto v = kw.number("kick_min_peak_speed_mps")) k.min_peak_speed_mps = *v;
@@ -185,6 +186,7 @@ AnalyzeSettings take_analyze_settings(Keywords& kw, const std::string& method) {
   if (auto v = kw.number("kick_min_backswing_m")) k.min_backswing_retreat_m = *v;
   if (auto v = kw.number("kick_min_peak_to_mean_speed")) k.min_peak_to_mean_speed = *v;
   if (auto v = kw.number("kick_min_peak_over_next_motion")) k.min_peak_over_next_motion = *v;
+  if (auto v = kw.number("kick_lift_over_next_motion")) k.kick_lift_over_next_motion = *v;
   s.validate();
   return s;
 }
@@ -201,11 +203,13 @@ const std::vector<std::string>& analyze_option_names() {
                                               "paper_velocity_threshold_use",
                                               "paper_levelling",
                                               "smoothed_level_ground_sigma_m",
+                                              "smoothed_contact_height_m",
                                               "kick_min_peak_speed_mps",
                                               "kick_min_backswing_height_m",
                                               "kick_min_backswing_m",
                                               "kick_min_peak_to_mean_speed",
                                               "kick_min_peak_over_next_motion",
+                                              "kick_lift_over_next_motion",
                                               "player",
                                               "foot",
                                               "session_date"};
