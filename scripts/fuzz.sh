@@ -2,8 +2,9 @@
 # Builds the libFuzzer targets of fuzz/ with clang (only the reader sources, with
 # ASan+UBSan) and runs each for a bounded time on its seed corpus in the repo.
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 5; 0 only builds and replays the corpus)
-#   scripts/fuzz.sh --runs N               (N inputs per target from a fixed seed and a fresh
-#                                           work corpus: the same search on every machine, as CI runs it)
+#   scripts/fuzz.sh --runs N               (N inputs per target from a fixed seed, a fresh work
+#                                           corpus and no address randomisation: nearly the same
+#                                           search on every run of the same build, as CI runs it)
 # The time-bounded mode explores (a random seed, the work corpus kept between runs in
 # build-fuzz/corpus/); the --runs mode is a reproducible gate: what passes here passes in CI.
 # A finding (crash, sanitizer report, a non-InputError exception) stops the run
@@ -46,11 +47,16 @@ fuzz_one() {
     label="$runs runs, seed 1"
   fi
   mkdir -p "$work"
-  "$build/$target" "${bound[@]}" -max_len=4096 -timeout=10 -rss_limit_mb=1024 \
+  "${fixed_layout[@]}" "$build/$target" "${bound[@]}" -max_len=4096 -timeout=10 -rss_limit_mb=1024 \
     -artifact_prefix="$build/findings/$target-" -print_final_stats=0 "$work" "$seeds" 2>"$build/$target.log" ||
     { tail -40 "$build/$target.log" >&2; echo "fuzz.sh: $target found a bug: $build/findings/" >&2; return 1; }
   echo "fuzz.sh: $target $label: $(grep -E "^#[0-9]+.*DONE" "$build/$target.log" | tail -1)"
 }
+# A fixed seed repeats a search only with the same memory layout: libFuzzer's
+# features include values that depend on addresses, so --runs turns off address-space
+# randomisation for the fuzzer (setarch -R) where the system allows it.
+fixed_layout=()
+if [ -n "$runs" ] && setarch "$(uname -m)" -R true 2>/dev/null; then fixed_layout=(setarch "$(uname -m)" -R); fi
 parallel="$(nproc)"
 status=0
 for ((i = 0; i < ${#targets[@]}; i += parallel)); do
