@@ -59,7 +59,10 @@ class Session {
   std::string run() {
     last_data_ = Clock::now();
     for (;;) {
-      if (g_stop_signal) return finish(Interruption::Stopped, "signal");
+      if (g_stop_signal) {
+        take_received();
+        return finish(Interruption::Stopped, "signal");
+      }
       const auto st = src_.read(buffer_, kPoll_s);
       if (st == stream::ByteSource::Status::Data) {
         last_data_ = Clock::now();
@@ -95,6 +98,18 @@ class Session {
       wait_s = std::min(1.0, 2.0 * wait_s);
     }
     return false;
+  }
+
+  /// On a stop signal: the bytes already received (in the socket, pipe or
+  /// terminal, not yet read) are analysed before the session ends.
+  void take_received() {
+    for (std::size_t left = src_.pending(); left > 0;) {
+      const std::size_t before = buffer_.size();
+      if (src_.read(buffer_, 0.0) != stream::ByteSource::Status::Data) break;
+      const std::size_t got = buffer_.size() - before;
+      left = got >= left ? 0 : left - got;
+      take_lines();
+    }
   }
 
   void take_lines() {

@@ -12,6 +12,7 @@
 #include <fcntl.h>
 #include <netdb.h>
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <termios.h>
 #include <unistd.h>
@@ -20,6 +21,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <thread>
 
@@ -146,6 +148,24 @@ std::vector<Line> timed_lines(std::string_view text, const ReplayOptions& o) {
   return lines;
 }
 
+/// A pty's master closed hangs up its reader and discards what the reader has not
+/// read yet: waits until the terminal's input queue is empty, or has not
+/// shrunk for kStalled (the reader stopped reading).
+void wait_until_read(int master) {
+  constexpr auto kStalled = std::chrono::seconds(5);
+  const int s = ::open(ptsname(master), O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (s >= 0) {
+    int queued = 0, least = std::numeric_limits<int>::max();
+    auto progress = Clock::now();
+    while (ioctl(s, FIONREAD, &queued) == 0 && queued > 0 && Clock::now() - progress < kStalled) {
+      if (queued < least) least = queued, progress = Clock::now();
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ::close(s);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the reader takes its last read
+}
+
 void play(int fd, const std::vector<Line>& lines, double speed, bool pty) {
   const Clock::time_point start = Clock::now();
   std::optional<double> t0;
@@ -168,7 +188,7 @@ void play(int fd, const std::vector<Line>& lines, double speed, bool pty) {
     ++sent;
   }
   write_all(fd, batch.data(), batch.size());
-  if (pty) std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the reader drains the terminal
+  if (pty) wait_until_read(fd);
   std::printf("replayed %zu lines in %.2f s\n", sent, std::chrono::duration<double>(Clock::now() - start).count());
 }
 

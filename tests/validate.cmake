@@ -4,4 +4,5 @@ kicktrack_test(validate_tests
     unit/validate/test_tracker_reader.cpp
     unit/validate/test_two_views.cpp
     unit/validate/test_agreement.cpp
-    unit/validate/test_validate_kick.cpp)
+    unit/validate/test_validate_kick.cpp
+    unit/validate/test_pairing.cpp)

@@ -3,7 +3,9 @@
 #include <fcntl.h>
 #include <netdb.h>
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -155,6 +157,13 @@ ByteSource::Status ByteSource::read(std::string& buffer, double timeout_s) {
   }
   if (n < 0 && (errno == EAGAIN || errno == EINTR)) return Status::Timeout;
   return Status::Closed;  // 0: end of file or hang-up; < 0: EIO of a vanished device, a reset connection
+}
+
+std::size_t ByteSource::pending() const {
+  struct stat st {};
+  if (fd_ < 0 || fstat(fd_, &st) != 0 || S_ISREG(st.st_mode)) return 0;
+  int n = 0;
+  return ioctl(fd_, FIONREAD, &n) == 0 && n > 0 ? static_cast<std::size_t>(n) : 0;
 }
 
 }  // namespace kt::stream

@@ -3,6 +3,7 @@
 // ("tcp://HOST:PORT", this end connects), or a serial device (any other path:
 // USB serial /dev/ttyUSB0, /dev/ttyACM0, Bluetooth SPP /dev/rfcomm0, a pty),
 // put in raw mode with the baud rate and framing given (termios(3)).
+#include <cstddef>
 #include <string>
 
 namespace kt::stream {
@@ -27,6 +28,10 @@ class ByteSource {
   /// Closed: end of file, a hang-up, a read error (a device unplugged, the
   /// peer gone).
   Status read(std::string& buffer, double timeout_s);
+  /// Bytes received and not yet read: what a socket, pipe or terminal holds
+  /// (FIONREAD); 0 for a regular file on standard input, which is not a stream
+  /// that was received, and when nothing is open.
+  std::size_t pending() const;
 
   /// Closes and opens `spec` again; false (and closed) when it cannot be opened yet.
   bool reopen();

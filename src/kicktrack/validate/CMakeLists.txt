@@ -7,6 +7,7 @@ kicktrack_module(validate
     two_views.cpp
     spatial_align.cpp
     agreement.cpp
+    pairing.cpp
     validate_kick.cpp
     validation_output.cpp
   DEPS kicktrack_core kicktrack_io kicktrack_kick nlohmann_json::nlohmann_json fmt::fmt)

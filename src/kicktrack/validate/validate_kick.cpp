@@ -2,22 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "kicktrack/core/error.hpp"
+#include "kicktrack/validate/pairing.hpp"
 #include "kicktrack/validate/signal.hpp"
 #include "kicktrack/validate/time_align.hpp"
 
 namespace kt::validate {
 
 namespace {
-
-std::string num(double v, int digits = 3) {
-  char buf[64];
-  if (std::abs(v) < 1e9) std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  else std::snprintf(buf, sizeof buf, "%.4g", v);  // never a 300-digit number in a message
-  return buf;
-}
 
 struct TimeFit {
   double offset_s = 0.0;
@@ -147,6 +140,8 @@ void ValidationSettings::validate() const {
     throw InputError({}, "the fixed time offset must be within ±" + num(max_clock_offset_s, 0) + " s");
   if (!(warn_peak_speed_pct > 0.0 && max_peak_speed_pct >= warn_peak_speed_pct))
     throw InputError({}, "the pairing limits must be positive, the error limit at least the warning limit");
+  if (!(warn_fast_part_pct > 0.0 && max_fast_part_pct >= warn_fast_part_pct))
+    throw InputError({}, "the fast-part pairing limits must be positive, the error limit at least the warning limit");
   if (!(max_kick_axis_angle_deg > 0.0 && max_kick_axis_angle_deg <= 90.0))
     throw InputError({}, "the kick axis angle limit must be within (0, 90] degrees");
   if (!(motion_threshold_mps > 0.0)) throw InputError({}, "the motion threshold must be positive");
@@ -158,41 +153,6 @@ void ValidationSettings::validate() const {
 }
 
 namespace {
-
-/// The side view looks across the kick: the video's kick direction lies along its forward
-/// axis x (either way); about 90 degrees off, the views are swapped or mapped wrongly.
-void check_view_roles(const KickValidation& r, const ValidationSettings& s, const std::string& video_src,
-                      const std::string& kick) {
-  const Vec3& d = r.kick_direction_video;
-  const double horizontal = std::hypot(d.x(), d.y());
-  if (!(horizontal > 0.0)) return;
-  const double angle_deg = std::acos(std::min(1.0, std::abs(d.x()) / horizontal)) * 180.0 / std::numbers::pi;
-  if (angle_deg > s.max_kick_axis_angle_deg)
-    throw InputError({video_src, {}, {}},
-                     "in the video, " + kick + " runs " + num(angle_deg, 0) +
-                         " degrees across the side view's forward axis: the side and front views look swapped "
-                         "(--side is the camera looking across the kick), or --side-axes / --front-axes map them "
-                         "wrongly");
-}
-
-/// Is the video of the IMU's kick? The clock offset and the peak speeds must agree (ValidationSettings).
-void check_pairing(KickValidation& r, const ValidationSettings& s, const std::string& video_src,
-                   const std::string& kick) {
-  if (!(std::abs(r.time_offset_s) <= s.max_clock_offset_s))
-    throw InputError({video_src, {}, {}}, "the video clock is " + num(r.time_offset_s) +
-                                              " s off the IMU's (more than " + num(s.max_clock_offset_s) +
-                                              " s): not a video of " + kick);
-  const double err = std::abs(r.peak_speed_error_pct);
-  if (!(err <= s.max_peak_speed_pct))
-    throw InputError({video_src, {}, {}}, "the video's peak speed " + num(r.video.peak_speed_mps) +
-                                              " m/s and the IMU's " + num(r.imu.peak_speed_mps) + " m/s differ by " +
-                                              num(err) + " %: the video is not of " + kick);
-  if (err > s.warn_peak_speed_pct)
-    r.warnings.push_back(
-        {"pairing_peak_speed",
-         "the IMU and video peak speeds differ by " + num(err) + " %: check that the video shows " + kick,
-         r.kick_start_s});
-}
 
 /// The requested kick, or the one whose speed correlates best with the video's, and its clock offset
 /// (sets r.kick_index).

@@ -74,6 +74,12 @@ struct ValidationSettings {
   /// max_clock_offset_s (s) is an error (two recordings of one session).
   double warn_peak_speed_pct = 20.0;
   double max_peak_speed_pct = 50.0;
+  /// The kick's fast part (the time its speed stays above half the peak,
+  /// pairing.hpp) in the IMU and in the video differing by more than
+  /// warn_fast_part_pct (%) gives a "pairing_fast_part" warning, by more than
+  /// max_fast_part_pct an error; not checked where the video cuts it.
+  double warn_fast_part_pct = 25.0;
+  double max_fast_part_pct = 50.0;
   double max_clock_offset_s = 3600.0;
   /// The video's kick direction (horizontal, forward swing) more than this
   /// (degrees) off the side view's forward axis, either way: an error (the side
@@ -123,6 +129,8 @@ struct KickValidation {
   double speed_rmse_mps = 0.0;                    ///< of |v|
   std::array<BlandAltman, 3> bland_altman;        ///< position per axis, IMU minus video
   std::size_t samples_in_kick = 0;
+  /// The fast part's duration (s) in each system (pairing.hpp); unset where the video cuts it.
+  std::optional<double> fast_part_imu_s, fast_part_video_s;
   std::vector<Warning> warnings;
 };
 

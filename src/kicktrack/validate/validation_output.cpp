@@ -72,6 +72,8 @@ json kick_json(const KickValidation& k, const KickInputs& in) {
                        {"y", ba_json(k.bland_altman[1], "m")},
                        {"z", ba_json(k.bland_altman[2], "m")}};
   j["samples_in_kick"] = k.samples_in_kick;
+  j["fast_part_imu_s"] = k.fast_part_imu_s ? json(num(*k.fast_part_imu_s)) : json(nullptr);
+  j["fast_part_video_s"] = k.fast_part_video_s ? json(num(*k.fast_part_video_s)) : json(nullptr);
   j["frame"] = "video: x forward (side view), y kicker's left (front view), z up; origin at the rest position";
   j["alignment"] = {
       {"time", alignment_name(k.time_alignment)},

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "support/run_cli.hpp"
+#include "support/sanitizers.hpp"
 
 namespace fs = std::filesystem;
 using kt::test::fresh_dir;
@@ -24,6 +25,7 @@ std::string xio_at_rest(long seconds) {
 }
 
 TEST(CliLimits, TenHoursWithTooLittleMemoryIsAnOutOfMemoryErrorInABatch) {
+  if (kt::test::kAddressSanitizer) GTEST_SKIP() << "ASan's shadow memory does not fit in a limited address space";
   const fs::path root = fresh_dir("limits-memory");
   // 3.6 M samples (about 240 MB of text) on standard input beside the example, two workers,
   // in a child limited to 600 MB of address space (RLIMIT_AS): the 10-hour input cannot be
