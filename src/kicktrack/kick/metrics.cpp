@@ -29,10 +29,44 @@ namespace {
 Vec3 horizontal(const Vec3& v) { return {v.x(), v.y(), 0.0}; }
 
 /// A motion between two still phases: [start, end] includes the last still
-/// sample before it and the first still sample after it.
+/// sample before it and the first still sample after it. `flat` is where its
+/// metrics start: `start`, or, out of a running stance, that stance's foot flat.
 struct Segment {
-  std::size_t start, end;
+  std::size_t start, end, flat;
 };
+
+/// How far before a detected running stance its foot flat may lie (s): the foot slap from heel strike to foot
+/// flat takes a quarter of a 0.1-0.2 s ground contact, and the detector's window finds the stance after it.
+constexpr double kFootFlatBeforeStanceS = 0.05;
+
+/// World up in the sensor frame at sample k.
+Vec3 up_in_sensor(const Trajectory& tr, std::size_t k) { return tr.q_world_sensor[k].conjugate() * Vec3::UnitZ(); }
+
+/// The foot-flat sample of the running stance that ends at sample `last` (stationary = 2): the sample whose
+/// tilt is closest to the foot's standing tilt (the last resting sample, stationary = 1, before the stance).
+/// The foot rolls heel to toe through a stance (toe up at heel strike, flat, toe down at toe off), so the
+/// tilt from standing falls to its minimum at foot flat and rises again: the minimum over the stance, then
+/// followed back while it still falls (the detector's window finds a stance a few samples after the
+/// heel-strike's foot slap, so foot flat may lie just before it), at most `back` samples before the stance and
+/// never before `floor`. `last` when there is no attitude or no standing tilt to compare with.
+std::size_t stance_foot_flat(const Reconstruction& rec, std::size_t last, std::size_t floor, std::size_t back) {
+  const Trajectory& tr = rec.trajectory;
+  const std::vector<std::uint8_t>& st = rec.stationary;
+  if (tr.q_world_sensor.size() != tr.size() || st.size() != tr.size()) return last;
+  std::size_t first = last;
+  while (first > floor && st[first - 1] == 2) --first;
+  std::size_t rest = first;
+  while (rest > 0 && st[rest - 1] != 1) --rest;
+  if (rest == 0) return last;
+  const Vec3 standing = up_in_sensor(tr, rest - 1);
+  auto tilt = [&](std::size_t k) { return 1.0 - up_in_sensor(tr, k).dot(standing); };  // monotone in the angle
+  std::size_t best = last;
+  for (std::size_t k = first; k <= last; ++k)
+    if (tilt(k) < tilt(best)) best = k;
+  const std::size_t lowest = std::max(floor, first > back ? first - back : 0);
+  while (best > lowest && tilt(best - 1) < tilt(best)) --best;
+  return best;
+}
 
 std::vector<Segment> motion_segments(const Reconstruction& rec, const KickSettings& s) {
   const auto& t = rec.trajectory.t_s;
@@ -54,9 +88,24 @@ std::vector<Segment> motion_segments(const Reconstruction& rec, const KickSettin
       [&](std::size_t k, std::size_t j) {
         const std::size_t start = k > 0 ? k - 1 : 0;
         const std::size_t end = j < n ? j : n - 1;
-        if (t[end] - t[start] >= s.min_motion_s) segs.push_back({start, end});
+        if (t[end] - t[start] >= s.min_motion_s) segs.push_back({start, end, start});
       });
+  // Out of a running stance a motion's metrics start at the stance's foot flat: the foot is on the ground
+  // as it stands there, so its height is the standing height (docs/kick-metrics.md).
+  const std::vector<std::uint8_t>& st = rec.stationary;
+  const double span_s = t[n - 1] - t[0];
+  const auto back =
+      span_s > 0.0 ? static_cast<std::size_t>(std::lround(kFootFlatBeforeStanceS / span_s * static_cast<double>(n - 1)))
+                   : std::size_t{0};
+  for (std::size_t i = 0; i < segs.size(); ++i)
+    if (st.size() == n && st[segs[i].start] == 2)
+      segs[i].flat = stance_foot_flat(rec, segs[i].start, i > 0 ? segs[i - 1].start + 1 : 0, back);
   return segs;
+}
+
+/// The foot's mean horizontal speed over a motion: its displacement from start to end over the duration.
+double mean_speed_mps(const Trajectory& tr, const Segment& seg) {
+  return horizontal(tr.p_world_m[seg.end] - tr.p_world_m[seg.start]).norm() / (tr.t_s[seg.end] - tr.t_s[seg.start]);
 }
 
 /// The peak speed and the backswing height of segs[i + 1] when segs[i] runs straight into it through a running
@@ -70,7 +119,7 @@ std::optional<NextMotion> next_motion(const Reconstruction& rec, const std::vect
     return std::nullopt;
   for (std::size_t k = segs[i].end; k <= segs[i + 1].start; ++k)
     if (st[k] != 2) return std::nullopt;
-  const KickMetrics m = kick_metrics(rec, segs[i + 1].start, segs[i + 1].end);
+  const KickMetrics m = kick_metrics(rec, segs[i + 1].flat, segs[i + 1].end);
   return NextMotion{m.peak_speed_mps, m.backswing_height_m};
 }
 
@@ -158,7 +207,7 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
   const std::vector<Segment> segs = motion_segments(rec, s);
   for (std::size_t i = 0; i < segs.size(); ++i) {
     const Segment& seg = segs[i];
-    KickMetrics m = kick_metrics(rec, seg.start, seg.end);
+    KickMetrics m = kick_metrics(rec, seg.flat, seg.end);
     if (m.peak_speed_mps < s.min_peak_speed_mps) {
       ++slow;
       continue;
@@ -166,7 +215,7 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
     // The motion runs from rest to rest, so its peak speed lies inside it. A
     // peak on the first or last (still) sample means the reconstruction's
     // velocity did not come back to rest (drift cut off by a reset), not a kick.
-    if (m.peak_index == seg.start || m.peak_index == seg.end) {
+    if (m.peak_index <= seg.start || m.peak_index == seg.end) {
       ++unrested;
       continue;
     }
@@ -180,9 +229,7 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
     // A running stride also lifts the foot and reaches 2-3.4x the running
     // speed at mid-swing; a kick's peak is far above the foot's mean speed
     // over its motion (docs/kick-metrics.md, "Strides and kicks").
-    const double mean_speed =
-        horizontal(tr.p_world_m[seg.end] - tr.p_world_m[seg.start]).norm() / (tr.t_s[seg.end] - tr.t_s[seg.start]);
-    if (m.peak_speed_mps < s.min_peak_to_mean_speed * mean_speed) {
+    if (m.peak_speed_mps < s.min_peak_to_mean_speed * mean_speed_mps(tr, seg)) {
       ++stride;
       continue;
     }
@@ -201,8 +248,8 @@ KickDetection detect_kicks(const Reconstruction& rec, const KickSettings& s) {
     // its start and the peak.
     if (s.min_backswing_retreat_m > 0.0) {
       double retreat = 0.0;
-      const Vec3 p0 = tr.p_world_m[seg.start];
-      for (std::size_t k = seg.start; k <= m.peak_index; ++k)
+      const Vec3 p0 = tr.p_world_m[seg.flat];
+      for (std::size_t k = seg.flat; k <= m.peak_index; ++k)
         retreat = std::min(retreat, horizontal(tr.p_world_m[k] - p0).dot(m.kick_direction_world));
       if (-retreat < s.min_backswing_retreat_m) {
         ++forward_only;

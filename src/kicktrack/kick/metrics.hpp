@@ -8,7 +8,7 @@
 namespace kt {
 
 struct KickMetrics {
-  double start_s = 0.0;  ///< end of the still phase (or running stance) before the kick
+  double start_s = 0.0;  ///< end of the still phase before the kick; out of a running stance, its foot flat
   double end_s = 0.0;    ///< start of the still phase after it
   double peak_speed_mps = 0.0;
   double peak_speed_time_s = 0.0;

@@ -2,7 +2,8 @@
 // Propagation of the filter of eskf_smoother.hpp between two nodes: the
 // nominal state is integrated at every sample with the corrected measurements
 //   f = (I - M_a)(a - b_a),  w = (I - M_g)(g - b_g),
-//   v_k = v_{k-1} + (R_mid f_k - g e_z) dt,  p_k = p_{k-1} + v_{k-1} dt + 1/2 (R_mid f_k - g e_z) dt^2,
+//   v_k = v_{k-1} + (R_mid f'_k - g e_z) dt,  p_k = p_{k-1} + v_{k-1} dt + 1/2 (R_mid f'_k - g e_z) dt^2,
+//   f'_k = f_k + α_k × (f_{k+1} - f_{k-1}) / 24 + α_k × (α_k × f_k) / 24   (α_k = w_k dt: rotation and sculling),
 // the attitude of a block in one batch by the coning-corrected rotation vector
 // (attitude/rotation_vector.hpp), and the block's transition Phi and process
 // noise Q are accumulated over sub-steps of ~transition_substep_s with the
@@ -130,7 +131,15 @@ class Propagation {
     Vec3 f = rec_.accel_mps2[k] - x.ba;
     if constexpr (accel_matrix) f -= x.Ma * f;
     const Mat3 R_mid = q_mid_block_[j_block].toRotationMatrix();
-    const Vec3 f_world = R_mid * f;
+    // The interval's velocity change R_prev ∫ Exp(ω s) f(s) ds to second order about the middle: the sensor
+    // turns by α = ω dt during the interval while f changes by f' dt (central difference of the samples),
+    //   R_mid (f + α × f' dt / 12 + α × (α × f) / 24) dt
+    // (the rotation and sculling terms; R_mid f alone overstates the speed of a fast-turning foot at 100 Hz).
+    const Vec3 alpha = w * dt;
+    const std::size_t k_next = std::min(k + 1, rec_.size() - 1);
+    const Vec3 df = (rec_.accel_mps2[k_next] - rec_.accel_mps2[k - 1]) / static_cast<double>(k_next - (k - 1));
+    const Vec3 f_rot = f + alpha.cross(df) / 12.0 + alpha.cross(alpha.cross(f)) / 24.0;
+    const Vec3 f_world = R_mid * f_rot;
     x.q = q_end_block_[j_block];
     if (dt > 0.0) {
       const Vec3 a_world = f_world - Vec3(0.0, 0.0, gravity_.of<accel_matrix>(x));
