@@ -79,6 +79,45 @@ TEST(NextMotionRule, AStillPhaseBetweenTheMotionsIsNotARunningStance) {
   EXPECT_EQ(detect_kicks(r, KickSettings{}).kicks.size(), 2u);
 }
 
+/// The foot pitched by 0.5 rad/s x (t - t_flat) from the end of the first rest on (flat while standing).
+void pitch_through_foot_flat(Reconstruction& r, double t_flat_s) {
+  for (const double t : r.trajectory.t_s) {
+    const double pitch = t < 1.0 ? 0.0 : 0.5 * (t - t_flat_s);
+    r.trajectory.q_world_sensor.emplace_back(Eigen::AngleAxisd(pitch, Vec3::UnitY()));
+  }
+}
+
+// Out of a running stance the kick starts at the stance's foot flat: the sample whose
+// tilt is closest to the standing foot's, here 5 samples before the detected stance
+// (1.60-1.75 s), where the foot slap of a heel strike ends.
+TEST(KickOutOfARunningStance, StartsAtTheStancesFootFlat) {
+  Reconstruction r = two_motions(0.6, 1.2);
+  pitch_through_foot_flat(r, 1.59);
+  const KickDetection d = detect_kicks(r, KickSettings{});
+  ASSERT_EQ(d.kicks.size(), 1u);
+  EXPECT_NEAR(d.kicks[0].start_s, 1.59, 1e-9);
+  const std::size_t i0 = d.kicks[0].start_index;
+  EXPECT_NEAR(r.trajectory.t_s[i0], 1.59, 1e-9);
+  EXPECT_GT(r.trajectory.p_world_m[i0].z(), 0.0);  // the first stride's last millimetre
+  EXPECT_NEAR(d.kicks[0].backswing_height_m, d.kicks[0].backswing_top_position_m.z() - r.trajectory.p_world_m[i0].z(),
+              1e-12);
+  // Foot flat in the middle of the stance.
+  Reconstruction mid = two_motions(0.6, 1.2);
+  pitch_through_foot_flat(mid, 1.67);
+  EXPECT_NEAR(detect_kicks(mid, KickSettings{}).kicks.at(0).start_s, 1.67, 1e-9);
+  // Without an attitude, at the stance's last sample; never more than 0.05 s before its first.
+  std::size_t first = 0, last = 0;
+  for (std::size_t k = 0; k < r.stationary.size(); ++k)
+    if (r.stationary[k] == 2) {
+      if (first == 0) first = k;
+      last = k;
+    }
+  EXPECT_NEAR(detect_kicks(two_motions(0.6, 1.2), KickSettings{}).kicks.at(0).start_s, r.trajectory.t_s[last], 1e-9);
+  Reconstruction early = two_motions(0.6, 1.2);
+  pitch_through_foot_flat(early, 1.45);
+  EXPECT_NEAR(detect_kicks(early, KickSettings{}).kicks.at(0).start_s, r.trajectory.t_s[first] - 0.05, 1e-9);
+}
+
 TEST(NextMotionRule, ANegativeFactorIsRefused) {
   KickSettings s;
   s.min_peak_over_next_motion = -1.0;

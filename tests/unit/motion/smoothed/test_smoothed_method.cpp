@@ -348,6 +348,77 @@ TEST(SmoothedMethod, ZeroVelocityUpdateFollowsAFootRollingOnTheGround) {
   EXPECT_LT(distance(0.0), 0.5 * foot.distance_m());
 }
 
+// A sensor on a turntable of radius r: rest, spin up to w_max, spin at w_max, spin
+// down, rest (sensor x radial, z up). Each sample is the mean of its centred interval
+// (midpoint rule on 200 sub-steps); at the plateau the sensor-frame specific force is
+// constant, (-r w^2, 0, g), while the world frame turns by w dt per sample.
+struct Turntable {
+  double r_m = 0.5, w_max_radps = 30.0, rest_s = 1.0, ramp_s = 0.2, spin_s = 0.3, rate_hz = 100.0;
+  double end_s() const { return 2.0 * rest_s + 2.0 * ramp_s + spin_s; }
+  /// Rate and its derivative at t: raised-cosine ramps.
+  double w(double t) const { return w_max_radps * shape(t); }
+  double dw(double t) const {
+    const double a = t - rest_s, b = end_s() - rest_s - t;
+    if (a > 0.0 && a < ramp_s) return w_max_radps * M_PI / (2.0 * ramp_s) * std::sin(M_PI * a / ramp_s);
+    if (b > 0.0 && b < ramp_s) return -w_max_radps * M_PI / (2.0 * ramp_s) * std::sin(M_PI * b / ramp_s);
+    return 0.0;
+  }
+  double shape(double t) const {
+    const double a = t - rest_s, b = end_s() - rest_s - t;
+    if (a <= 0.0 || b <= 0.0) return 0.0;
+    if (a < ramp_s) return 0.5 * (1.0 - std::cos(M_PI * a / ramp_s));
+    if (b < ramp_s) return 0.5 * (1.0 - std::cos(M_PI * b / ramp_s));
+    return 1.0;
+  }
+  ImuRecording record() const {
+    ImuRecording rec;
+    rec.source = "turntable";
+    rec.format = "simulated";
+    rec.nominal_rate_hz = rate_hz;
+    rec.accel_full_scale_mps2 = 10000.0;
+    rec.gyro_full_scale_radps = 100.0;
+    const double dt = 1.0 / rate_hz;
+    const auto n = static_cast<std::size_t>(std::lround(end_s() * rate_hz)) + 1;
+    constexpr int kSub = 200;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double t = static_cast<double>(k) * dt;
+      Vec3 f = Vec3::Zero(), g = Vec3::Zero();
+      for (int i = 0; i < kSub; ++i) {
+        const double u = t + dt * ((i + 0.5) / kSub - 0.5);
+        f += Vec3(-r_m * w(u) * w(u), r_m * dw(u), 9.80665) / kSub;
+        g += Vec3(0.0, 0.0, w(u)) / kSub;
+      }
+      rec.t_s.push_back(t);
+      rec.accel_mps2.push_back(f);
+      rec.gyro_radps.push_back(g);
+    }
+    return rec;
+  }
+};
+
+// Known answer: the turntable's sensor moves at r w_max = 15 m/s on the plateau while the
+// world frame turns by 0.3 rad per sample at 100 Hz. Integrating R_mid f alone leaves out
+// the rotation of f inside each interval and overstates the plateau speed by up to 0.48 %; with
+// the rotation and sculling terms of the velocity increment it is within 0.13 %.
+TEST(SmoothedMethod, VelocityIncrementKeepsTheSpeedOfAFastTurningSensor) {
+  const Turntable table;
+  const ImuRecording rec = table.record();
+  std::vector<std::uint8_t> still(rec.size(), kMoving);
+  for (std::size_t k = 0; k < rec.size(); ++k)
+    if (rec.t_s[k] < table.rest_s - 0.05 || rec.t_s[k] > table.end_s() - table.rest_s + 0.05) still[k] = kStill;
+  InitialAlignment al;
+  al.from_still_period = true;
+  al.gyro_bias_sigma_radps = 1e-4;
+  const SmoothedTrack t = eskf_smooth(rec, still, {}, FullScale{}, al, table.rate_hz, SmoothedSettings{});
+  const double truth = table.r_m * table.w_max_radps;
+  double worst = 0.0;
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    const double a = rec.t_s[k] - table.rest_s - table.ramp_s;
+    if (a > 0.02 && a < table.spin_s - 0.02) worst = std::max(worst, std::abs(t.trajectory.v_world_mps[k].norm() - truth));
+  }
+  EXPECT_LT(worst, 2e-3 * truth);
+}
+
 // Known answer: the integration gives the state at the end of each sample's
 // centred interval, t_k + dt/2; to_sample_instants must give the state at t_k.
 // For a cubic position (linear acceleration, constant jerk) the velocity at
