@@ -414,7 +414,8 @@ TEST(SmoothedMethod, VelocityIncrementKeepsTheSpeedOfAFastTurningSensor) {
   double worst = 0.0;
   for (std::size_t k = 0; k < rec.size(); ++k) {
     const double a = rec.t_s[k] - table.rest_s - table.ramp_s;
-    if (a > 0.02 && a < table.spin_s - 0.02) worst = std::max(worst, std::abs(t.trajectory.v_world_mps[k].norm() - truth));
+    if (a > 0.02 && a < table.spin_s - 0.02)
+      worst = std::max(worst, std::abs(t.trajectory.v_world_mps[k].norm() - truth));
   }
   EXPECT_LT(worst, 2e-3 * truth);
 }
