@@ -292,6 +292,17 @@ TEST(SmoothedSettings, ValidateRejectsNonsense) {
 /// the sensor's y axis at w(t) = w_max sin^2(pi u) over `roll_s` between two
 /// rests of `rest_s`. The hub moves at w(t) h along x (a = w'(t) h), the
 /// attitude turns by the integral of w about y. Instant samples at `rate_hz`.
+/// An empty noise-free recording with full scales far above its signals.
+ImuRecording noise_free_recording(const char* source, double rate_hz, double accel_full_scale_mps2) {
+  ImuRecording rec;
+  rec.source = source;
+  rec.format = "simulated";
+  rec.nominal_rate_hz = rate_hz;
+  rec.accel_full_scale_mps2 = accel_full_scale_mps2;
+  rec.gyro_full_scale_radps = 100.0;
+  return rec;
+}
+
 struct RollingFoot {
   double h_m = 0.1, w_max_radps = 0.6, roll_s = 2.0, rest_s = 1.0, rate_hz = 100.0;
   double u(double t) const { return std::clamp((t - rest_s) / roll_s, 0.0, 1.0); }
@@ -306,12 +317,7 @@ struct RollingFoot {
   }
   double distance_m() const { return h_m * theta(2.0 * rest_s + roll_s); }
   ImuRecording record() const {
-    ImuRecording rec;
-    rec.source = "rolling foot";
-    rec.format = "simulated";
-    rec.nominal_rate_hz = rate_hz;
-    rec.accel_full_scale_mps2 = 1000.0;
-    rec.gyro_full_scale_radps = 100.0;
+    ImuRecording rec = noise_free_recording("rolling foot", rate_hz, 1000.0);
     const auto n = static_cast<std::size_t>(std::lround((2.0 * rest_s + roll_s) * rate_hz)) + 1;
     for (std::size_t k = 0; k < n; ++k) {
       const double t = static_cast<double>(k) / rate_hz;
@@ -371,12 +377,7 @@ struct Turntable {
     return 1.0;
   }
   ImuRecording record() const {
-    ImuRecording rec;
-    rec.source = "turntable";
-    rec.format = "simulated";
-    rec.nominal_rate_hz = rate_hz;
-    rec.accel_full_scale_mps2 = 10000.0;
-    rec.gyro_full_scale_radps = 100.0;
+    ImuRecording rec = noise_free_recording("turntable", rate_hz, 10000.0);
     const double dt = 1.0 / rate_hz;
     const auto n = static_cast<std::size_t>(std::lround(end_s() * rate_hz)) + 1;
     constexpr int kSub = 200;
