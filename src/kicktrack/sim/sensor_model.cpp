@@ -133,6 +133,14 @@ double quantise(double value, double lsb, double max_counts) {
 
 SensedRecording sense(const std::vector<double>& t_true_s, const TrueSignal& truth, const SensorSettings& s, Rng& rng) {
   s.validate();
+  SensorErrors errors;
+  if (!s.ideal && s.with_errors) errors = draw_sensor_errors(s.errors, rng);
+  return sense(t_true_s, truth, s, errors, false, rng);
+}
+
+SensedRecording sense(const std::vector<double>& t_true_s, const TrueSignal& truth, const SensorSettings& s,
+                      const SensorErrors& errors, bool accel_errors_applied, Rng& rng) {
+  s.validate();
   SensedRecording out;
   ImuRecording& rec = out.recording;
   rec.format = "simulated";
@@ -149,7 +157,7 @@ SensedRecording sense(const std::vector<double>& t_true_s, const TrueSignal& tru
     for (std::size_t i = 0; i < n; ++i) out.kept[i] = i;
     return out;
   }
-  if (s.with_errors) out.errors = draw_sensor_errors(s.errors, rng);
+  out.errors = errors;
   rec.accel_full_scale_mps2 = s.accel_full_scale_mps2();
   rec.gyro_full_scale_radps = s.gyro_full_scale_radps();
   declare_interval_end_timing(rec, s.lowpass_group_delay_s);
@@ -160,7 +168,7 @@ SensedRecording sense(const std::vector<double>& t_true_s, const TrueSignal& tru
   for (std::size_t i = 0; i < n; ++i) {
     // Draw every random number of a sample even when it is dropped, so the
     // drop setting does not change the noise of the other samples.
-    Vec3 a = apply_accel_errors(out.errors, truth.accel_mps2[i]);
+    Vec3 a = accel_errors_applied ? truth.accel_mps2[i] : apply_accel_errors(out.errors, truth.accel_mps2[i]);
     Vec3 g = apply_gyro_errors(out.errors, truth.gyro_radps[i]);
     for (int k = 0; k < 3; ++k) a[k] += sigma_a * rng.normal();
     for (int k = 0; k < 3; ++k) g[k] += sigma_g * rng.normal();

@@ -8,8 +8,11 @@
 // sensitivity), b the turn-on bias. remove_sensor_errors() inverts it.
 //
 // Stages, in order, per output sample k stamped t_k = k Δt:
-//  1. analogue clip: each axis of the true specific force is clipped at the
-//     accelerometer's analogue range (front end and ADC input), drawn per axis
+//  1. the accelerometer's deterministic errors above, T_a f + b_a: the sensing
+//     element's response (scale, cross-axis sensitivity from the proof mass's
+//     misalignment, zero-g offset) arises before the converter, so a clipped
+//     axis holds one level; then the analogue clip: each axis is clipped at
+//     the accelerometer's analogue range (front end and ADC input), drawn per axis
 //     and recording within [accel_analog_clip_min_g, accel_analog_clip_max_g]
 //     (ICM-20649 at ±30 g: specified range 30 g, 16-bit codes reach 32 g; where
 //     between the chain saturates is not published, docs/simulator.md);
@@ -19,7 +22,8 @@
 //     integrated by Gauss-Legendre quadrature on sub-steps of `antialias_substep_s`.
 //     A clip before the average shows as a single sample near the extreme, or
 //     none at it; a clip after it (stage 5) as a plateau at the 16-bit limit;
-//  3. the deterministic errors above;
+//  3. the gyroscope's deterministic errors (the accelerometer's where the
+//     caller did not apply them in stage 1);
 //  4. white noise: the average over Δt of white noise with one-sided density
 //     N has standard deviation σ = N sqrt(f_s / 2)   (f_s = 1/Δt);
 //  5. quantisation to the LSB of the full-scale setting (ICM-20649:
@@ -30,7 +34,7 @@
 //     recorded time stamp adds Gaussian jitter (σ, clamped to ±0.4 Δt);
 //     each sample is dropped with a given probability.
 // Stages 1-2 need the motion and are done by the simulator (simulate.hpp,
-// sampled_signals); sense() does 3-6. With `ideal` every stage is skipped:
+// sampled_signals, with the errors it draws first); sense() does 3-6. With `ideal` every stage is skipped:
 // instantaneous exact values.
 #include <cstdint>
 #include <vector>
@@ -114,9 +118,15 @@ struct SensedRecording {
   SensorErrors errors;            ///< the errors drawn (zero when ideal)
 };
 
-/// Stages 3-6 above (stages 1-2 are done by the caller that owns the motion).
+/// Stages 3-6 above (stages 1-2 are done by the caller that owns the motion),
+/// with the errors drawn here (when settings.with_errors) and applied to both sensors.
 /// Deterministic given the Rng state.
 SensedRecording sense(const std::vector<double>& t_true_s, const TrueSignal& truth, const SensorSettings& settings,
                       Rng& rng);
+/// The same with the errors given (draw_sensor_errors on the same Rng first gives
+/// sense()'s stream); `accel_errors_applied`: `truth.accel_mps2` holds them
+/// already (stage 1), only the gyro's are applied here.
+SensedRecording sense(const std::vector<double>& t_true_s, const TrueSignal& truth, const SensorSettings& settings,
+                      const SensorErrors& errors, bool accel_errors_applied, Rng& rng);
 
 }  // namespace kt::sim

@@ -15,10 +15,12 @@ using Node = Eigen::Matrix<double, 9, 1>;  // clipped f, f, ω
 
 }  // namespace
 
-SampledSignals sampled_signals(const MotionPlan& plan, double t_s, const CausalSampling& sampling, const Vec3& clip) {
+SampledSignals sampled_signals(const MotionPlan& plan, double t_s, const CausalSampling& sampling, const Vec3& clip,
+                               const SensorErrors& accel_errors) {
   auto node = [&](double t) {
     Vec3 f, w;
     ideal_signals(plan, t, f, w);
+    f = apply_accel_errors(accel_errors, f);  // the sensing element, before the front end clips
     Node n;
     n << f.cwiseMax(-clip).cwiseMin(clip), f, w;
     return n;
@@ -50,7 +52,7 @@ struct TrueSamples {
 };
 
 TrueSamples sample_true_signals(const MotionPlan& plan, const SimulationSettings& settings, const Vec3& analog_clip,
-                                bool high_g) {
+                                bool high_g, const SensorErrors& errors) {
   const SensorSettings& ss = settings.sensor;
   const Vec3 high_g_clip = Vec3::Constant(settings.high_g.range_g * kStandardGravity_mps2);
   CausalSampling high_g_sampling = ss.sampling();
@@ -69,7 +71,7 @@ TrueSamples sample_true_signals(const MotionPlan& plan, const SimulationSettings
       ideal_signals(plan, out.t_s[k], out.signal.accel_mps2[k], out.signal.gyro_radps[k]);
       continue;
     }
-    const SampledSignals x = sampled_signals(plan, out.t_s[k], ss.sampling(), analog_clip);
+    const SampledSignals x = sampled_signals(plan, out.t_s[k], ss.sampling(), analog_clip, errors);
     out.signal.accel_mps2[k] = x.accel_mps2;
     out.signal.gyro_radps[k] = x.gyro_radps;
     for (int a = 0; a < 3; ++a)
@@ -162,9 +164,13 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings) {
     for (int a = 0; a < 3; ++a)
       sim.accel_analog_clip_mps2[a] =
           clip_rng.uniform(ss.accel_analog_clip_min_g, ss.accel_analog_clip_max_g) * kStandardGravity_mps2;
-  const TrueSamples true_samples = sample_true_signals(sim.plan, settings, sim.accel_analog_clip_mps2, high_g);
+  // The errors first from the sensor's stream (as sense() draws them): the accelerometer's
+  // act before its analogue clip (sensor_model.hpp, stage 1).
+  SensorErrors errors;
+  if (!ss.ideal && ss.with_errors) errors = draw_sensor_errors(ss.errors, sensor_rng);
+  const TrueSamples true_samples = sample_true_signals(sim.plan, settings, sim.accel_analog_clip_mps2, high_g, errors);
 
-  SensedRecording sensed = sense(true_samples.t_s, true_samples.signal, ss, sensor_rng);
+  SensedRecording sensed = sense(true_samples.t_s, true_samples.signal, ss, errors, true, sensor_rng);
   sim.errors = sensed.errors;
   sim.recording = std::move(sensed.recording);
   sim.recording.source = "simulated seed " + std::to_string(seed) + " (" + settings.scenario + ")";

@@ -4,8 +4,9 @@
 //   simulate(seed, settings):
 //     plan  = draw_motion_plan(settings.motion, rng)        motion_plan.hpp
 //     truth = plan sampled at t_k = k / rate                 (true pose, exact)
-//     f, ω  = ideal signals at t_k, or their causal sample: clipped at the
-//             analogue range, low-passed, averaged over [t_k - Δt, t_k]
+//     f, ω  = ideal signals at t_k, or their causal sample: f with the
+//             accelerometer's errors, clipped at the analogue range, both
+//             low-passed, averaged over [t_k - Δt, t_k]
 //                                                            causal_sampling.hpp
 //     rec   = sense(f, ω)                                    sensor_model.hpp
 //     high-g channel (optional) = sense_high_g(f)            high_g_sensor.hpp
@@ -73,14 +74,15 @@ Simulation simulate(std::uint64_t seed, const SimulationSettings& settings);
 /// Specific force and body rate of the plan at t (instantaneous, exact).
 void ideal_signals(const MotionPlan& plan, double t_s, Vec3& accel_mps2, Vec3& gyro_radps);
 
-/// Stages 1-2 of the sensor model at the sample stamped t_s (causal_sampling.hpp).
+/// Stages 1-2 of the sensor model at the sample stamped t_s (causal_sampling.hpp): the
+/// accelerometer's `accel_errors` (T_a f + b_a, default none) and the analogue clip, then the sampling.
 struct SampledSignals {
-  Vec3 accel_mps2 = Vec3::Zero();            ///< specific force clipped per axis, then sampled
+  Vec3 accel_mps2 = Vec3::Zero();            ///< specific force with the errors, clipped per axis, then sampled
   Vec3 accel_unclipped_mps2 = Vec3::Zero();  ///< the same without the clip
-  Vec3 gyro_radps = Vec3::Zero();
+  Vec3 gyro_radps = Vec3::Zero();            ///< ideal body rate, sampled (no errors)
 };
 SampledSignals sampled_signals(const MotionPlan& plan, double t_s, const CausalSampling& sampling,
-                               const Vec3& accel_clip_mps2);
+                               const Vec3& accel_clip_mps2, const SensorErrors& accel_errors = {});
 
 /// The named scenarios (docs/simulator.md): paper, hard, fast-rate, any-mount, session, runup, training.
 struct Scenario {

@@ -157,5 +157,33 @@ TEST(SampleTiming, ClipsShowAsSingleSampleRailTouchesAndAsPlateaus) {
   EXPECT_GT(plateau, 1) << runs << " clipped axes";
 }
 
+// The accelerometer's scale, cross-axis and offset errors arise in its sensing element,
+// before the analogue front end clips: an axis clipped over a whole sample interval
+// records its clip level, within the noise and half an LSB, whatever the other axes do
+// (a cross-axis term applied after the clip would move it by 2 % of theirs, ~0.5 g).
+TEST(SampleTiming, AnAxisClippedOverItsWholeIntervalRecordsOneLevel) {
+  const SimulationSettings s = scenario_settings("hard");
+  const double sigma = s.sensor.accel_noise_density_mps2_per_rthz * std::sqrt(0.5 * s.sensor.rate_hz);
+  const double lsb = s.sensor.accel_lsb_mps2();
+  int whole = 0;
+  for (std::uint64_t seed = 60; seed < 75; ++seed) {
+    const Simulation sim = simulate(seed, s);
+    const Vec3& clip = sim.accel_analog_clip_mps2;
+    for (std::size_t k = 0; k < sim.recording.size(); ++k) {
+      if (!(sim.truth.saturated[k] & 7u)) continue;
+      const SampledSignals x = sampled_signals(sim.plan, sim.truth_t_s[k], s.sensor.sampling(), clip, sim.errors);
+      for (int a = 0; a < 3; ++a) {
+        if (std::abs(x.accel_mps2[a]) < clip[a] * (1.0 - 1e-12) ||
+            clip[a] >= s.sensor.accel_full_scale_mps2())  // the 16-bit limit clips it again
+          continue;
+        ++whole;
+        EXPECT_NEAR(std::abs(sim.recording.accel_mps2[k][a]), clip[a], 5.0 * sigma + 0.5 * lsb)
+            << "seed " << seed << " sample " << k << " axis " << a;
+      }
+    }
+  }
+  EXPECT_GT(whole, 20);
+}
+
 }  // namespace
 }  // namespace kt::sim
