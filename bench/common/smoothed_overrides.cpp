@@ -79,6 +79,7 @@ const Field kFields[] = {
     KT_NOISE_FIELD(saturation_bridged_excess_fraction),
     KT_NOISE_FIELD(saturation_bridged_relative),
     KT_NOISE_FIELD(saturation_bridged_sigma_scale),
+    KT_NOISE_FIELD(saturation_impact_fraction),
     KT_NOISE_FIELD(saturation_clip_speed_sigma_fraction),
     KT_BRIDGE_FIELD(rigid_lever_degree),
     KT_BRIDGE_FIELD(rigid_pivot_degree),

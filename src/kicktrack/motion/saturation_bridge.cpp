@@ -32,6 +32,9 @@ namespace {
 
 constexpr double kHuberK = 2.0;                // Huber threshold, in robust sigmas
 constexpr double kRobustSigmaFloorMps2 = 1.0;  // below the model error of any real kick
+/// impact_samples: the least share of the leg's peak rate a ball impact takes within one sample
+/// (the foot loses 15-30 % of its speed at contact, saturation_bridge.hpp).
+constexpr double kImpactRateLossShare = 0.15;
 
 /// The settings' durations in samples of the recording.
 struct Limits {
@@ -314,6 +317,42 @@ SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vec
       if (saturated[k] & kAccelSaturationBits) b = k;
     if (!rigid_body_cluster(rec, saturated, a, b, gyro_values, gyro_bridged, accel_full_scale_mps2, s, lim, out))
       polynomial_accel(a, b);
+  }
+  return out;
+}
+
+std::vector<std::size_t> impact_samples(const ImuRecording& rec, const std::vector<SaturationMask>& saturated,
+                                        std::size_t min_run) {
+  constexpr std::size_t kMergeGap = 3;
+  std::vector<std::size_t> out;
+  const std::size_t n = std::min(rec.size(), saturated.size());
+  std::size_t k = 0;
+  while (k < n) {
+    if (!(saturated[k] & kAccelSaturationBits)) {
+      ++k;
+      continue;
+    }
+    const std::size_t a = k;
+    std::size_t b = k;
+    for (++k; k < n && k <= b + kMergeGap; ++k)
+      if (saturated[k] & kAccelSaturationBits) b = k;
+    std::size_t longest = 0;
+    for (int axis = 0; axis < 3; ++axis)
+      for_each_clipped_run(saturated, saturation_bit(axis), a, b,
+                           [&](std::size_t ra, std::size_t rb) { longest = std::max(longest, rb - ra + 1); });
+    if (longest < min_run) continue;
+    double largest = 0.0, peak_rate = 0.0;
+    std::size_t at = 0;
+    for (std::size_t i = std::max<std::size_t>(a, 1); i <= std::min(b + 2, n - 1); ++i) {
+      peak_rate = std::max(peak_rate, rec.gyro_radps[i - 1].norm());
+      const double drop = rec.gyro_radps[i - 1].norm() - rec.gyro_radps[i].norm();
+      if (drop > largest) {
+        largest = drop;
+        at = i;
+      }
+    }
+    if (!(largest > 0.0) || largest < kImpactRateLossShare * peak_rate) continue;
+    if (out.empty() || out.back() < at) out.push_back(at);
   }
   return out;
 }

@@ -112,7 +112,7 @@ struct SaturationBridgeSettings {
   /// Rigid-body model: reweighted least-squares passes (1 = plain least squares).
   int rigid_robust_iterations = 5;
   /// Longer runs (and rigid-body clusters), s, are not bridged by that model (0: none is bridged).
-  double max_run_s = 0.12;
+  double max_run_s = 0.2;
   /// Polynomial runs with fewer context samples (both sides together) are not bridged.
   int min_context_samples = 3;
   /// The bridged value never exceeds this many full scales of its axis.
@@ -148,6 +148,20 @@ struct SaturationBridgeResult {
 SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vector<SaturationMask>& saturated,
                                          const Vec3& accel_full_scale_mps2, const Vec3& gyro_full_scale_radps,
                                          const SaturationBridgeSettings& settings = {});
+
+/// Where a ball impact inside a clip would sit: for each cluster of clipped accelerometer
+/// samples a..b (any axis; clusters closer than 3 samples merged) holding a run of at least
+/// `min_run` samples on one axis (a rail touch of one or two samples may be a genuine peak
+/// near a standard range, sensor/saturation.hpp rule 2), the sample k in [a, b + 2] where the
+/// gyro's magnitude falls most, |ω_{k-1}| − |ω_k|, when that fall is at least 15 % of the largest
+/// |ω| there (a rate running out at the end of a turn falls by large shares of itself).
+/// The foot meeting the ball loses 15-30 % of its speed, and the leg's rate with it, within
+/// about 10 ms (Nunome et al. 2006): about one sample interval at 100 Hz, whose specific force
+/// the clip hides on every axis (the clipped ones and the partly clipped intervals beside
+/// them). A kick without a ball whose knee stops as sharply is taken too (its steepest braking
+/// then gets the noise). Sorted, one sample per cluster.
+std::vector<std::size_t> impact_samples(const ImuRecording& rec, const std::vector<SaturationMask>& saturated,
+                                        std::size_t min_run);
 
 /// A copy of `rec` with the bridged values in place.
 ImuRecording apply_bridge(const ImuRecording& rec, const SaturationBridgeResult& bridge);

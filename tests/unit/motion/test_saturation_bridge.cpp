@@ -324,6 +324,30 @@ TEST(SaturationBridge, ARunTooLongIsLeftAsRecorded) {
   EXPECT_EQ(r.values.size(), run);
 }
 
+// impact_samples: in a clipped cluster, the sample where the gyro's rate falls most when it
+// falls by at least 15 % of the peak rate in one sample (a ball impact); a rate that winds
+// down gently, or a cluster without a run of min_run samples, gives none.
+TEST(SaturationBridge, AnImpactIsTheSampleWhereTheRateFallsMostInsideAClip) {
+  const std::size_t n = 40, a = 18, b = 22;  // clipped on x over a..b
+  auto recording = [&](double fall_share) {
+    ImuRecording rec;
+    for (std::size_t k = 0; k < n; ++k) {
+      rec.t_s.push_back(static_cast<double>(k) * kDt);
+      // rising to 30 rad/s at sample 21, then the fall at 22, then a slow decay
+      double w = k <= 21 ? 30.0 * static_cast<double>(k) / 21.0 : 30.0 * (1.0 - fall_share) - 0.5 * (k - 22.0);
+      rec.gyro_radps.push_back(Vec3(0.0, w, 0.0));
+      rec.accel_mps2.push_back(Vec3(k >= a && k <= b ? 300.0 : 10.0, 0.0, 9.8));
+    }
+    return rec;
+  };
+  std::vector<SaturationMask> mask(n, 0);
+  for (std::size_t k = a; k <= b; ++k) mask[k] = saturation_bit(0);
+  EXPECT_EQ(impact_samples(recording(0.25), mask, 3), std::vector<std::size_t>{22});
+  EXPECT_TRUE(impact_samples(recording(0.05), mask, 3).empty());  // a gentle slowing: no impact
+  EXPECT_TRUE(impact_samples(recording(0.25), mask, 6).empty());  // the cluster's run is too short
+  EXPECT_TRUE(impact_samples(recording(0.25), std::vector<SaturationMask>(n, 0), 3).empty());
+}
+
 // The clip constraint: where the fit dips below the clip level the recorded
 // (clip) value stays; the cap: never beyond max_full_scales full scales.
 TEST(SaturationBridge, NeverBelowTheClipNorBeyondTheCap) {

@@ -84,9 +84,13 @@ struct FullScale {
 /// miss (m/s^2 or rad/s), used there instead of saturation_excess_fraction x full scale.
 struct BridgedNoise {
   std::size_t sample = 0;
-  int axis = 0;  ///< 0-2 accel x,y,z; 3-5 gyro x,y,z
+  int axis = 0;  ///< 0-2 accel x,y,z; 3-5 gyro x,y,z; kImpactAxis: every accelerometer direction (below)
   double sigma = 0.0;
 };
+/// BridgedNoise::axis of a sample at a ball impact inside a clip (saturation_bridge.hpp,
+/// impact_samples): sigma is added on every direction of the velocity increment, on top of
+/// whatever else the sample carries.
+inline constexpr int kImpactAxis = -1;
 
 /// The reported speed sigma of every motion (the samples between still phases, `stationary` 0) with
 /// clipped accelerometer samples: sigma = hypot(sigma, fraction x A), A = sum over the motion's

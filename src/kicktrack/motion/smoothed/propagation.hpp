@@ -67,6 +67,11 @@ class SampleNoiseModel {
         if (bridged_[i].axis == axis) return bridged_[i].sigma;
       return nz_.saturation_excess_fraction * full_scale_axis;
     };
+    for (std::size_t i = next_bridged_; i < bridged_.size() && bridged_[i].sample == k; ++i)
+      if (bridged_[i].axis == kImpactAxis) {
+        const double s = bridged_[i].sigma * dt;
+        sn.accel_vel_var_m2ps2 += s * s * Mat3::Identity();
+      }
     for (int axis = 0; axis < 3; ++axis) {
       if (sat & (1u << axis)) {
         const Vec3 u = R_mid.col(axis);

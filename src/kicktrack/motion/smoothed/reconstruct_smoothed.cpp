@@ -54,6 +54,7 @@ void SmoothedNoise::validate() const {
   require_non_negative(saturation_bridged_excess_fraction, kSettingsName, "saturation_bridged_excess_fraction");
   require_non_negative(saturation_bridged_relative, kSettingsName, "saturation_bridged_relative");
   require_non_negative(saturation_bridged_sigma_scale, kSettingsName, "saturation_bridged_sigma_scale");
+  require_non_negative(saturation_impact_fraction, kSettingsName, "saturation_impact_fraction");
   require_non_negative(saturation_clip_speed_sigma_fraction, kSettingsName, "saturation_clip_speed_sigma_fraction");
   require_non_negative(level_ground_sigma_m, kSettingsName, "level_ground_sigma_m");
   require(velocity_noise_batch >= 0, kSettingsName, "velocity_noise_batch must be >= 0");
@@ -106,7 +107,8 @@ FullScale full_scale_of(const ImuRecording& rec) {
 /// model may miss grows with what it adds to the clipped value, the clipped area. A value from the
 /// high-g accelerometer keeps its own sigma (high_g_fill.hpp). Sorted by sample.
 std::vector<BridgedNoise> bridged_noise(const ImuRecording& rec, const SaturationBridgeResult& bridge,
-                                        const HighGFill& high_g, const FullScale& fs, const SmoothedNoise& nz) {
+                                        const HighGFill& high_g, const std::vector<std::size_t>& impacts,
+                                        const FullScale& fs, const SmoothedNoise& nz) {
   std::vector<BridgedNoise> out;
   out.reserve(bridge.values.size() + high_g.values.size());
   for (const BridgedValue& b : bridge.values) {
@@ -119,6 +121,10 @@ std::vector<BridgedNoise> bridged_noise(const ImuRecording& rec, const Saturatio
     out.push_back({b.sample, b.axis, sigma});
   }
   for (const BridgedValue& h : high_g.values) out.push_back({h.sample, h.axis, h.sigma});
+  if (nz.saturation_impact_fraction > 0.0 && high_g.values.empty()) {
+    const double sigma = nz.saturation_impact_fraction * fs.accel_mps2.maxCoeff();
+    for (std::size_t k : impacts) out.push_back({k, kImpactAxis, sigma});
+  }
   std::stable_sort(out.begin(), out.end(),
                    [](const BridgedNoise& a, const BridgedNoise& b) { return a.sample < b.sample; });
   return out;
@@ -327,8 +333,11 @@ Reconstruction reconstruct_smoothed(const ImuRecording& rec, const SmoothedSetti
       shoe.accel_sigma_mps2, shoe.stance_accel_sigma_mps2, settings.stationary.false_alarm_z, settings.gravity_check);
   if (settings.still_test_per_sample) store_still_tests(shoe, out);
   shoe = ShoeResult{};  // its per-sample statistics are not needed further (peak memory)
-  SmoothedTrack track = eskf_smooth(imu, still.stationary, f.noisy, full_scale, alignment, rate_hz, settings,
-                                    bridged_noise(rec, f.bridge, f.high_g, full_scale, settings.noise));
+  SmoothedTrack track = eskf_smooth(
+      imu, still.stationary, f.noisy, full_scale, alignment, rate_hz, settings,
+      bridged_noise(rec, f.bridge, f.high_g,
+                    impact_samples(rec, out.saturated, static_cast<std::size_t>(SaturationSettings{}.partial_min_run)),
+                    full_scale, settings.noise));
   widen_speed_sigma_for_clips(out.saturated, f.high_g, track.stationary, full_scale.accel_mps2,
                               settings.noise.saturation_clip_speed_sigma_fraction, 1.0 / rate_hz,
                               track.speed_sigma_mps);

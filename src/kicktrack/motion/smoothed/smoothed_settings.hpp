@@ -82,6 +82,13 @@ struct SmoothedNoise {
   /// carried to the run, saturation_bridge.hpp); the filter uses
   /// hypot(this x that sigma, saturation_bridged_relative x |bridged - recorded|).
   double saturation_bridged_sigma_scale = 1.0;
+  /// 1-sigma, in full scales of the accelerometer (its largest axis), of the specific force
+  /// a ball impact inside a clip leaves unmeasured: extra process noise on every direction
+  /// at the samples where the gyro's rate falls fastest within each clipped cluster
+  /// (saturation_bridge.hpp, impact_samples), so that the smoother can place the impact's
+  /// missing velocity change there instead of spreading it over the swing before it. Not
+  /// where a high-g channel fills the clip; 0 = off.
+  double saturation_impact_fraction = 2.0;
   /// 1-sigma of the speed a clip leaves unknown after the bridge, per m/s of
   /// clipped area (dimensionless): in every motion (the samples between two still
   /// phases) with clipped accelerometer samples not filled from a high-g channel,
@@ -90,7 +97,7 @@ struct SmoothedNoise {
   /// treats a bridged sample's error as white noise that the zero velocity after the
   /// kick largely cancels; the bridge's error is one error per run
   /// (docs/clipping-and-timing.md). Only the reported sigmas change; 0 = off.
-  double saturation_clip_speed_sigma_fraction = 0.06;
+  double saturation_clip_speed_sigma_fraction = 0.04;
   /// Level ground, m: at the first block of every still phase after a motion
   /// the sensor's height is measured to be the first rest's, with this 1-sigma
   /// (0 turns it off: stairs, slopes).

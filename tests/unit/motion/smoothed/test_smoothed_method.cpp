@@ -176,8 +176,9 @@ TEST(SmoothedMethod, SigmasAreSmallAtRestAndGrowInMotion) {
 }
 
 // Saturation: clip the accelerometer at a full scale below the kick's peak.
-// With the bridging noise the smoother puts the missing velocity change into
-// the saturated samples; without it the error is far larger.
+// With the clip's process noise the smoother puts the missing velocity change into
+// the saturated samples; without it the error is far larger. (The runs are left
+// unbridged: this smooth translation is no lever arm, and what is tested is the noise.)
 TEST(SmoothedMethod, SaturationIsReportedAndBridged) {
   AnalyticMotion m;
   m.displacement_m = Vec3(3.0, 0.5, 0.0);
@@ -186,8 +187,10 @@ TEST(SmoothedMethod, SaturationIsReportedAndBridged) {
   const double fs = 30.0;
   rec.accel_full_scale_mps2 = fs;
   for (auto& a : rec.accel_mps2) a = a.cwiseMax(-fs).cwiseMin(fs);
-  const Reconstruction bridged = reconstruct_smoothed(rec, SmoothedSettings{});
-  SmoothedSettings off;
+  SmoothedSettings noisy;
+  noisy.saturation_bridge.max_run_s = 0.0;
+  const Reconstruction bridged = reconstruct_smoothed(rec, noisy);
+  SmoothedSettings off = noisy;
   off.noise.saturation_excess_fraction = 0.0;
   const Reconstruction plain = reconstruct_smoothed(rec, off);
   const std::size_t saturated = static_cast<std::size_t>(
@@ -203,10 +206,12 @@ TEST(SmoothedMethod, SaturationIsReportedAndBridged) {
 // The reported peak-speed sigma of a clipped kick grows with its clipped area: it is
 // hypot(the smoother's, saturation_clip_speed_sigma_fraction x A), A = the clipped samples'
 // full scale x dt (one motion here); harder kicks on the same sensor clip longer. An
-// unclipped kick keeps the smoother's sigma, and the speeds stay as they are.
+// unclipped kick keeps the smoother's sigma, and the speeds stay as they are. (Unbridged
+// runs: the smoother's own sigma then grows with the clip too.)
 TEST(SmoothedMethod, ClippedKickSigmaGrowsWithTheClippedArea) {
-  const SmoothedSettings settings;
-  SmoothedSettings off;
+  SmoothedSettings settings;
+  settings.saturation_bridge.max_run_s = 0.0;
+  SmoothedSettings off = settings;
   off.noise.saturation_clip_speed_sigma_fraction = 0.0;
   const double fraction = settings.noise.saturation_clip_speed_sigma_fraction;
   double previous_sigma = 0.0, previous_area = 0.0;
