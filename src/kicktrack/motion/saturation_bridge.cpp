@@ -147,6 +147,24 @@ void for_each_clipped_run(const std::vector<SaturationMask>& saturated, Saturati
       [&](std::size_t begin, std::size_t end) { f(begin, end - 1); });
 }
 
+/// Calls f(a, b) for every cluster a..b of samples with a clipped accelerometer axis in
+/// saturated[0..n), clipped samples at most `gap` apart merged.
+template <class F>
+void for_each_accel_cluster(const std::vector<SaturationMask>& saturated, std::size_t n, std::size_t gap, F&& f) {
+  std::size_t k = 0;
+  while (k < n) {
+    if (!(saturated[k] & kAccelSaturationBits)) {
+      ++k;
+      continue;
+    }
+    const std::size_t a = k;
+    std::size_t b = k;
+    for (++k; k < n && k <= b + gap; ++k)
+      if (saturated[k] & kAccelSaturationBits) b = k;
+    f(a, b);
+  }
+}
+
 // ---- rigid-body model ---------------------------------------------------------
 
 /// Gyro of sample k after the gyro bridge (`gyro_values`: the bridged gyro entries).
@@ -304,20 +322,10 @@ SaturationBridgeResult bridge_saturation(const ImuRecording& rec, const std::vec
     return out;
   }
   // Clusters of clipped accelerometer samples (any axis), runs closer than C merged.
-  const std::size_t C = lim.rigid_context;
-  std::size_t k = 0;
-  while (k < n) {
-    if (!(saturated[k] & kAccelSaturationBits)) {
-      ++k;
-      continue;
-    }
-    const std::size_t a = k;
-    std::size_t b = k;
-    for (++k; k < n && k <= b + C; ++k)
-      if (saturated[k] & kAccelSaturationBits) b = k;
+  for_each_accel_cluster(saturated, n, lim.rigid_context, [&](std::size_t a, std::size_t b) {
     if (!rigid_body_cluster(rec, saturated, a, b, gyro_values, gyro_bridged, accel_full_scale_mps2, s, lim, out))
       polynomial_accel(a, b);
-  }
+  });
   return out;
 }
 
@@ -326,21 +334,12 @@ std::vector<std::size_t> impact_samples(const ImuRecording& rec, const std::vect
   constexpr std::size_t kMergeGap = 3;
   std::vector<std::size_t> out;
   const std::size_t n = std::min(rec.size(), saturated.size());
-  std::size_t k = 0;
-  while (k < n) {
-    if (!(saturated[k] & kAccelSaturationBits)) {
-      ++k;
-      continue;
-    }
-    const std::size_t a = k;
-    std::size_t b = k;
-    for (++k; k < n && k <= b + kMergeGap; ++k)
-      if (saturated[k] & kAccelSaturationBits) b = k;
+  for_each_accel_cluster(saturated, n, kMergeGap, [&](std::size_t a, std::size_t b) {
     std::size_t longest = 0;
     for (int axis = 0; axis < 3; ++axis)
       for_each_clipped_run(saturated, saturation_bit(axis), a, b,
                            [&](std::size_t ra, std::size_t rb) { longest = std::max(longest, rb - ra + 1); });
-    if (longest < min_run) continue;
+    if (longest < min_run) return;
     double largest = 0.0, peak_rate = 0.0;
     std::size_t at = 0;
     for (std::size_t i = std::max<std::size_t>(a, 1); i <= std::min(b + 2, n - 1); ++i) {
@@ -351,9 +350,9 @@ std::vector<std::size_t> impact_samples(const ImuRecording& rec, const std::vect
         at = i;
       }
     }
-    if (!(largest > 0.0) || largest < kImpactRateLossShare * peak_rate) continue;
+    if (!(largest > 0.0) || largest < kImpactRateLossShare * peak_rate) return;
     if (out.empty() || out.back() < at) out.push_back(at);
-  }
+  });
   return out;
 }
 
