@@ -36,7 +36,6 @@
 //     of at least partial_min_run samples, are candidates that only a high-g channel
 //     can settle (the smoothed method takes its values there; without one it keeps them
 //     with the noise of a clip, SmoothedSettings::partial_clip_noise_fraction).
-//     In the hard scenario 34 % of the truly clipped axis samples are of this kind.
 //
 // The tolerance of rule 2 (3 %) covers a part's sensitivity tolerance (ICM-20649
 // +-0.5 % accelerometer, +-1 % gyroscope at 25 C; 1-3 % for most consumer MEMS)
@@ -44,8 +43,7 @@
 // (x-io's exports; typically < 2 %). The band (5 %) keeps the samples next to the
 // rail whose interval was partly clipped by an analogue clip before the averaging
 // (they read below the rail but are not the true value; taken as exact they pull
-// the bridge's fit low: hard scenario through x-io, median peak-speed error 5.1 %
-// with a 1 % band, 4.3 % with 5 %, bench_accuracy --seed-offset 500). A genuine peak that happens to end within
+// the bridge's fit low). A genuine peak that happens to end within
 // 3 % of a standard range is taken for a clip: the bridge then constrains it to at
 // least its recorded value and fits it from its neighbours, so such a false mark
 // costs one sample's exactness, while a missed clip hides up to several m/s.
