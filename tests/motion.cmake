@@ -4,12 +4,14 @@
 kicktrack_test(motion_tests
   SOURCES
     unit/motion/test_saturation_bridge.cpp
+    unit/motion/test_constrained_lsq.cpp
     unit/motion/attitude/test_rotation_vector.cpp
     unit/motion/stationary/test_shoe_detector.cpp
     unit/motion/stationary/test_gravity_check.cpp
     unit/motion/smoothed/test_joined_sessions.cpp
     unit/motion/paper/test_paper_stages.cpp
     unit/motion/smoothed/test_smoothed_method.cpp
+    unit/motion/smoothed/test_smoothed_kinematics.cpp
     unit/motion/smoothed/test_error_state.cpp
     unit/motion/smoothed/test_uncalibrated.cpp
     unit/motion/smoothed/test_real_recordings.cpp)
